@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(skitter VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Procedural creature animation: second-order dynamics, legs, IK, ray casts")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" SKITTER_IS_TOP_LEVEL)
+option(SKITTER_BUILD_TOOLS "Build skitter-sim and the game" ${SKITTER_IS_TOP_LEVEL})
+option(SKITTER_BUILD_TESTS "Build the tests" ${SKITTER_IS_TOP_LEVEL})
+option(SKITTER_BUILD_BENCHMARKS "Build skitter-bench (needs Google Benchmark and Embree)" ${SKITTER_IS_TOP_LEVEL})
+
+if(SKITTER_IS_TOP_LEVEL)
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(SkitterTargets)
+
+find_package(glm REQUIRED)
+
+add_subdirectory(engine)
+if(SKITTER_BUILD_TOOLS)
+  add_subdirectory(game)
+endif()
+if(SKITTER_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,42 @@
+// skitter-sim: headless runs of the Skitter simulation (dynamics responses, spider walks).
+
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli_args.hpp"
+#include "commands.hpp"
+
+namespace {
+constexpr const char* kUsage =
+    "usage: skitter-sim response --f F --zeta Z --r R --dt T --duration D --input step|ramp-stop|sine\n"
+    "                            [--method seed|exact] [--svg FILE]\n"
+    "       skitter-sim walk --legs N --terrain flat|hills|steps --path line|square|circle\n"
+    "                        --seconds S --hz H --seed K --json [--trace FILE.csv]\n";
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::cerr << kUsage;
+    return 2;
+  }
+  const std::string command = argv[1];
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  try {
+    if (command == "response") return skitter::sim::run_response(args, std::cout);
+    if (command == "walk") return skitter::sim::run_walk(args, std::cout);
+    if (command == "--help" || command == "-h") {
+      std::cout << kUsage;
+      return 0;
+    }
+    std::cerr << "skitter-sim: unknown command '" << command << "'\n" << kUsage;
+    return 2;
+  } catch (const skitter::sim::CliError& e) {
+    std::cerr << "skitter-sim " << command << ": " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "skitter-sim " << command << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}

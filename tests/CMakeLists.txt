@@ -1,0 +1,7 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# The shared test data (real glTF models, reference dynamics solutions) lives beside the checkout.
+set(SKITTER_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder with test data")
+
+add_subdirectory(core)
