@@ -43,7 +43,8 @@ double parse_number(const std::string& name, const std::string& value) {
   errno = 0;
   char* end = nullptr;
   const double v = std::strtod(value.c_str(), &end);
-  if (value.empty() || end != value.c_str() + value.size() || errno == ERANGE || !std::isfinite(v)) {
+  if (value.empty() || end != value.c_str() + value.size() || errno == ERANGE ||
+      !std::isfinite(v)) {
     throw CliError("option --" + name + ": '" + value + "' is not a finite number");
   }
   return v;

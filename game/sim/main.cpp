@@ -10,7 +10,8 @@
 
 namespace {
 constexpr const char* kUsage =
-    "usage: skitter-sim response --f F --zeta Z --r R --dt T --duration D --input step|ramp-stop|sine\n"
+    "usage: skitter-sim response --f F --zeta Z --r R --dt T --duration D --input "
+    "step|ramp-stop|sine\n"
     "                            [--method seed|exact] [--svg FILE]\n"
     "       skitter-sim walk --legs N --terrain flat|hills|steps --path line|square|circle\n"
     "                        --seconds S --hz H --seed K --json [--trace FILE.csv]\n";

@@ -4,8 +4,12 @@
 
 namespace skitter::core {
 
-bool is_finite(float v) { return std::isfinite(v); }
-bool is_finite(const glm::vec2& v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+bool is_finite(float v) {
+  return std::isfinite(v);
+}
+bool is_finite(const glm::vec2& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y);
+}
 bool is_finite(const glm::vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }

@@ -22,7 +22,9 @@ void StateHash::add(double v) {
   add_bytes(std::as_bytes(std::span<const double, 1>(&v, 1)));
 }
 
-void StateHash::add(std::uint64_t v) { add_bytes(std::as_bytes(std::span<const std::uint64_t, 1>(&v, 1))); }
+void StateHash::add(std::uint64_t v) {
+  add_bytes(std::as_bytes(std::span<const std::uint64_t, 1>(&v, 1)));
+}
 
 std::string StateHash::hex() const {
   char buf[17];

@@ -30,7 +30,9 @@ class FixedStepClock {
   double step_seconds() const { return config_.step_seconds; }
   std::uint64_t total_steps() const { return total_steps_; }
   // Simulated time: total_steps * step_seconds.
-  double simulated_seconds() const { return static_cast<double>(total_steps_) * config_.step_seconds; }
+  double simulated_seconds() const {
+    return static_cast<double>(total_steps_) * config_.step_seconds;
+  }
   // Frame time thrown away by the per-frame cap.
   double dropped_seconds() const { return dropped_seconds_; }
   const FixedStepConfig& config() const { return config_; }

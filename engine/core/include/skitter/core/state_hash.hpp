@@ -1,6 +1,6 @@
 #pragma once
-// A 64-bit FNV-1a digest for fingerprinting simulation state: equal inputs give equal digests on one
-// machine, which is what the determinism checks compare.
+// A 64-bit FNV-1a digest for fingerprinting simulation state: equal inputs give equal digests on
+// one machine, which is what the determinism checks compare.
 
 #include <cstdint>
 #include <span>

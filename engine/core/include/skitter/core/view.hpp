@@ -1,7 +1,7 @@
 #pragma once
 // A view over the entities that have all of Components. It walks the smallest of the storages in
-// its dense order and probes the others, so iteration order is deterministic: it depends only on the
-// sequence of structural changes, never on addresses or hashing.
+// its dense order and probes the others, so iteration order is deterministic: it depends only on
+// the sequence of structural changes, never on addresses or hashing.
 
 #include <array>
 #include <cstddef>
