@@ -1,0 +1,56 @@
+#include "skitter/anim/spider_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "skitter/core/math.hpp"
+
+namespace skitter::anim {
+
+namespace {
+float axis(float v) { return std::isfinite(v) ? std::clamp(v, -1.0f, 1.0f) : 0.0f; }
+}  // namespace
+
+glm::vec3 forward_from_yaw(float yaw) { return glm::vec3(std::sin(yaw), 0.0f, std::cos(yaw)); }
+
+SpiderController::SpiderController(const SpiderConfig& config, const glm::vec3& start_position,
+                                   float start_yaw)
+    : config_(config),
+      target_position_(start_position),
+      target_yaw_(start_yaw),
+      planar_(config.position_dynamics, glm::vec2(start_position.x, start_position.z)) {
+  config_.validate();
+  if (!core::is_finite(start_position) || !std::isfinite(start_yaw)) {
+    throw std::invalid_argument("skitter::anim::SpiderController: start position and yaw must be finite");
+  }
+}
+
+void SpiderController::apply_input(const SpiderInput& input, float dt) {
+  if (!std::isfinite(dt) || dt <= 0.0f) return;
+  const float speed = input.run ? config_.run_speed : config_.walk_speed;
+  // Turning clockwise seen from above is a negative rotation about +Y.
+  target_yaw_ -= axis(input.turn) * config_.turn_speed * dt;
+  const glm::vec3 forward = forward_from_yaw(target_yaw_);
+  const glm::vec3 right(-forward.z, 0.0f, forward.x);  // forward rotated -90 degrees about +Y
+  glm::vec3 move = forward * axis(input.forward) + right * axis(input.strafe);
+  const float len = glm::length(move);
+  if (len > 1.0f) move /= len;  // diagonal input is not faster
+  target_position_ += move * (speed * dt);
+}
+
+void SpiderController::set_target(const glm::vec3& position, float yaw) {
+  if (core::is_finite(position)) target_position_ = position;
+  if (std::isfinite(yaw)) target_yaw_ = yaw;
+}
+
+void SpiderController::reset(const glm::vec3& position, float yaw) {
+  set_target(position, yaw);
+  planar_.reset(glm::vec2(target_position_.x, target_position_.z));
+}
+
+void SpiderController::update(float dt) {
+  planar_.update(dt, glm::vec2(target_position_.x, target_position_.z));
+}
+
+}  // namespace skitter::anim

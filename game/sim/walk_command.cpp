@@ -1,0 +1,151 @@
+// skitter-sim walk: runs one spider along a scripted course over generated terrain in fixed steps
+// and reports the walk's quality metrics.
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <string>
+
+#include "cli_args.hpp"
+#include "commands.hpp"
+#include "skitter/anim/spider.hpp"
+#include "skitter/core/state_hash.hpp"
+#include "skitter/physics/mesh_collider.hpp"
+#include "skitter/physics/terrain.hpp"
+#include "walk_metrics.hpp"
+#include "walk_path.hpp"
+
+namespace skitter::sim {
+
+namespace {
+
+constexpr float kPi = 3.14159265358979323846f;
+
+// The heading change from `from` to `to`, wrapped into [-pi, pi), so an unwrapped yaw can follow
+// a heading that jumps across +-pi.
+float heading_delta(float from, float to) {
+  float d = std::fmod(to - from + kPi, 2.0f * kPi);
+  if (d < 0.0f) d += 2.0f * kPi;
+  return d - kPi;
+}
+
+std::string json_number(double v) {
+  if (!std::isfinite(v)) return "null";
+  std::ostringstream s;
+  s << std::setprecision(9) << v;
+  return s.str();
+}
+
+void write_trace_header(std::ostream& trace, int legs) {
+  trace << "t,target_x,target_z,body_x,body_y,body_z,airborne";
+  for (int i = 0; i < legs; ++i) {
+    trace << ",foot" << i << "_x,foot" << i << "_y,foot" << i << "_z,foot" << i << "_planted";
+  }
+  trace << "\n";
+}
+
+void write_trace_row(std::ostream& trace, double t, const anim::Spider& spider) {
+  const glm::vec3 target = spider.controller().target_position();
+  const glm::vec3 body = spider.pose().body_position;
+  trace << t << "," << target.x << "," << target.z << "," << body.x << "," << body.y << "," << body.z
+        << "," << spider.airborne_count();
+  for (int i = 0; i < spider.config().leg_count; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const glm::vec3 f = spider.pose().legs[k].foot;
+    trace << "," << f.x << "," << f.y << "," << f.z << "," << (spider.legs()[k].airborne() ? 0 : 1);
+  }
+  trace << "\n";
+}
+
+}  // namespace
+
+int run_walk(const std::vector<std::string>& args, std::ostream& out) {
+  const CliArgs cli(args, {"legs", "terrain", "path", "seconds", "hz", "seed", "trace"}, {"json"});
+  const long long legs = cli.integer("legs", 4);
+  if (legs != 4 && legs != 6 && legs != 8) throw CliError("--legs must be 4, 6 or 8");
+  const std::string terrain_name = cli.text("terrain", "flat");
+  if (terrain_name != "flat" && terrain_name != "hills" && terrain_name != "steps") {
+    throw CliError("--terrain must be flat, hills or steps (got '" + terrain_name + "')");
+  }
+  const PathShape shape = path_shape_from_name(cli.text("path", "line"));
+  const double seconds = cli.number("seconds", 20.0);
+  if (!(seconds > 0.0 && seconds <= 3600.0)) throw CliError("--seconds must be in (0, 3600]");
+  const double hz = cli.number("hz", 50.0);
+  if (!(hz >= 10.0 && hz <= 2000.0)) throw CliError("--hz must be in [10, 2000]");
+  const long long seed = cli.integer("seed", 1);
+  if (seed < 0) throw CliError("--seed must be >= 0");
+
+  std::ofstream trace;
+  if (cli.has("trace")) {
+    const std::string path = cli.text("trace", "");
+    trace.open(path);
+    if (!trace) throw CliError("cannot write --trace file '" + path + "'");
+    trace << std::setprecision(9);
+  }
+
+  const physics::MeshCollider ground(
+      physics::Heightfield(physics::terrain_desc_from_name(terrain_name, static_cast<std::uint64_t>(seed)))
+          .to_mesh());
+  const anim::SpiderConfig config = anim::default_spider_config(static_cast<int>(legs));
+  const WalkPath path(shape, config.walk_speed);
+  const PathSample start = path.sample(0.0f);
+  anim::Spider spider(config, ground, glm::vec3(start.position.x, 0.0f, start.position.y), start.heading);
+  WalkMetricsRecorder recorder(spider, ground);
+
+  const double step_seconds = 1.0 / hz;
+  const auto total_steps = static_cast<std::uint64_t>(std::llround(seconds * hz));
+  const float dt = static_cast<float>(step_seconds);
+  float yaw = start.heading;
+  float last_heading = start.heading;
+  if (trace.is_open()) {
+    write_trace_header(trace, static_cast<int>(legs));
+    write_trace_row(trace, 0.0, spider);
+  }
+  for (std::uint64_t i = 1; i <= total_steps; ++i) {
+    const double t = static_cast<double>(i) * step_seconds;
+    const PathSample target = path.sample(static_cast<float>(t));
+    yaw += heading_delta(last_heading, target.heading);
+    last_heading = target.heading;
+    spider.controller().set_target(glm::vec3(target.position.x, 0.0f, target.position.y), yaw);
+    spider.step(dt);
+    const glm::vec3 body = spider.pose().body_position;
+    recorder.record(spider, path.distance_to(glm::vec2(body.x, body.z)));
+    if (trace.is_open()) write_trace_row(trace, t, spider);
+  }
+
+  core::StateHash hash;
+  spider.hash_state(hash);
+  const WalkMetrics& m = recorder.metrics();
+  const glm::vec3 body = spider.pose().body_position;
+  std::uint64_t total_leg_steps = 0;
+  for (const anim::LegFix& leg : spider.legs()) total_leg_steps += leg.step_count;
+
+  if (cli.has("json")) {
+    out << "{\"steps\": " << m.steps << ", \"legs\": " << legs << ", \"terrain\": \"" << terrain_name
+        << "\", \"path\": \"" << cli.text("path", "line") << "\", \"hz\": " << json_number(hz)
+        << ", \"seconds\": " << json_number(seconds) << ", \"seed\": " << seed
+        << ", \"leg_steps\": " << total_leg_steps
+        << ", \"max_planted_slide\": " << json_number(m.max_planted_slide)
+        << ", \"max_swing_fraction\": " << json_number(m.max_swing_fraction)
+        << ", \"adjacent_swing_overlaps\": " << m.adjacent_swing_overlaps
+        << ", \"body_height_error_max\": " << json_number(m.body_height_error_max)
+        << ", \"body_height_samples\": " << m.body_height_samples
+        << ", \"foot_penetration_max\": " << json_number(m.foot_penetration_max)
+        << ", \"path_error_max\": " << json_number(m.path_error_max)
+        << ", \"final_body\": [" << json_number(body.x) << ", " << json_number(body.y) << ", "
+        << json_number(body.z) << "]"
+        << ", \"state_hash\": \"" << hash.hex() << "\", \"nan\": " << (m.nan ? "true" : "false") << "}\n";
+  } else {
+    out << "steps " << m.steps << "\nleg_steps " << total_leg_steps << "\nmax_planted_slide "
+        << m.max_planted_slide << "\nmax_swing_fraction " << m.max_swing_fraction
+        << "\nadjacent_swing_overlaps " << m.adjacent_swing_overlaps << "\nbody_height_error_max "
+        << m.body_height_error_max << "\nfoot_penetration_max " << m.foot_penetration_max
+        << "\npath_error_max " << m.path_error_max << "\nstate_hash " << hash.hex() << "\nnan "
+        << (m.nan ? "true" : "false") << "\n";
+  }
+  return m.nan ? 1 : 0;
+}
+
+}  // namespace skitter::sim

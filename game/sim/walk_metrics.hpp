@@ -1,0 +1,44 @@
+#pragma once
+// The quality measures of a walk, accumulated one fixed step at a time from the spider's state:
+// how far planted feet slide, how many legs swing at once, whether neighbours swing together, how
+// well the body keeps its height over the feet, whether feet sink into the ground, and how far the
+// body strays from the course.
+
+#include <array>
+#include <cstdint>
+
+#include <glm/vec3.hpp>
+
+#include "skitter/anim/spider.hpp"
+#include "skitter/physics/mesh_collider.hpp"
+
+namespace skitter::sim {
+
+struct WalkMetrics {
+  std::uint64_t steps = 0;
+  float max_planted_slide = 0.0f;       // m, largest drift of a solved foot tip while planted
+  float max_swing_fraction = 0.0f;      // largest share of legs in the air at once
+  std::uint64_t adjacent_swing_overlaps = 0;  // steps in which two neighbours were both in the air
+  float body_height_error_max = 0.0f;   // m, |height above planted feet's plane - rest height|
+  std::uint64_t body_height_samples = 0;  // steps with >= 3 planted feet, where that is defined
+  float foot_penetration_max = 0.0f;    // m below the surface
+  float path_error_max = 0.0f;          // m, body to course in the XZ plane
+  bool nan = false;
+};
+
+class WalkMetricsRecorder {
+ public:
+  WalkMetricsRecorder(const anim::Spider& spider, const physics::MeshCollider& ground);
+
+  // Call after every fixed step, with the body's distance to the course.
+  void record(const anim::Spider& spider, float path_error);
+  const WalkMetrics& metrics() const { return metrics_; }
+
+ private:
+  const physics::MeshCollider* ground_;
+  WalkMetrics metrics_;
+  std::array<bool, anim::kMaxLegs> was_planted_{};
+  std::array<glm::vec3, anim::kMaxLegs> touchdown_tip_{};
+};
+
+}  // namespace skitter::sim

@@ -1,0 +1,39 @@
+#pragma once
+// The scripted courses of `skitter-sim walk`: a target moving at constant speed along a line, a
+// square or a circle on the ground plane, with the heading of the path's tangent, and the distance
+// from any point to the course (the path_error metric).
+
+#include <string_view>
+
+#include <glm/vec2.hpp>
+
+namespace skitter::sim {
+
+enum class PathShape { kLine, kSquare, kCircle };
+
+// Throws CliError for anything but "line", "square" or "circle".
+PathShape path_shape_from_name(std::string_view name);
+
+struct PathSample {
+  glm::vec2 position{0.0f};  // x, z
+  float heading = 0.0f;      // yaw about +Y, 0 faces +Z, in (-pi, pi]
+};
+
+class WalkPath {
+ public:
+  // line: 24 m along +X from (x, z) = (-12, 0), after which the target stops; square: 6 m sides
+  // centred on the origin, visiting (-3, -3), (3, -3), (3, 3), (-3, 3); circle: radius 4 m about
+  // the origin from (4, 0) towards -z. Square and circle repeat; speed is in m/s.
+  WalkPath(PathShape shape, float speed);
+
+  PathSample sample(float seconds) const;
+  // Distance in the XZ plane from p to the nearest point of the whole course.
+  float distance_to(const glm::vec2& p) const;
+  glm::vec2 start() const { return sample(0.0f).position; }
+
+ private:
+  PathShape shape_;
+  float speed_;
+};
+
+}  // namespace skitter::sim
