@@ -122,6 +122,7 @@ TEST(Fabrik, TwoBoneChainMatchesAnalyticSolution) {
   // And against the analytic job on random cases.
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  int compared = 0;
   for (int trial = 0; trial < 50; ++trial) {
     const float l1 = 0.5f + 0.5f * (unit(rng) + 1.0f), l2 = 0.5f + 0.5f * (unit(rng) + 1.0f);
     const glm::vec3 knee_dir = glm::normalize(glm::vec3(unit(rng), unit(rng), unit(rng)) + 1e-3f);
@@ -150,6 +151,33 @@ TEST(Fabrik, TwoBoneChainMatchesAnalyticSolution) {
     ASSERT_TRUE(analytic.Run());
     SCOPED_TRACE(trial);
     expect_near(chain[1], analytic.mid_position, 2e-3f);
+    ++compared;
+  }
+  EXPECT_GE(compared, 45);
+}
+
+// A straight chain aimed along the target line, target closer than full reach:
+//
+//   start:  0----1----2----3        solved (pole +Y):     1----2
+//                     ^ target                            /      \   (bent up)
+//                                                        0        3 = target (x = 2)
+//
+// FABRIK alone keeps collinear joints on their line; with a pole (+Y) the chain must bend up.
+TEST(Fabrik, StraightStartBendsTowardsThePole) {
+  std::vector<glm::vec3> joints = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {3, 0, 0}};
+  FabrikJob job;
+  job.joints = joints;
+  job.target = {2, 0, 0};
+  job.pole_direction = {0, 1, 0};
+  job.max_iterations = 200;
+  ASSERT_TRUE(job.Run());
+  EXPECT_TRUE(job.reached);
+  expect_near(joints[3], {2, 0, 0}, 1e-4f);
+  EXPECT_GT(joints[1].y, 0.1f);
+  EXPECT_GT(joints[2].y, 0.1f);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR(glm::length(joints[i + 1] - joints[i]), 1.0f, 1e-5f);
+    EXPECT_NEAR(joints[i].z, 0.0f, 1e-5f);  // stays in the plane of the chain and the pole
   }
 }
 
