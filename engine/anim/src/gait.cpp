@@ -60,6 +60,8 @@ bool GaitCoordinator::may_lift(int leg, std::span<const bool> airborne) const {
     ++in_air;
     if (group_of(other) != group) return false;  // the other group is mid-step
   }
+  // Implied by the group rule (a group is half the legs) unless the caller's airborne state is
+  // already inconsistent; kept so the promise holds on its own.
   if (in_air + 1 > max_airborne()) return false;
   for (int n : neighbours(leg)) {
     if (airborne[n]) return false;

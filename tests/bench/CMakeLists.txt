@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED)
+add_executable(skitter-bench
+  anim_ik_bench.cpp)
+target_link_libraries(skitter-bench PRIVATE benchmark::benchmark_main
+  skitter::anim)
+skitter_set_warnings(skitter-bench)
