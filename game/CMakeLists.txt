@@ -1,1 +1,1 @@
-# add_subdirectory(sim) once the subcommands exist
+add_subdirectory(sim)

@@ -1,0 +1,5 @@
+skitter_add_test(anim_dynamics_params_test SOURCES dynamics_params_test.cpp DEPENDS skitter::anim)
+skitter_add_test(anim_dynamics_coefficients_test SOURCES dynamics_coefficients_test.cpp DEPENDS skitter::anim)
+skitter_add_test(anim_second_order_dynamics_test SOURCES second_order_dynamics_test.cpp DEPENDS skitter::anim)
+skitter_add_test(anim_rotation_dynamics_test SOURCES rotation_dynamics_test.cpp DEPENDS skitter::anim)
+skitter_add_test(anim_dynamics_batch_test SOURCES dynamics_batch_test.cpp DEPENDS skitter::anim)

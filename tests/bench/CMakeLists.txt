@@ -1,0 +1,4 @@
+find_package(benchmark REQUIRED)
+add_executable(skitter-bench dynamics_bench.cpp)
+target_link_libraries(skitter-bench PRIVATE benchmark::benchmark_main skitter::anim)
+skitter_set_warnings(skitter-bench)
