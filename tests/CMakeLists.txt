@@ -5,3 +5,4 @@ include(GoogleTest)
 set(SKITTER_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder with test data")
 
 add_subdirectory(core)
+add_subdirectory(physics)

@@ -1,0 +1,32 @@
+#pragma once
+// A triangle mesh together with its BVH: the static world the legs ray-cast against.
+
+#include <optional>
+
+#include "skitter/physics/bvh.hpp"
+#include "skitter/physics/ray.hpp"
+#include "skitter/physics/triangle_mesh.hpp"
+
+namespace skitter::physics {
+
+class MeshCollider {
+ public:
+  // Validates the mesh (throws std::invalid_argument) and builds its BVH.
+  explicit MeshCollider(TriangleMesh mesh);
+
+  const TriangleMesh& mesh() const { return mesh_; }
+  const Bvh& bvh() const { return bvh_; }
+
+  std::optional<RayHit> closest_hit(const Ray& ray, const RayCastOptions& options = {}) const {
+    return bvh_.closest_hit(ray, options);
+  }
+  bool any_hit(const Ray& ray, const RayCastOptions& options = {}) const {
+    return bvh_.any_hit(ray, options);
+  }
+
+ private:
+  TriangleMesh mesh_;
+  Bvh bvh_;
+};
+
+}  // namespace skitter::physics
