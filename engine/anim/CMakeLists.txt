@@ -5,8 +5,16 @@ skitter_add_module(anim
     src/dynamics_params.cpp
     src/fabrik.cpp
     src/gait.cpp
+    src/landing_prediction.cpp
+    src/leg_chain.cpp
     src/plane_fit.cpp
     src/rotation_dynamics.cpp
     src/second_order_dynamics.cpp
+    src/spider.cpp
+    src/spider_body.cpp
+    src/spider_config.cpp
+    src/spider_controller.cpp
+    src/spider_systems.cpp
+    src/step_arc.cpp
     src/two_bone_ik.cpp
-  DEPENDS skitter::core glm::glm)
+  DEPENDS skitter::core skitter::physics glm::glm)

@@ -49,8 +49,8 @@ void write_trace_header(std::ostream& trace, int legs) {
 void write_trace_row(std::ostream& trace, double t, const anim::Spider& spider) {
   const glm::vec3 target = spider.controller().target_position();
   const glm::vec3 body = spider.pose().body_position;
-  trace << t << "," << target.x << "," << target.z << "," << body.x << "," << body.y << "," << body.z
-        << "," << spider.airborne_count();
+  trace << t << "," << target.x << "," << target.z << "," << body.x << "," << body.y << ","
+        << body.z << "," << spider.airborne_count();
   for (int i = 0; i < spider.config().leg_count; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const glm::vec3 f = spider.pose().legs[k].foot;
@@ -86,12 +86,14 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   }
 
   const physics::MeshCollider ground(
-      physics::Heightfield(physics::terrain_desc_from_name(terrain_name, static_cast<std::uint64_t>(seed)))
+      physics::Heightfield(
+          physics::terrain_desc_from_name(terrain_name, static_cast<std::uint64_t>(seed)))
           .to_mesh());
   const anim::SpiderConfig config = anim::default_spider_config(static_cast<int>(legs));
   const WalkPath path(shape, config.walk_speed);
   const PathSample start = path.sample(0.0f);
-  anim::Spider spider(config, ground, glm::vec3(start.position.x, 0.0f, start.position.y), start.heading);
+  anim::Spider spider(config, ground, glm::vec3(start.position.x, 0.0f, start.position.y),
+                      start.heading);
   WalkMetricsRecorder recorder(spider, ground);
 
   const double step_seconds = 1.0 / hz;
@@ -123,20 +125,20 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   for (const anim::LegFix& leg : spider.legs()) total_leg_steps += leg.step_count;
 
   if (cli.has("json")) {
-    out << "{\"steps\": " << m.steps << ", \"legs\": " << legs << ", \"terrain\": \"" << terrain_name
-        << "\", \"path\": \"" << cli.text("path", "line") << "\", \"hz\": " << json_number(hz)
-        << ", \"seconds\": " << json_number(seconds) << ", \"seed\": " << seed
-        << ", \"leg_steps\": " << total_leg_steps
+    out << "{\"steps\": " << m.steps << ", \"legs\": " << legs << ", \"terrain\": \""
+        << terrain_name << "\", \"path\": \"" << cli.text("path", "line")
+        << "\", \"hz\": " << json_number(hz) << ", \"seconds\": " << json_number(seconds)
+        << ", \"seed\": " << seed << ", \"leg_steps\": " << total_leg_steps
         << ", \"max_planted_slide\": " << json_number(m.max_planted_slide)
         << ", \"max_swing_fraction\": " << json_number(m.max_swing_fraction)
         << ", \"adjacent_swing_overlaps\": " << m.adjacent_swing_overlaps
         << ", \"body_height_error_max\": " << json_number(m.body_height_error_max)
         << ", \"body_height_samples\": " << m.body_height_samples
         << ", \"foot_penetration_max\": " << json_number(m.foot_penetration_max)
-        << ", \"path_error_max\": " << json_number(m.path_error_max)
-        << ", \"final_body\": [" << json_number(body.x) << ", " << json_number(body.y) << ", "
-        << json_number(body.z) << "]"
-        << ", \"state_hash\": \"" << hash.hex() << "\", \"nan\": " << (m.nan ? "true" : "false") << "}\n";
+        << ", \"path_error_max\": " << json_number(m.path_error_max) << ", \"final_body\": ["
+        << json_number(body.x) << ", " << json_number(body.y) << ", " << json_number(body.z) << "]"
+        << ", \"state_hash\": \"" << hash.hex() << "\", \"nan\": " << (m.nan ? "true" : "false")
+        << "}\n";
   } else {
     out << "steps " << m.steps << "\nleg_steps " << total_leg_steps << "\nmax_planted_slide "
         << m.max_planted_slide << "\nmax_swing_fraction " << m.max_swing_fraction

@@ -7,7 +7,8 @@
 
 namespace skitter::sim {
 
-WalkMetricsRecorder::WalkMetricsRecorder(const anim::Spider& spider, const physics::MeshCollider& ground)
+WalkMetricsRecorder::WalkMetricsRecorder(const anim::Spider& spider,
+                                         const physics::MeshCollider& ground)
     : ground_(&ground) {
   for (int i = 0; i < spider.config().leg_count; ++i) {
     const auto k = static_cast<std::size_t>(i);
@@ -44,7 +45,8 @@ void WalkMetricsRecorder::record(const anim::Spider& spider, float path_error) {
       m.foot_penetration_max = std::max(m.foot_penetration_max, hit->point.y - tip.y);
     }
   }
-  m.max_swing_fraction = std::max(m.max_swing_fraction, static_cast<float>(airborne) / static_cast<float>(n));
+  m.max_swing_fraction =
+      std::max(m.max_swing_fraction, static_cast<float>(airborne) / static_cast<float>(n));
 
   bool overlap = false;
   for (int i = 0; i < n && !overlap; ++i) {
@@ -60,7 +62,8 @@ void WalkMetricsRecorder::record(const anim::Spider& spider, float path_error) {
         anim::fit_plane_least_squares(std::span<const glm::vec3>(planted_points.data(), planted));
     if (plane.valid) {
       const float h = anim::height_above_plane_along_normal(plane, pose.body_position);
-      m.body_height_error_max = std::max(m.body_height_error_max, std::abs(h - spider.config().rest_height));
+      m.body_height_error_max =
+          std::max(m.body_height_error_max, std::abs(h - spider.config().rest_height));
       ++m.body_height_samples;
     }
   }

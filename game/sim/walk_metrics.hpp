@@ -16,13 +16,13 @@ namespace skitter::sim {
 
 struct WalkMetrics {
   std::uint64_t steps = 0;
-  float max_planted_slide = 0.0f;       // m, largest drift of a solved foot tip while planted
-  float max_swing_fraction = 0.0f;      // largest share of legs in the air at once
+  float max_planted_slide = 0.0f;             // m, largest drift of a solved foot tip while planted
+  float max_swing_fraction = 0.0f;            // largest share of legs in the air at once
   std::uint64_t adjacent_swing_overlaps = 0;  // steps in which two neighbours were both in the air
-  float body_height_error_max = 0.0f;   // m, |height above planted feet's plane - rest height|
+  float body_height_error_max = 0.0f;     // m, |height above planted feet's plane - rest height|
   std::uint64_t body_height_samples = 0;  // steps with >= 3 planted feet, where that is defined
-  float foot_penetration_max = 0.0f;    // m below the surface
-  float path_error_max = 0.0f;          // m, body to course in the XZ plane
+  float foot_penetration_max = 0.0f;      // m below the surface
+  float path_error_max = 0.0f;            // m, body to course in the XZ plane
   bool nan = false;
 };
 

@@ -19,13 +19,14 @@ constexpr float kSquareHalf = 3.0f;
 constexpr float kCircleRadius = 4.0f;
 
 // Yaw of a direction in the XZ plane (0 faces +Z, +pi/2 faces +X).
-float heading_of(const glm::vec2& d) { return std::atan2(d.x, d.y); }
+float heading_of(const glm::vec2& d) {
+  return std::atan2(d.x, d.y);
+}
 
 // Square corners in the order the course visits them.
-constexpr std::array<glm::vec2, 4> kSquare{glm::vec2(-kSquareHalf, -kSquareHalf),
-                                           glm::vec2(kSquareHalf, -kSquareHalf),
-                                           glm::vec2(kSquareHalf, kSquareHalf),
-                                           glm::vec2(-kSquareHalf, kSquareHalf)};
+constexpr std::array<glm::vec2, 4> kSquare{
+    glm::vec2(-kSquareHalf, -kSquareHalf), glm::vec2(kSquareHalf, -kSquareHalf),
+    glm::vec2(kSquareHalf, kSquareHalf), glm::vec2(-kSquareHalf, kSquareHalf)};
 
 float segment_distance(const glm::vec2& p, const glm::vec2& a, const glm::vec2& b) {
   const glm::vec2 ab = b - a;
@@ -77,7 +78,8 @@ float WalkPath::distance_to(const glm::vec2& p) const {
       return segment_distance(p, glm::vec2(-kLineLength / 2, 0), glm::vec2(kLineLength / 2, 0));
     case PathShape::kSquare: {
       float best = segment_distance(p, kSquare[3], kSquare[0]);
-      for (std::size_t k = 0; k < 3; ++k) best = std::min(best, segment_distance(p, kSquare[k], kSquare[k + 1]));
+      for (std::size_t k = 0; k < 3; ++k)
+        best = std::min(best, segment_distance(p, kSquare[k], kSquare[k + 1]));
       return best;
     }
     case PathShape::kCircle:

@@ -5,8 +5,16 @@ skitter_add_test(skitter_anim_tests
     dynamics_params_test.cpp
     fabrik_test.cpp
     gait_test.cpp
+    landing_prediction_test.cpp
+    leg_chain_test.cpp
     plane_fit_test.cpp
     rotation_dynamics_test.cpp
     second_order_dynamics_test.cpp
+    spider_body_test.cpp
+    spider_config_test.cpp
+    spider_controller_test.cpp
+    spider_systems_test.cpp
+    spider_test.cpp
+    step_arc_test.cpp
     two_bone_ik_test.cpp
   DEPENDS skitter::anim)

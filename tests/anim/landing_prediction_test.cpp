@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/geometric.hpp>
+
 #include <cmath>
 #include <limits>
 
@@ -18,7 +20,8 @@ void ExpectVecNear(const glm::vec3& a, const glm::vec3& b, float tol) {
 
 TEST(LandingPrediction, LinearMotionCarriesThePoint) {
   const BodyMotion motion{glm::vec3(0), glm::vec3(1, 0, 0.5f), glm::vec3(0)};
-  ExpectVecNear(predict_body_point(glm::vec3(0.3f, -0.2f, 0.1f), motion, 2.0f), glm::vec3(2.3f, -0.2f, 1.1f), 1e-6f);
+  ExpectVecNear(predict_body_point(glm::vec3(0.3f, -0.2f, 0.1f), motion, 2.0f),
+                glm::vec3(2.3f, -0.2f, 1.1f), 1e-6f);
 }
 
 //  top view (x right, z down), centre c = (1, 0, 1), point p = c + (1, 0, 0)
@@ -37,7 +40,8 @@ TEST(LandingPrediction, TurnAndTranslateTogether) {
 TEST(LandingPrediction, NonFiniteInputLeavesThePoint) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const glm::vec3 p(1, 2, 3);
-  EXPECT_EQ(predict_body_point(p, BodyMotion{glm::vec3(0), glm::vec3(nan, 0, 0), glm::vec3(0)}, 1.0f), p);
+  EXPECT_EQ(
+      predict_body_point(p, BodyMotion{glm::vec3(0), glm::vec3(nan, 0, 0), glm::vec3(0)}, 1.0f), p);
   EXPECT_EQ(predict_body_point(p, BodyMotion{}, std::numeric_limits<float>::infinity()), p);
 }
 
@@ -46,7 +50,8 @@ TEST(LandingLead, ScalesWithVelocityAndIsCapped) {
   // 3-4-5: |v * t| = 5 capped at 1 keeps the direction.
   ExpectVecNear(landing_lead(glm::vec3(3, 0, 4), 1.0f, 1.0f), glm::vec3(0.6f, 0, 0.8f), 1e-6f);
   EXPECT_EQ(landing_lead(glm::vec3(0), 1.0f, 1.0f), glm::vec3(0));
-  EXPECT_EQ(landing_lead(glm::vec3(std::numeric_limits<float>::quiet_NaN()), 1.0f, 1.0f), glm::vec3(0));
+  EXPECT_EQ(landing_lead(glm::vec3(std::numeric_limits<float>::quiet_NaN()), 1.0f, 1.0f),
+            glm::vec3(0));
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/geometric.hpp>
+
 #include <cmath>
 #include <limits>
 
@@ -31,10 +33,10 @@ TEST(LegChain, ReachesAFootInReachWithSegmentLengthsKept) {
   EXPECT_NEAR(glm::length(p.foot - p.knee), 0.4f, 1e-5f);
 }
 
-//   body frame, side view along the coxa:   knee
-//                                          /    \
-//   hip --coxa-- *                        /      \
-//                                                 foot (below, outward)
+//   side view along the coxa:      knee
+//                                 /    .
+//   hip --coxa-- *---------------'      .
+//                                        foot (below, ahead)
 TEST(LegChain, CoxaFacesTheFootAndKneeArchesAboveTheChord) {
   const LegLayout leg = TestLeg();
   LegChainJob job;

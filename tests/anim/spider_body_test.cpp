@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/geometric.hpp>
+
 #include <array>
 #include <cmath>
 
@@ -21,8 +23,8 @@ TEST(SpiderBody, AimOverLevelFeetIsRestHeightAboveThemAndLevel) {
   EXPECT_NEAR(std::abs(aim.orientation.w), 1.0f, 1e-6f);
 }
 
-// Feet on the plane y = 0.2 x. Its unit normal is n = (-0.2, 1, 0) / sqrt(1.04). Sitting rest_height
-// above it along n at x = 0: p.y = rest / n.y = rest * sqrt(1.04).
+// Feet on the plane y = 0.2 x. Its unit normal is n = (-0.2, 1, 0) / sqrt(1.04). Sitting
+// rest_height above it along n at x = 0: p.y = rest / n.y = rest * sqrt(1.04).
 TEST(SpiderBody, AimOnASlopeTiltsToItsNormal) {
   const SpiderConfig c = default_spider_config(4);
   const SpiderBody body(c, glm::vec3(0), glm::quat(1, 0, 0, 0));
@@ -50,7 +52,8 @@ TEST(SpiderBody, TooSteepPlaneIsLimitedToMaxTilt) {
   const SpiderConfig c = default_spider_config(4);
   const SpiderBody body(c, glm::vec3(0), glm::quat(1, 0, 0, 0));
   // y = 3 x: about 72 degrees.
-  const std::array<glm::vec3, 3> feet{glm::vec3(1, 3, 0), glm::vec3(-1, -3, 1), glm::vec3(0, 0, -1)};
+  const std::array<glm::vec3, 3> feet{glm::vec3(1, 3, 0), glm::vec3(-1, -3, 1),
+                                      glm::vec3(0, 0, -1)};
   const BodyAim aim = body.aim(0, 0, 0, feet, 0.0f);
   const glm::vec3 up = aim.orientation * glm::vec3(0, 1, 0);
   EXPECT_NEAR(std::acos(up.y), SpiderBody::kMaxTiltRadians, 1e-4f);
@@ -59,7 +62,8 @@ TEST(SpiderBody, TooSteepPlaneIsLimitedToMaxTilt) {
 TEST(SpiderBody, CollinearFeetFallBackToTheGroundBelow) {
   const SpiderConfig c = default_spider_config(4);
   const SpiderBody body(c, glm::vec3(0), glm::quat(1, 0, 0, 0));
-  const std::array<glm::vec3, 3> feet{glm::vec3(0, 0, 0), glm::vec3(1, 0.5f, 0), glm::vec3(2, 1, 0)};
+  const std::array<glm::vec3, 3> feet{glm::vec3(0, 0, 0), glm::vec3(1, 0.5f, 0),
+                                      glm::vec3(2, 1, 0)};
   const BodyAim aim = body.aim(0, 0, 0, feet, 0.7f);
   EXPECT_FALSE(aim.from_feet);
   EXPECT_NEAR(aim.height, 0.7f + c.rest_height, 1e-6f);

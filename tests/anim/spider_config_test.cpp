@@ -25,7 +25,9 @@ TEST(SpiderConfig, LegsMirrorLeftRightAndRunFrontToBack) {
     EXPECT_GT(left.hip_local.x, 0.0f) << "+X is the spider's left";
     EXPECT_FLOAT_EQ(left.hip_local.x, -right.hip_local.x);
     EXPECT_FLOAT_EQ(left.home_local.z, right.home_local.z);
-    if (p > 0) EXPECT_LT(c.legs[2 * p].home_local.z, c.legs[2 * p - 2].home_local.z);
+    if (p > 0) {
+      EXPECT_LT(c.legs[2 * p].home_local.z, c.legs[2 * p - 2].home_local.z);
+    }
   }
 }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/geometric.hpp>
+
 #include <cmath>
 #include <limits>
 
@@ -35,6 +37,22 @@ TEST(SpiderController, TurnRightDecreasesYawAtTurnSpeed) {
   SpiderController controller(c, glm::vec3(0), 0.0f);
   controller.apply_input(SpiderInput{0, 0, 1, false}, 0.5f);
   EXPECT_NEAR(controller.target_yaw(), -0.5f * c.turn_speed, 1e-6f);
+}
+
+// Forward at v while turning at w traces a circle of radius v / w. Starting at the origin facing +Z
+// and turning left (yaw growing), the centre is at (R, 0, 0) and after time t the target is at
+// (R - R cos(w t), 0, R sin(w t)), at any step size.
+TEST(SpiderController, TurningWhileWalkingTracesTheExactCircle) {
+  const SpiderConfig c = default_spider_config(4);
+  const float w = 0.5f * c.turn_speed, radius = c.walk_speed / w;
+  for (const float dt : {1.0f / 30.0f, 1.0f / 240.0f}) {
+    SpiderController controller(c, glm::vec3(0), 0.0f);
+    const int steps = static_cast<int>(std::lround(2.0f / dt));
+    for (int i = 0; i < steps; ++i) controller.apply_input(SpiderInput{1, 0, -0.5f, false}, dt);
+    EXPECT_NEAR(controller.target_position().x, radius - radius * std::cos(w * 2.0f), 1e-5f);
+    EXPECT_NEAR(controller.target_position().z, radius * std::sin(w * 2.0f), 1e-5f);
+    EXPECT_NEAR(controller.target_yaw(), w * 2.0f, 1e-5f);
+  }
 }
 
 TEST(SpiderController, BadInputIsIgnored) {

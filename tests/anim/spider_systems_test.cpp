@@ -23,7 +23,8 @@ TEST(SpiderSystems, AreAddedInTheirFixedOrder) {
 // Running the phases system by system over many spiders must give each spider exactly the state
 // it gets when stepped on its own: the phases of one spider never read another's state.
 TEST(SpiderSystems, ScheduleOverManySpidersEqualsSteppingEachAlone) {
-  const physics::MeshCollider ground(physics::Heightfield(physics::TerrainDesc::hills(3)).to_mesh());
+  const physics::MeshCollider ground(
+      physics::Heightfield(physics::TerrainDesc::hills(3)).to_mesh());
   const SpiderConfig config = default_spider_config(6);
   core::Registry registry;
   core::SystemSchedule schedule;
@@ -32,7 +33,8 @@ TEST(SpiderSystems, ScheduleOverManySpidersEqualsSteppingEachAlone) {
   std::vector<Spider> alone;
   for (int i = 0; i < 5; ++i) {
     const glm::vec3 start(static_cast<float>(i) * 2.0f - 4.0f, 0.0f, 1.0f);
-    const SpiderInput input{1.0f, 0.2f * static_cast<float>(i - 2), 0.1f * static_cast<float>(i), i % 2 == 0};
+    const SpiderInput input{1.0f, 0.2f * static_cast<float>(i - 2), 0.1f * static_cast<float>(i),
+                            i % 2 == 0};
     entities.push_back(spawn_spider(registry, config, ground, start, 0.1f * static_cast<float>(i)));
     registry.get<Spider>(entities.back()).set_input(input);
     alone.emplace_back(config, ground, start, 0.1f * static_cast<float>(i));

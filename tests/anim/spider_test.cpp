@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/geometric.hpp>
+
 #include <array>
 #include <cmath>
 #include <limits>
@@ -21,8 +23,8 @@ physics::MeshCollider FlatGround() {
 physics::MeshCollider SlopedPlane(float slope) {
   physics::TriangleMesh mesh;
   const float h = 20.0f;
-  mesh.positions = {glm::vec3(-h, -slope * h, -h), glm::vec3(h, slope * h, -h), glm::vec3(h, slope * h, h),
-                    glm::vec3(-h, -slope * h, h)};
+  mesh.positions = {glm::vec3(-h, -slope * h, -h), glm::vec3(h, slope * h, -h),
+                    glm::vec3(h, slope * h, h), glm::vec3(-h, -slope * h, h)};
   mesh.indices = {0, 2, 1, 0, 3, 2};  // counter-clockwise seen from above
   return physics::MeshCollider(mesh);
 }
@@ -72,7 +74,8 @@ TEST(Spider, StandsAtRestHeightWithFeetOnTheirHomePoints) {
     const glm::vec3 home = spider.home_point(i);
     EXPECT_NEAR(home.y, 0.0f, 1e-6f);
     EXPECT_NEAR(glm::length(spider.legs()[i].planted_at - home), 0.0f, 1e-5f);
-    EXPECT_NEAR(glm::length(spider.pose().legs[i].foot - home), 0.0f, 1e-4f) << "IK reaches the foot";
+    EXPECT_NEAR(glm::length(spider.pose().legs[i].foot - home), 0.0f, 1e-4f)
+        << "IK reaches the foot";
   }
 }
 
@@ -129,7 +132,8 @@ TEST(Spider, BodyTiltsToASlopeAndKeepsRestHeightAboveIt) {
   EXPECT_NEAR(glm::dot(up, n), 1.0f, 1e-4f);
   // Height above the plane y = slope x along its normal: dot(p - (x, slope x, z), n).
   const glm::vec3 p = spider.body().position();
-  EXPECT_NEAR(glm::dot(p - glm::vec3(p.x, slope * p.x, p.z), n), spider.config().rest_height, 2e-3f);
+  EXPECT_NEAR(glm::dot(p - glm::vec3(p.x, slope * p.x, p.z), n), spider.config().rest_height,
+              2e-3f);
 }
 
 TEST(Spider, ClimbsAStaircaseAndEndsRestHeightAboveTheTopTread) {
@@ -176,7 +180,8 @@ TEST(Spider, SameMotionAtThirtyAndTwoHundredFortyHertz) {
 }
 
 TEST(Spider, IdenticalRunsGiveIdenticalState) {
-  const auto ground = physics::MeshCollider(physics::Heightfield(physics::TerrainDesc::hills(7)).to_mesh());
+  const auto ground =
+      physics::MeshCollider(physics::Heightfield(physics::TerrainDesc::hills(7)).to_mesh());
   auto run = [&] {
     Spider s(default_spider_config(8), ground, glm::vec3(0), 0.3f);
     for (int i = 0; i < 300; ++i) {
@@ -211,7 +216,8 @@ TEST(Spider, BadStepsAndInputsLeaveAFiniteState) {
 TEST(Spider, WalkingOffTheTerrainKeepsFeetWhereTheyLastFoundGround) {
   // A 4 m square plane: walk 8 m off its edge.
   physics::TriangleMesh mesh;
-  mesh.positions = {glm::vec3(-2, 0, -2), glm::vec3(2, 0, -2), glm::vec3(2, 0, 2), glm::vec3(-2, 0, 2)};
+  mesh.positions = {glm::vec3(-2, 0, -2), glm::vec3(2, 0, -2), glm::vec3(2, 0, 2),
+                    glm::vec3(-2, 0, 2)};
   mesh.indices = {0, 2, 1, 0, 3, 2};
   const physics::MeshCollider ground(mesh);
   Spider spider(default_spider_config(4), ground, glm::vec3(0), kPi / 2);

@@ -32,8 +32,10 @@ void BM_SpiderFixedStep(benchmark::State& state) {
     // leaves the ground.
     const float x = -24.0f + 48.0f * static_cast<float>(i % side) / static_cast<float>(side);
     const float z = -24.0f + 48.0f * static_cast<float>(i / side) / static_cast<float>(side);
-    const core::Entity e = anim::spawn_spider(registry, config, ground, glm::vec3(x, 0, z), 0.1f * i);
-    registry.get<anim::Spider>(e).set_input(anim::SpiderInput{1.0f, 0.0f, 0.3f + 0.05f * static_cast<float>(i % 5), false});
+    const core::Entity e =
+        anim::spawn_spider(registry, config, ground, glm::vec3(x, 0, z), 0.1f * i);
+    registry.get<anim::Spider>(e).set_input(
+        anim::SpiderInput{1.0f, 0.0f, 0.3f + 0.05f * static_cast<float>(i % 5), false});
   }
   for (int i = 0; i < 50; ++i) schedule.run(registry, 0.02);  // warm up into a steady gait
   for (auto _ : state) {
@@ -41,9 +43,9 @@ void BM_SpiderFixedStep(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(state.iterations() * spiders);
-  state.counters["us_per_spider"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * spiders * 1e-6,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["us_per_spider"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * spiders * 1e-6,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_SpiderFixedStep)->Arg(1)->Arg(64)->Arg(1024)->Unit(benchmark::kMicrosecond);
 

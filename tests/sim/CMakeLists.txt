@@ -1,4 +1,6 @@
-if(TARGET skitter-sim)
-  skitter_add_test(sim_response_command_test SOURCES response_command_test.cpp)
-  add_dependencies(sim_response_command_test skitter-sim)
-endif()
+skitter_add_test(skitter_sim_tests
+  SOURCES
+    response_command_test.cpp
+    walk_path_test.cpp
+  DEPENDS skitter_sim_lib)
+add_dependencies(skitter_sim_tests skitter-sim)

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/geometric.hpp>
+
 #include <cmath>
 
 #include "cli_args.hpp"
@@ -43,7 +45,9 @@ TEST(WalkPath, CircleKeepsItsRadiusAndFacesAlongTheTangent) {
     const glm::vec2 facing(std::sin(s.heading), std::cos(s.heading));
     EXPECT_NEAR(glm::dot(facing, s.position), 0.0f, 1e-3f);  // tangent is perpendicular to radius
   }
-  EXPECT_NEAR(path.sample(0.0f).heading, kPi, 1e-6f);  // from (4, 0) towards -Z
+  const float h0 = path.sample(0.0f).heading;  // from (4, 0) towards -Z
+  EXPECT_NEAR(std::sin(h0), 0.0f, 1e-6f);
+  EXPECT_NEAR(std::cos(h0), -1.0f, 1e-6f);
   EXPECT_NEAR(path.distance_to(glm::vec2(0, 1)), 3.0f, 1e-6f);
 }
 

@@ -22,9 +22,13 @@ std::optional<physics::RayHit> cast_down(const physics::MeshCollider& ground, co
   return ground.closest_hit(ray);
 }
 
-glm::vec3 planar(const glm::vec2& v) { return glm::vec3(v.x, 0.0f, v.y); }
+glm::vec3 planar(const glm::vec2& v) {
+  return glm::vec3(v.x, 0.0f, v.y);
+}
 
-bool valid_step(float dt) { return std::isfinite(dt) && dt > 0.0f; }
+bool valid_step(float dt) {
+  return std::isfinite(dt) && dt > 0.0f;
+}
 
 }  // namespace
 
@@ -99,8 +103,9 @@ void Spider::step_body(float dt) {
   if (const auto hit = cast_down(*ground_, at, config_.rest_height, config_.rest_height * 4.0f)) {
     fallback_y = hit->point.y;
   }
-  const BodyAim aim = body_.aim(xz.x, xz.y, controller_.target_yaw(),
-                                std::span<const glm::vec3>(support.data(), config_.leg_count), fallback_y);
+  const BodyAim aim =
+      body_.aim(xz.x, xz.y, controller_.target_yaw(),
+                std::span<const glm::vec3>(support.data(), config_.leg_count), fallback_y);
   body_.update(dt, xz.x, xz.y, aim);
 }
 
@@ -180,8 +185,27 @@ void Spider::step_legs(float dt) {
     urgency[i] = u;
   }
 
-  gait_.select_steps(std::span<const float>(urgency.data(), n), std::span<const bool>(airborne.data(), n),
-                     std::span<bool>(lift.data(), n));
+  gait_.select_steps(std::span<const float>(urgency.data(), n),
+                     std::span<const bool>(airborne.data(), n), std::span<bool>(lift.data(), n));
+  // A group steps together: when one of its legs lifts, group mates that are already well off
+  // their targets go with it instead of waiting a whole swing of the other group, which would
+  // leave trailing legs stretched (most of all the rear legs of 8-legged spiders).
+  std::array<bool, kMaxLegs> up = airborne;
+  for (std::size_t i = 0; i < n; ++i) up[i] = up[i] || lift[i];
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!lift[i]) continue;
+    for (std::size_t j = 0; j < n; ++j) {
+      const LegFix& mate = legs_[j];
+      if (up[j] || !mate.ground_found ||
+          gait_.group_of(static_cast<int>(j)) != gait_.group_of(static_cast<int>(i))) {
+        continue;
+      }
+      const float off_target = glm::length(mate.planted_at - mate.ground_target);
+      if (off_target < s.group_join_fraction * s.threshold) continue;
+      if (gait_.may_lift(static_cast<int>(j), std::span<const bool>(up.data(), n)))
+        lift[j] = up[j] = true;
+    }
+  }
 
   const float duration = swing_duration_for_speed(planar_speed);
   for (std::size_t i = 0; i < n; ++i) {
@@ -260,7 +284,8 @@ void Spider::hash_state(core::StateHash& hash) const {
 bool Spider::finite() const {
   bool ok = core::is_finite(body_.position()) && core::is_finite(body_.orientation()) &&
             core::is_finite(body_velocity()) && core::is_finite(controller_.target_position());
-  for (const LegFix& leg : legs()) ok = ok && core::is_finite(leg.foot) && core::is_finite(leg.arc.end);
+  for (const LegFix& leg : legs())
+    ok = ok && core::is_finite(leg.foot) && core::is_finite(leg.arc.end);
   for (int i = 0; i < pose_.leg_count; ++i) {
     const LegChainPose& p = pose_.legs[static_cast<std::size_t>(i)];
     ok = ok && core::is_finite(p.knee) && core::is_finite(p.foot);

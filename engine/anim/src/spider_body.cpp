@@ -41,7 +41,8 @@ BodyAim SpiderBody::aim(float x, float z, float yaw, std::span<const glm::vec3> 
   } else {
     result.height = fallback_ground_y + rest_height_;
   }
-  result.orientation = core::normalize_or_identity(core::rotation_between(up, normal) * yaw_rotation(yaw));
+  result.orientation =
+      core::normalize_or_identity(core::rotation_between(up, normal) * yaw_rotation(yaw));
   return result;
 }
 

@@ -14,14 +14,19 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("skitter::anim::SpiderConfig: " + what);
 }
 
-bool positive(float v) { return std::isfinite(v) && v > 0.0f; }
+bool positive(float v) {
+  return std::isfinite(v) && v > 0.0f;
+}
 
 // Leg angles from the forward axis, front pair first; mirrored for the right side.
 std::array<float, kMaxLegs / 2> leg_angles_degrees(int pairs) {
   switch (pairs) {
-    case 2: return {45.0f, 135.0f, 0.0f, 0.0f};
-    case 3: return {40.0f, 90.0f, 140.0f, 0.0f};
-    default: return {35.0f, 72.0f, 108.0f, 145.0f};
+    case 2:
+      return {45.0f, 135.0f, 0.0f, 0.0f};
+    case 3:
+      return {40.0f, 90.0f, 140.0f, 0.0f};
+    default:
+      return {35.0f, 72.0f, 108.0f, 145.0f};
   }
 }
 
@@ -40,15 +45,19 @@ void SpiderConfig::validate() const {
   require(positive(s.duration) && positive(s.min_duration) && s.min_duration <= s.duration,
           "step.duration and step.min_duration must be > 0 with min_duration <= duration");
   require(positive(s.speed_for_half_duration), "step.speed_for_half_duration must be > 0");
-  require(std::isfinite(s.lead_seconds) && s.lead_seconds >= 0.0f, "step.lead_seconds must be >= 0");
+  require(std::isfinite(s.lead_seconds) && s.lead_seconds >= 0.0f,
+          "step.lead_seconds must be >= 0");
   require(std::isfinite(s.lead_max_fraction) && s.lead_max_fraction >= 0.0f,
           "step.lead_max_fraction must be >= 0");
   require(positive(s.rest_tolerance) && s.rest_tolerance < s.threshold,
           "step.rest_tolerance must be > 0 and below step.threshold");
+  require(std::isfinite(s.group_join_fraction) && s.group_join_fraction >= 0.0f,
+          "step.group_join_fraction must be finite and >= 0");
   require(std::isfinite(s.rest_speed) && s.rest_speed >= 0.0f, "step.rest_speed must be >= 0");
   require(s.overreach_fraction > 0.5f && s.overreach_fraction <= 1.0f,
           "step.overreach_fraction must be in (0.5, 1]");
-  require(positive(s.cast_up) && positive(s.cast_down), "step.cast_up and step.cast_down must be > 0");
+  require(positive(s.cast_up) && positive(s.cast_down),
+          "step.cast_up and step.cast_down must be > 0");
   position_dynamics.validate();
   height_dynamics.validate();
   orientation_dynamics.validate();

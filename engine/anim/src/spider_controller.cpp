@@ -9,10 +9,14 @@
 namespace skitter::anim {
 
 namespace {
-float axis(float v) { return std::isfinite(v) ? std::clamp(v, -1.0f, 1.0f) : 0.0f; }
+float axis(float v) {
+  return std::isfinite(v) ? std::clamp(v, -1.0f, 1.0f) : 0.0f;
+}
 }  // namespace
 
-glm::vec3 forward_from_yaw(float yaw) { return glm::vec3(std::sin(yaw), 0.0f, std::cos(yaw)); }
+glm::vec3 forward_from_yaw(float yaw) {
+  return glm::vec3(std::sin(yaw), 0.0f, std::cos(yaw));
+}
 
 SpiderController::SpiderController(const SpiderConfig& config, const glm::vec3& start_position,
                                    float start_yaw)
@@ -22,7 +26,8 @@ SpiderController::SpiderController(const SpiderConfig& config, const glm::vec3& 
       planar_(config.position_dynamics, glm::vec2(start_position.x, start_position.z)) {
   config_.validate();
   if (!core::is_finite(start_position) || !std::isfinite(start_yaw)) {
-    throw std::invalid_argument("skitter::anim::SpiderController: start position and yaw must be finite");
+    throw std::invalid_argument(
+        "skitter::anim::SpiderController: start position and yaw must be finite");
   }
 }
 
@@ -30,13 +35,20 @@ void SpiderController::apply_input(const SpiderInput& input, float dt) {
   if (!std::isfinite(dt) || dt <= 0.0f) return;
   const float speed = input.run ? config_.run_speed : config_.walk_speed;
   // Turning clockwise seen from above is a negative rotation about +Y.
-  target_yaw_ -= axis(input.turn) * config_.turn_speed * dt;
-  const glm::vec3 forward = forward_from_yaw(target_yaw_);
-  const glm::vec3 right(-forward.z, 0.0f, forward.x);  // forward rotated -90 degrees about +Y
-  glm::vec3 move = forward * axis(input.forward) + right * axis(input.strafe);
+  const float turn_rate = -axis(input.turn) * config_.turn_speed;
+  glm::vec2 move(axis(input.forward), axis(input.strafe));
   const float len = glm::length(move);
   if (len > 1.0f) move /= len;  // diagonal input is not faster
-  target_position_ += move * (speed * dt);
+  // Constant input over the step moves the target along a circular arc; its displacement is the
+  // chord: dt * sinc(w dt / 2) along the heading at mid-step. Exact, so the target's path does not
+  // depend on the step size.
+  const float half_turn = 0.5f * turn_rate * dt;
+  const float sinc = std::abs(half_turn) < 1e-4f ? 1.0f - half_turn * half_turn / 6.0f
+                                                 : std::sin(half_turn) / half_turn;
+  const glm::vec3 forward = forward_from_yaw(target_yaw_ + half_turn);
+  const glm::vec3 right(-forward.z, 0.0f, forward.x);  // forward rotated -90 degrees about +Y
+  target_position_ += (forward * move.x + right * move.y) * (speed * dt * sinc);
+  target_yaw_ += turn_rate * dt;
 }
 
 void SpiderController::set_target(const glm::vec3& position, float yaw) {

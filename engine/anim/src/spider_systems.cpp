@@ -18,7 +18,8 @@ void add_spider_systems(core::SystemSchedule& schedule) {
 }
 
 core::Entity spawn_spider(core::Registry& registry, const SpiderConfig& config,
-                          const physics::MeshCollider& ground, const glm::vec3& position, float yaw) {
+                          const physics::MeshCollider& ground, const glm::vec3& position,
+                          float yaw) {
   const core::Entity e = registry.create();
   registry.emplace<Spider>(e, config, ground, position, yaw);
   return e;

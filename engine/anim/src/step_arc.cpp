@@ -8,12 +8,15 @@
 namespace skitter::anim {
 
 namespace {
-float clamp_phase(float phase) { return std::isfinite(phase) ? std::clamp(phase, 0.0f, 1.0f) : 0.0f; }
+float clamp_phase(float phase) {
+  return std::isfinite(phase) ? std::clamp(phase, 0.0f, 1.0f) : 0.0f;
+}
 }  // namespace
 
 float step_arc_horizontal_progress(float phase) {
   const float t = clamp_phase(phase);
-  const float u = std::clamp((t - kStepArcLiftPhase) / (1.0f - 2.0f * kStepArcLiftPhase), 0.0f, 1.0f);
+  const float u =
+      std::clamp((t - kStepArcLiftPhase) / (1.0f - 2.0f * kStepArcLiftPhase), 0.0f, 1.0f);
   return u * u * (3.0f - 2.0f * u);
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// Where a stepping foot should land: the leg's home point is fixed to the body, so predict where the
-// body will carry it by the time the foot comes down, from the body's linear and angular velocity,
-// and land a little ahead of that along the body's motion, so the foot stays planted for longer.
+// Where a stepping foot should land: the leg's home point is fixed to the body, so predict where
+// the body will carry it by the time the foot comes down, from the body's linear and angular
+// velocity, and land a little ahead of that along the body's motion, so the foot stays planted for
+// longer.
 
 #include <glm/vec3.hpp>
 

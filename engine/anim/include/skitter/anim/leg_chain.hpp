@@ -14,8 +14,8 @@ struct LegChainPose {
   glm::vec3 hip{0.0f};       // coxa root, on the body
   glm::vec3 coxa_end{0.0f};  // femur root
   glm::vec3 knee{0.0f};
-  glm::vec3 foot{0.0f};      // where the solved leg's tip actually is
-  bool reachable = false;    // the foot is on the target (within the IK's soft-reach zone)
+  glm::vec3 foot{0.0f};    // where the solved leg's tip actually is
+  bool reachable = false;  // the foot is on the target (within the IK's soft-reach zone)
 };
 
 struct LegChainJob {

@@ -24,8 +24,8 @@ struct LegFix {
   StepArc arc{};                  // the current or last swing
   float swing_time = 0.0f;        // seconds into the current swing
   float swing_duration = 0.0f;
-  float urgency = 0.0f;           // metres beyond what the leg tolerates; > 0 wants a step
-  std::uint32_t step_count = 0;   // completed steps
+  float urgency = 0.0f;          // metres beyond what the leg tolerates; > 0 wants a step
+  std::uint32_t step_count = 0;  // completed steps
 
   bool airborne() const { return phase == LegPhase::kSwinging; }
   // Progress through the current swing in [0, 1]; 0 while planted.

@@ -64,7 +64,9 @@ class Spider {
 
   const SpiderConfig& config() const { return config_; }
   const SpiderBody& body() const { return body_; }
-  std::span<const LegFix> legs() const { return {legs_.data(), static_cast<std::size_t>(config_.leg_count)}; }
+  std::span<const LegFix> legs() const {
+    return {legs_.data(), static_cast<std::size_t>(config_.leg_count)};
+  }
   const SpiderPose& pose() const { return pose_; }
   const GaitCoordinator& gait() const { return gait_; }
   int airborne_count() const;

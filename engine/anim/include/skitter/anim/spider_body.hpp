@@ -17,9 +17,9 @@
 namespace skitter::anim {
 
 struct BodyAim {
-  float height = 0.0f;          // world y the body centre aims for
+  float height = 0.0f;  // world y the body centre aims for
   glm::quat orientation{1, 0, 0, 0};
-  bool from_feet = false;       // false when the feet gave no valid plane and the fallback was used
+  bool from_feet = false;  // false when the feet gave no valid plane and the fallback was used
 };
 
 class SpiderBody {

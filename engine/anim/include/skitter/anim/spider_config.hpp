@@ -1,7 +1,7 @@
 #pragma once
-// Everything that shapes one spider: body size, the legs' layout and segment lengths, how legs step,
-// and the three dynamics (planar position, height, orientation) that make the body lag, overshoot
-// and settle. Defaults describe a spider about 1 m across that walks at 0.8 m/s.
+// Everything that shapes one spider: body size, the legs' layout and segment lengths, how legs
+// step, and the three dynamics (planar position, height, orientation) that make the body lag,
+// overshoot and settle. Defaults describe a spider about 1 m across that walks at 0.8 m/s.
 
 #include <array>
 #include <cstddef>
@@ -16,7 +16,8 @@ namespace skitter::anim {
 inline constexpr int kMaxLegs = 8;
 
 // Body frame: +Y up, +Z forward, +X to the spider's left (right-handed, glTF's convention).
-// Legs come in left/right pairs from front to back: leg i is pair i / 2, side i % 2 (0 left, 1 right).
+// Legs come in left/right pairs from front to back: leg i is pair i / 2, side i % 2 (0 left, 1
+// right).
 struct LegLayout {
   glm::vec3 hip_local{0.0f};   // where the leg joins the body, body space
   glm::vec3 home_local{0.0f};  // the rest foothold, body space (y is the ground at rest height)
@@ -40,6 +41,9 @@ struct StepSettings {
   // When the body is still, a foot farther than this from its home point takes a rest step.
   float rest_tolerance = 0.03f;
   float rest_speed = 0.05f;  // m/s under which the body counts as stopped
+  // When a leg lifts, planted legs of its diagonal group join it once they are this fraction of
+  // the threshold off their targets, so a group swings together.
+  float group_join_fraction = 0.4f;
   // A planted foot also steps when the leg is stretched beyond this fraction of its reach.
   float overreach_fraction = 0.96f;
   // Ray casts for footholds start this far above the home point and reach this far below it.
@@ -60,9 +64,9 @@ struct SpiderConfig {
 
   StepSettings step{};
 
-  float walk_speed = 0.8f;          // m/s of the target under full input
-  float run_speed = 1.6f;           // with the run modifier (Shift in the game)
-  float turn_speed = 1.6f;          // rad/s of the target's yaw under full input
+  float walk_speed = 0.8f;  // m/s of the target under full input
+  float run_speed = 1.6f;   // with the run modifier (Shift in the game)
+  float turn_speed = 1.6f;  // rad/s of the target's yaw under full input
 
   // Throws std::invalid_argument naming the first field that is out of range.
   void validate() const;

@@ -9,9 +9,9 @@
 namespace skitter::anim {
 
 struct StepArc {
-  glm::vec3 start{0.0f};    // take-off point
-  glm::vec3 end{0.0f};      // landing point
-  float lift_height = 0.1f; // clearance above the higher of start and end at mid-swing
+  glm::vec3 start{0.0f};     // take-off point
+  glm::vec3 end{0.0f};       // landing point
+  float lift_height = 0.1f;  // clearance above the higher of start and end at mid-swing
 
   // Foot position at phase in [0, 1] (clamped; NaN counts as 0). position(0) == start and
   // position(1) == end exactly.
