@@ -1,6 +1,7 @@
 // skitter-sim response: the step, ramp-stop or sine response of one scalar second-order dynamics,
 // printed as CSV (t,x,y), one row per fixed step from t = 0, optionally drawn as an SVG plot.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -48,9 +49,23 @@ anim::DynamicsMethod parse_method(const std::string& name) {
   throw CliError("option --method: unknown method '" + name + "' (expected seed or exact)");
 }
 
+// Times: up to 10 significant digits (i * dt, so mostly short decimals).
 std::string format(double v) {
   char buffer[40];
   std::snprintf(buffer, sizeof buffer, "%.10g", v);
+  return buffer;
+}
+
+// Values: always 10 significant digits, trailing zeros kept (a float round-trips with 9).
+std::string format_value(double v) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%#.10g", v);
+  return buffer;
+}
+
+std::string short_format(double v) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.6g", v);
   return buffer;
 }
 
@@ -68,9 +83,21 @@ int run_response(const std::vector<std::string>& args, std::ostream& out) {
   const double duration = cli.required_number("duration");
   const InputShape shape = parse_input(cli.required_text("input"));
   const anim::DynamicsMethod method = parse_method(cli.text("method", "exact"));
-  if (!params.valid()) throw CliError(params.invalid_reason());
-  if (!(dt > 0.0) || !(static_cast<float>(dt) > 0.0f)) {
-    throw CliError("option --dt must be > 0 (got " + cli.required_text("dt") + ")");
+  // The dynamics run in float: a value outside float range is as invalid as a negative one.
+  if (!(params.frequency_hz > 0.0f) || !std::isfinite(params.frequency_hz)) {
+    throw CliError("option --f must be > 0 and within float range (got " + cli.required_text("f") +
+                   ")");
+  }
+  if (!(params.damping >= 0.0f) || !std::isfinite(params.damping)) {
+    throw CliError("option --zeta must be >= 0 and within float range (got " +
+                   cli.required_text("zeta") + ")");
+  }
+  if (!std::isfinite(params.response)) {
+    throw CliError("option --r must be within float range (got " + cli.required_text("r") + ")");
+  }
+  if (!(dt > 0.0)) throw CliError("option --dt must be > 0 (got " + cli.required_text("dt") + ")");
+  if (!(static_cast<float>(dt) > 0.0f) || !std::isfinite(static_cast<float>(dt))) {
+    throw CliError("option --dt must be within float range (got " + cli.required_text("dt") + ")");
   }
   if (!(duration >= 0.0)) {
     throw CliError("option --duration must be >= 0 (got " + cli.required_text("duration") + ")");
@@ -99,14 +126,16 @@ int run_response(const std::vector<std::string>& args, std::ostream& out) {
 
   out << "t,x,y\n";
   for (std::size_t i = 0; i < rows; ++i) {
-    out << format(times[i]) << ',' << format(inputs[i]) << ',' << format(outputs[i]) << '\n';
+    out << format(times[i]) << ',' << format_value(inputs[i]) << ',' << format_value(outputs[i])
+        << '\n';
   }
 
   if (svg_file.is_open()) {
     SvgPlot plot;
-    plot.title = std::string("Response to ") + cli.required_text("input") + ": f = " +
-                 format(params.frequency_hz) + " Hz, zeta = " + format(params.damping) +
-                 ", r = " + format(params.response) + ", dt = " + format(dt) + " s (" +
+    plot.title = std::string("Response to ") + cli.required_text("input") +
+                 ": f = " + short_format(params.frequency_hz) +
+                 " Hz, zeta = " + short_format(params.damping) +
+                 ", r = " + short_format(params.response) + ", dt = " + short_format(dt) + " s (" +
                  anim::to_string(method) + ")";
     plot.x_label = "time t (s)";
     plot.y_label = "value";

@@ -108,22 +108,20 @@ void write_svg_plot(std::ostream& out, const SvgPlot& plot) {
     out << "<line x1=\"" << number(left) << "\" y1=\"" << number(py(v)) << "\" x2=\""
         << number(left + plot_w) << "\" y2=\"" << number(py(v)) << "\" stroke=\"#e5e5e5\"/>\n"
         << "<text x=\"" << number(left - 6) << "\" y=\"" << number(py(v) + 4)
-        << "\" text-anchor=\"end\">" << number(std::abs(v) < 1e-12 * ys ? 0.0 : v)
-        << "</text>\n";
+        << "\" text-anchor=\"end\">" << number(std::abs(v) < 1e-12 * ys ? 0.0 : v) << "</text>\n";
   }
   out << "</g>\n";
 
   // Axes and their labels.
-  out << "<rect x=\"" << number(left) << "\" y=\"" << number(top) << "\" width=\""
-      << number(plot_w) << "\" height=\"" << number(plot_h)
-      << "\" fill=\"none\" stroke=\"black\"/>\n"
-      << "<text class=\"x-label\" x=\"" << number(left + plot_w / 2) << "\" y=\""
-      << number(h - 12) << "\" text-anchor=\"middle\" font-family=\"sans-serif\" "
+  out << "<rect x=\"" << number(left) << "\" y=\"" << number(top) << "\" width=\"" << number(plot_w)
+      << "\" height=\"" << number(plot_h) << "\" fill=\"none\" stroke=\"black\"/>\n"
+      << "<text class=\"x-label\" x=\"" << number(left + plot_w / 2) << "\" y=\"" << number(h - 12)
+      << "\" text-anchor=\"middle\" font-family=\"sans-serif\" "
       << "font-size=\"13\">" << escape(plot.x_label) << "</text>\n"
       << "<text class=\"y-label\" x=\"18\" y=\"" << number(top + plot_h / 2)
       << "\" text-anchor=\"middle\" font-family=\"sans-serif\" font-size=\"13\" "
-      << "transform=\"rotate(-90 18 " << number(top + plot_h / 2) << ")\">"
-      << escape(plot.y_label) << "</text>\n";
+      << "transform=\"rotate(-90 18 " << number(top + plot_h / 2) << ")\">" << escape(plot.y_label)
+      << "</text>\n";
 
   // Series and legend.
   for (std::size_t k = 0; k < plot.series.size(); ++k) {

@@ -10,9 +10,9 @@
 namespace skitter::sim {
 
 struct SvgSeries {
-  std::string label;          // shown in the legend
-  std::string color;          // any SVG colour, e.g. "#1f77b4"
-  std::vector<double> values; // one per x sample; non-finite values are skipped
+  std::string label;           // shown in the legend
+  std::string color;           // any SVG colour, e.g. "#1f77b4"
+  std::vector<double> values;  // one per x sample; non-finite values are skipped
 };
 
 struct SvgPlot {

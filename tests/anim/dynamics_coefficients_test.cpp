@@ -18,7 +18,9 @@ using testing::rk4_interval;
 
 constexpr double kPi = std::numbers::pi;
 
-double omega_of(const DynamicsParams& p) { return 2.0 * kPi * p.frequency_hz; }
+double omega_of(const DynamicsParams& p) {
+  return 2.0 * kPi * p.frequency_hz;
+}
 
 // Relative closeness for coefficients of very different sizes.
 void expect_close(double actual, double expected, double rel, const char* what) {
@@ -183,9 +185,9 @@ TEST(DynamicsCoefficients, NoTimePassesForZeroNegativeOrNaNStep) {
 TEST(DynamicsCoefficients, InvalidParamsThrow) {
   EXPECT_THROW(DynamicsCoefficients::exact({0.0f, 0.5f, 1.0f}, 0.01), std::invalid_argument);
   EXPECT_THROW(DynamicsCoefficients::exact({1.0f, -1.0f, 1.0f}, 0.01), std::invalid_argument);
-  EXPECT_THROW(DynamicsCoefficients::exact(
-                   {1.0f, 0.5f, std::numeric_limits<float>::quiet_NaN()}, 0.01),
-               std::invalid_argument);
+  EXPECT_THROW(
+      DynamicsCoefficients::exact({1.0f, 0.5f, std::numeric_limits<float>::quiet_NaN()}, 0.01),
+      std::invalid_argument);
 }
 
 }  // namespace

@@ -69,7 +69,11 @@ inline std::vector<ReferenceState> reference_response(const ReferenceParams& p,
   return out;
 }
 
-inline double step_input(double t) { return t < 0.5 ? 0.0 : 1.0; }
-inline double ramp_stop_input(double t) { return std::min(t, 2.0); }
+inline double step_input(double t) {
+  return t < 0.5 ? 0.0 : 1.0;
+}
+inline double ramp_stop_input(double t) {
+  return std::min(t, 2.0);
+}
 
 }  // namespace skitter::anim::testing

@@ -29,8 +29,8 @@ constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
 // Runs a float dynamics over input sampled at i*dt and returns y at every sample (y_0 = x_0).
-std::vector<float> run_scalar(const DynamicsParams& p, DynamicsMethod method, double (*input)(double),
-                              double dt, int steps) {
+std::vector<float> run_scalar(const DynamicsParams& p, DynamicsMethod method,
+                              double (*input)(double), double dt, int steps) {
   ScalarDynamics d(p, static_cast<float>(input(0.0)), method);
   std::vector<float> y{d.value()};
   for (int i = 1; i <= steps; ++i) {
@@ -112,8 +112,8 @@ TEST(SecondOrderDynamicsExact, StepResponseWithin1e4OfContinuousSolutionAtGameRa
   // Unit step at t = 0.5, sampled; between samples the input is linear (as the method assumes), and
   // the reference integrates exactly that input with a fine RK4 in double.
   std::vector<StepCase> cases = {
-      {0.5f, 1.0f, 2.0f},     {1.0f, 0.15f, 2.0f / 3.0f}, {0.5f, 0.5f, 1.0f},  // thesis sets
-      {1.0f, 0.15f, 2.0f},    {1.0f, 0.15f, 3.0f},                            // thesis 5.2 ringing
+      {0.5f, 1.0f, 2.0f},  {1.0f, 0.15f, 2.0f / 3.0f}, {0.5f, 0.5f, 1.0f},  // thesis sets
+      {1.0f, 0.15f, 2.0f}, {1.0f, 0.15f, 3.0f},                             // thesis 5.2 ringing
   };
   for (const float f : {0.5f, 1.0f, 2.0f, 5.0f}) {
     for (const float zeta : {0.0f, 0.15f, 0.5f, 1.0f, 1.4f, 3.0f}) {
@@ -148,7 +148,8 @@ TEST(SecondOrderDynamicsExact, SameMotionAtAnyStepSize) {
   const auto seed_slow = run_scalar(p, DynamicsMethod::kSeed, ramp_stop_input, 1.0 / 30, 120);
   const auto seed_fast = run_scalar(p, DynamicsMethod::kSeed, ramp_stop_input, 1.0 / 240, 960);
   double seed_gap = 0.0;
-  for (int i = 0; i <= 120; ++i) seed_gap = std::max(seed_gap, double(std::abs(seed_slow[i] - seed_fast[8 * i])));
+  for (int i = 0; i <= 120; ++i)
+    seed_gap = std::max(seed_gap, double(std::abs(seed_slow[i] - seed_fast[8 * i])));
   EXPECT_GT(seed_gap, 1e-3);
 }
 
@@ -233,8 +234,11 @@ struct ThesisRecurrence {
 };
 
 TEST(SecondOrderDynamicsSeed, ReproducesTheThesisUpdateToRounding) {
-  const StepCase cases[] = {{0.5f, 1.0f, 2.0f}, {1.0f, 0.15f, 2.0f / 3.0f}, {0.5f, 0.5f, 1.0f},
-                            {1.0f, 0.15f, 3.0f}, {2.0f, 1.4f, -0.5f}};
+  const StepCase cases[] = {{0.5f, 1.0f, 2.0f},
+                            {1.0f, 0.15f, 2.0f / 3.0f},
+                            {0.5f, 0.5f, 1.0f},
+                            {1.0f, 0.15f, 3.0f},
+                            {2.0f, 1.4f, -0.5f}};
   for (const double rate : {30.0, 60.0, 240.0}) {
     for (const StepCase& c : cases) {
       SCOPED_TRACE(::testing::Message()
@@ -340,8 +344,8 @@ TEST(SecondOrderDynamicsVector, Vec3ComponentsFollowTheirOwnContinuousSolutions)
   Vec3Dynamics d(p, glm::vec3(0.0f));
   for (int i = 1; i <= 240; ++i) {
     const double t = i * dt;
-    const glm::vec3 v = d.update(static_cast<float>(dt), glm::vec3(step_input(t),
-                                                                  ramp_stop_input(t), sine(t)));
+    const glm::vec3 v =
+        d.update(static_cast<float>(dt), glm::vec3(step_input(t), ramp_stop_input(t), sine(t)));
     ASSERT_NEAR(v.x, ref_x[i].y, 2e-5);
     ASSERT_NEAR(v.y, ref_y[i].y, 2e-5);
     ASSERT_NEAR(v.z, ref_z[i].y, 2e-5);

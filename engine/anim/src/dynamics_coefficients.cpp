@@ -30,8 +30,8 @@ void short_step(double omega, double zeta, double dt, Mat2& phi, Mat2& gain) {
     const double scale = dt / k;
     term = {term.a * scale, term.b * scale, term.c * scale, term.d * scale};
     sum = {sum.a + term.a, sum.b + term.b, sum.c + term.c, sum.d + term.d};
-    const double size = std::max({std::abs(term.a), std::abs(term.b), std::abs(term.c),
-                                  std::abs(term.d)});
+    const double size =
+        std::max({std::abs(term.a), std::abs(term.b), std::abs(term.c), std::abs(term.d)});
     if (size <= 1e-18 * omega) break;
   }
   // Back from the scaled state: entry (0,1) divides by omega, entry (1,0) multiplies by it.

@@ -15,7 +15,9 @@ bool usable(const glm::quat& q) {
   return length_squared > 1e-12f && std::isfinite(length_squared);
 }
 
-glm::quat conjugate(const glm::quat& q) { return glm::quat(q.w, -q.x, -q.y, -q.z); }
+glm::quat conjugate(const glm::quat& q) {
+  return glm::quat(q.w, -q.x, -q.y, -q.z);
+}
 
 float dot(const glm::quat& a, const glm::quat& b) {
   return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;

@@ -22,12 +22,12 @@
 namespace skitter::anim {
 
 struct DynamicsBatchJob {
-  DynamicsCoefficients coefficients;         // from DynamicsCoefficients::exact (ready == true)
-  std::span<const float> inputs;             // x at the end of the step, one per lane
-  std::span<const float> input_velocities;   // optional x'; empty: (x - previous input) / dt
-  std::span<float> values;                   // y, advanced in place
-  std::span<float> velocities;               // y', advanced in place
-  std::span<float> previous_inputs;          // x at the start of the step; set to x
+  DynamicsCoefficients coefficients;        // from DynamicsCoefficients::exact (ready == true)
+  std::span<const float> inputs;            // x at the end of the step, one per lane
+  std::span<const float> input_velocities;  // optional x'; empty: (x - previous input) / dt
+  std::span<float> values;                  // y, advanced in place
+  std::span<float> velocities;              // y', advanced in place
+  std::span<float> previous_inputs;         // x at the start of the step; set to x
 
   // True when coefficients are ready and every span has inputs.size() elements (the optional one
   // may be empty). An empty batch is valid.

@@ -4,9 +4,9 @@
 //
 // For such an input the particular solution is y_p(t) = x(t) + (k3 - k1) * x', so the error
 // e = y - y_p obeys the homogeneous equation and is advanced by the 2x2 matrix exponential
-// Phi(dt) = exp(A*dt), A = [[0, 1], [-1/k2, -k1/k2]]. Folding the particular solution back in gives a
-// map that is linear in (y - x_start, y', change), computed here once per (params, dt) in double so
-// that a steady step costs six multiply-adds and no exp or sin. Phi's spectral radius is
+// Phi(dt) = exp(A*dt), A = [[0, 1], [-1/k2, -k1/k2]]. Folding the particular solution back in gives
+// a map that is linear in (y - x_start, y', change), computed here once per (params, dt) in double
+// so that a steady step costs six multiply-adds and no exp or sin. Phi's spectral radius is
 // exp(-zeta*omega*dt) <= 1 for every dt: the map is stable at any step size.
 
 #include "skitter/anim/dynamics_params.hpp"
@@ -14,9 +14,9 @@
 namespace skitter::anim {
 
 struct DynamicsCoefficients {
-  double dt = 0.0;       // the step these coefficients advance by
-  bool ready = false;    // set by exact(); a default-constructed set is not usable by a job
-  bool advances = false; // false when dt is 0, negative or NaN: no time passes, nothing changes
+  double dt = 0.0;        // the step these coefficients advance by
+  bool ready = false;     // set by exact(); a default-constructed set is not usable by a job
+  bool advances = false;  // false when dt is 0, negative or NaN: no time passes, nothing changes
 
   // With offset = y - x_start and change = x_end - x_start:
   //   y_next  = x_start + value_from_offset * offset + value_from_velocity * y'

@@ -1,5 +1,6 @@
 #pragma once
-// RotationDynamics: second-order dynamics for orientations, y + k1*y' + k2*y'' = x + k3*x' on SO(3).
+// RotationDynamics: second-order dynamics for orientations, y + k1*y' + k2*y'' = x + k3*x' on
+// SO(3).
 //
 // The state is a unit quaternion and an angular velocity (rad/s, world frame). Each update works in
 // the tangent space at the input's orientation at the start of the step: offsets are rotation
