@@ -1,6 +1,7 @@
 find_package(benchmark REQUIRED)
 add_executable(skitter-bench
   anim_ik_bench.cpp
+  dynamics_bench.cpp
   spider_step_bench.cpp)
 target_link_libraries(skitter-bench PRIVATE benchmark::benchmark_main skitter::anim skitter::physics)
 skitter_set_warnings(skitter-bench)
