@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
+#include "sim_runner.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -18,37 +18,9 @@
 
 namespace {
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("skitter_response_test_" + std::to_string(::getpid()) + "_" + name))
-      .string();
-}
-
-RunResult run_sim(const std::string& args) {
-  const std::string err_path = temp_path("stderr.txt");
-  const std::string command =
-      std::string("'") + SKITTER_BIN_DIR + "/skitter-sim' " + args + " 2>'" + err_path + "'";
-  RunResult result;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  char buffer[4096];
-  std::size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.out.append(buffer, n);
-  const int status = ::pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  std::ifstream err(err_path);
-  std::stringstream ss;
-  ss << err.rdbuf();
-  result.err = ss.str();
-  std::filesystem::remove(err_path);
-  return result;
-}
+using skitter::sim::testing::run_sim;
+using skitter::sim::testing::RunResult;
+using skitter::sim::testing::temp_path;
 
 struct Row {
   double t, x, y;
