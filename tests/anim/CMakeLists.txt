@@ -18,3 +18,6 @@ skitter_add_test(skitter_anim_tests
     step_arc_test.cpp
     two_bone_ik_test.cpp
   DEPENDS skitter::anim)
+
+# Replaces the global operator new to count allocations, so it needs a binary of its own.
+skitter_add_test(skitter_anim_no_allocation_tests SOURCES spider_no_allocation_test.cpp DEPENDS skitter::anim)
