@@ -6,3 +6,7 @@ set(SKITTER_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/
 
 add_subdirectory(core)
 add_subdirectory(physics)
+
+if(SKITTER_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

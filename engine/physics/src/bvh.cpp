@@ -5,6 +5,10 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
@@ -49,19 +53,83 @@ struct PrimRef {
   glm::vec3 hi;
   std::uint32_t pad;
 };
+static_assert(sizeof(PrimRef) == 32);
+
+// Four floats, the last one ignored: box corners for the builder's inner loops, in SSE registers
+// where available.
+#if defined(__SSE2__)
+struct F4 {
+  __m128 v;
+  static F4 splat(float x) { return F4{_mm_set1_ps(x)}; }
+  static F4 make(float x, float y, float z) { return F4{_mm_set_ps(0.0f, z, y, x)}; }
+  // The x, y, z of a PrimRef corner; the fourth lane (the id or padding) is cleared.
+  static F4 load3(const glm::vec3* p) {
+    const __m128 mask = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
+    return F4{_mm_and_ps(_mm_loadu_ps(&p->x), mask)};
+  }
+  float operator[](int i) const {
+    alignas(16) float out[4];
+    _mm_store_ps(out, v);
+    return out[i];
+  }
+  friend F4 operator+(F4 a, F4 b) { return F4{_mm_add_ps(a.v, b.v)}; }
+  friend F4 operator-(F4 a, F4 b) { return F4{_mm_sub_ps(a.v, b.v)}; }
+  friend F4 operator*(F4 a, F4 b) { return F4{_mm_mul_ps(a.v, b.v)}; }
+  friend F4 min(F4 a, F4 b) { return F4{_mm_min_ps(a.v, b.v)}; }
+  friend F4 max(F4 a, F4 b) { return F4{_mm_max_ps(a.v, b.v)}; }
+  // Truncation towards zero of each lane, clamped to [0, limit].
+  void bins(float limit, std::int32_t out[4]) const {
+    const __m128 clamped = _mm_min_ps(_mm_max_ps(v, _mm_setzero_ps()), _mm_set1_ps(limit));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm_cvttps_epi32(clamped));
+  }
+};
+#else
+struct F4 {
+  float v[4];
+  static F4 splat(float x) { return F4{{x, x, x, x}}; }
+  static F4 make(float x, float y, float z) { return F4{{x, y, z, 0.0f}}; }
+  static F4 load3(const glm::vec3* p) { return F4{{p->x, p->y, p->z, 0.0f}}; }
+  float operator[](int i) const { return v[i]; }
+  template <typename Op>
+  static F4 lanes(F4 a, F4 b, Op op) {
+    return F4{{op(a.v[0], b.v[0]), op(a.v[1], b.v[1]), op(a.v[2], b.v[2]), op(a.v[3], b.v[3])}};
+  }
+  friend F4 operator+(F4 a, F4 b) {
+    return lanes(a, b, [](float x, float y) { return x + y; });
+  }
+  friend F4 operator-(F4 a, F4 b) {
+    return lanes(a, b, [](float x, float y) { return x - y; });
+  }
+  friend F4 operator*(F4 a, F4 b) {
+    return lanes(a, b, [](float x, float y) { return x * y; });
+  }
+  friend F4 min(F4 a, F4 b) {
+    return lanes(a, b, [](float x, float y) { return y < x ? y : x; });
+  }
+  friend F4 max(F4 a, F4 b) {
+    return lanes(a, b, [](float x, float y) { return y > x ? y : x; });
+  }
+  void bins(float limit, std::int32_t out[4]) const {
+    for (int i = 0; i < 4; ++i) out[i] = static_cast<std::int32_t>(std::clamp(v[i], 0.0f, limit));
+  }
+};
+#endif
 
 struct Box {
-  glm::vec3 lo{kInfinity};
-  glm::vec3 hi{-kInfinity};
-  void grow(const glm::vec3& p_lo, const glm::vec3& p_hi) {
-    lo = glm::min(lo, p_lo);
-    hi = glm::max(hi, p_hi);
+  F4 lo = F4::splat(kInfinity);
+  F4 hi = F4::splat(-kInfinity);
+  void grow(F4 p_lo, F4 p_hi) {
+    lo = min(lo, p_lo);
+    hi = max(hi, p_hi);
   }
   void grow(const Box& b) { grow(b.lo, b.hi); }
   float half_area() const {
-    const glm::vec3 e = hi - lo;
-    return (e.x < 0.0f) ? 0.0f : e.x * e.y + e.y * e.z + e.z * e.x;
+    const F4 e = hi - lo;
+    const float ex = e[0], ey = e[1], ez = e[2];
+    return (ex < 0.0f) ? 0.0f : ex * ey + ey * ez + ez * ex;
   }
+  glm::vec3 lo3() const { return glm::vec3(lo[0], lo[1], lo[2]); }
+  glm::vec3 hi3() const { return glm::vec3(hi[0], hi[1], hi[2]); }
 };
 
 struct Bin {
@@ -84,34 +152,45 @@ struct Split {
   std::uint32_t bin = 0;  // primitives with bin index < bin go left
   float cost = kInfinity;
   Box left_bounds, right_bounds, left_centroids, right_centroids;
-  std::uint32_t left_count = 0;
-  float scale = 0.0f;  // bin scale on axis
+  float scale = 0.0f;     // bin scale on axis
+  float last_bin = 0.0f;  // bin count - 1
 };
 
-// The bin of a (doubled) centroid coordinate; the same function bins and partitions, so both
-// always agree.
-inline std::uint32_t bin_of(float centroid2, float lo, float scale) {
-  const float f = (centroid2 - lo) * scale;
-  const auto k = static_cast<std::int32_t>(f);
-  return static_cast<std::uint32_t>(
-      std::clamp(k, 0, static_cast<std::int32_t>(Bvh::kBinCount) - 1));
+// Bin indices of a (doubled) centroid on all three axes. The same function bins and partitions,
+// so both always agree.
+inline void bins_of(F4 centroid2, F4 lo, F4 scale, float last_bin, std::int32_t out[4]) {
+  ((centroid2 - lo) * scale).bins(last_bin, out);
 }
 
 Split find_split(const PrimRef* prims, const BuildTask& task) {
   Split best;
-  const glm::vec3 extent = task.centroids.hi - task.centroids.lo;
-  std::array<std::array<Bin, Bvh::kBinCount>, 3> bins{};
-  glm::vec3 scale(0.0f);
+  const std::uint32_t count_total = task.end - task.begin;
+  // Small nodes get fewer bins: binning cost stays proportional to the primitives.
+  const std::uint32_t bin_count = std::min(Bvh::kBinCount, std::max(2u, count_total));
+  const float last_bin = static_cast<float>(bin_count - 1);
+  const F4 extent = task.centroids.hi - task.centroids.lo;
+  float scale_lanes[4] = {0.0f, 0.0f, 0.0f, 0.0f};
   for (int axis = 0; axis < 3; ++axis) {
-    // Slightly under kBinCount / extent so the largest centroid lands in the last bin.
-    if (extent[axis] > 0.0f) scale[axis] = (Bvh::kBinCount * (1.0f - 1e-6f)) / extent[axis];
+    // Slightly under bin_count / extent so the largest centroid lands in the last bin.
+    if (extent[axis] > 0.0f) {
+      scale_lanes[axis] = (static_cast<float>(bin_count) * (1.0f - 1e-6f)) / extent[axis];
+    }
+  }
+  const F4 scale = F4::make(scale_lanes[0], scale_lanes[1], scale_lanes[2]);
+  std::array<std::array<Bin, Bvh::kBinCount>, 3> bins;
+  for (auto& axis_bins : bins) {
+    for (std::uint32_t k = 0; k < bin_count; ++k) axis_bins[k] = Bin{};
   }
   for (std::uint32_t i = task.begin; i < task.end; ++i) {
     const PrimRef& p = prims[i];
-    const glm::vec3 c2 = p.lo + p.hi;
+    const F4 lo = F4::load3(&p.lo);
+    const F4 hi = F4::load3(&p.hi);
+    const F4 c2 = lo + hi;
+    std::int32_t k[4];
+    bins_of(c2, task.centroids.lo, scale, last_bin, k);
     for (int axis = 0; axis < 3; ++axis) {
-      Bin& bin = bins[axis][bin_of(c2[axis], task.centroids.lo[axis], scale[axis])];
-      bin.bounds.grow(p.lo, p.hi);
+      Bin& bin = bins[axis][k[axis]];
+      bin.bounds.grow(lo, hi);
       bin.centroids.grow(c2, c2);
       ++bin.count;
     }
@@ -123,32 +202,32 @@ Split find_split(const PrimRef* prims, const BuildTask& task) {
     std::array<float, Bvh::kBinCount> right_cost{};
     Box acc;
     std::uint32_t count = 0;
-    for (std::uint32_t k = Bvh::kBinCount - 1; k > 0; --k) {
+    for (std::uint32_t k = bin_count - 1; k > 0; --k) {
       acc.grow(b[k].bounds);
       count += b[k].count;
       right_cost[k] = acc.half_area() * static_cast<float>(count);
     }
     Box left;
     count = 0;
-    for (std::uint32_t k = 1; k < Bvh::kBinCount; ++k) {
+    for (std::uint32_t k = 1; k < bin_count; ++k) {
       left.grow(b[k - 1].bounds);
       count += b[k - 1].count;
       const float cost = left.half_area() * static_cast<float>(count) + right_cost[k];
-      if (count > 0 && count < task.end - task.begin && cost < best.cost) {
+      if (count > 0 && count < count_total && cost < best.cost) {
         best.cost = cost;
         best.axis = axis;
         best.bin = k;
-        best.scale = scale[axis];
+        best.scale = scale_lanes[axis];
+        best.last_bin = last_bin;
       }
     }
   }
   if (best.axis >= 0) {
     const auto& b = bins[best.axis];
-    for (std::uint32_t k = 0; k < Bvh::kBinCount; ++k) {
+    for (std::uint32_t k = 0; k < bin_count; ++k) {
       if (k < best.bin) {
         best.left_bounds.grow(b[k].bounds);
         best.left_centroids.grow(b[k].centroids);
-        best.left_count += b[k].count;
       } else {
         best.right_bounds.grow(b[k].bounds);
         best.right_centroids.grow(b[k].centroids);
@@ -161,9 +240,10 @@ Split find_split(const PrimRef* prims, const BuildTask& task) {
 Box bounds_of(const PrimRef* prims, std::uint32_t begin, std::uint32_t end, Box* out_centroids) {
   Box bounds, centroids;
   for (std::uint32_t i = begin; i < end; ++i) {
-    bounds.grow(prims[i].lo, prims[i].hi);
-    const glm::vec3 c2 = prims[i].lo + prims[i].hi;
-    centroids.grow(c2, c2);
+    const F4 lo = F4::load3(&prims[i].lo);
+    const F4 hi = F4::load3(&prims[i].hi);
+    bounds.grow(lo, hi);
+    centroids.grow(lo + hi, lo + hi);
   }
   *out_centroids = centroids;
   return bounds;
@@ -214,17 +294,18 @@ bool prepare(const Ray& ray, PreparedRay* out) {
 // Watertight ray/triangle test. Returns the distance in [0, t_max] or a negative value on a miss.
 // Edges are inclusive (u, v or w exactly 0 counts as inside); exact zeros are recomputed in double
 // precision, as the paper does, so a ray through a shared edge is decided consistently.
+template <int kX, int kY, int kZ>
 inline float intersect_triangle(const PreparedRay& r, const glm::vec3& a, const glm::vec3& b,
                                 const glm::vec3& c, float t_max, bool hit_back_faces) {
   const glm::vec3 pa = a - r.origin;
   const glm::vec3 pb = b - r.origin;
   const glm::vec3 pc = c - r.origin;
-  const float ax = pa[r.kx] - r.shear_x * pa[r.kz];
-  const float ay = pa[r.ky] - r.shear_y * pa[r.kz];
-  const float bx = pb[r.kx] - r.shear_x * pb[r.kz];
-  const float by = pb[r.ky] - r.shear_y * pb[r.kz];
-  const float cx = pc[r.kx] - r.shear_x * pc[r.kz];
-  const float cy = pc[r.ky] - r.shear_y * pc[r.kz];
+  const float ax = pa[kX] - r.shear_x * pa[kZ];
+  const float ay = pa[kY] - r.shear_y * pa[kZ];
+  const float bx = pb[kX] - r.shear_x * pb[kZ];
+  const float by = pb[kY] - r.shear_y * pb[kZ];
+  const float cx = pc[kX] - r.shear_x * pc[kZ];
+  const float cy = pc[kY] - r.shear_y * pc[kZ];
   float u = cx * by - cy * bx;
   float v = ax * cy - ay * cx;
   float w = bx * ay - by * ax;
@@ -239,9 +320,9 @@ inline float intersect_triangle(const PreparedRay& r, const glm::vec3& a, const 
   const float det = u + v + w;
   if (det == 0.0f) return -1.0f;  // in the triangle's plane, or degenerate
   if (det < 0.0f && !hit_back_faces) return -1.0f;
-  const float az = r.shear_z * pa[r.kz];
-  const float bz = r.shear_z * pb[r.kz];
-  const float cz = r.shear_z * pc[r.kz];
+  const float az = r.shear_z * pa[kZ];
+  const float bz = r.shear_z * pb[kZ];
+  const float cz = r.shear_z * pc[kZ];
   const float t_scaled = u * az + v * bz + w * cz;
   if (det > 0.0f) {
     if (t_scaled < 0.0f || t_scaled > t_max * det) return -1.0f;
@@ -330,11 +411,16 @@ Bvh Bvh::build(const TriangleMesh& mesh) {
     }
     // Partition the range by the split bin; the bins already hold both children's bounds.
     const int axis = split.axis;
-    const float lo = task.centroids.lo[axis];
-    const float scale = split.scale;
-    PrimRef* mid = std::partition(
-        prims.data() + task.begin, prims.data() + task.end,
-        [&](const PrimRef& p) { return bin_of(p.lo[axis] + p.hi[axis], lo, scale) < split.bin; });
+    float scale_lanes[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    scale_lanes[axis] = split.scale;
+    const F4 scale = F4::make(scale_lanes[0], scale_lanes[1], scale_lanes[2]);
+    const F4 lo = task.centroids.lo;
+    const auto goes_left = [&](const PrimRef& p) {
+      std::int32_t k[4];
+      bins_of(F4::load3(&p.lo) + F4::load3(&p.hi), lo, scale, split.last_bin, k);
+      return static_cast<std::uint32_t>(k[axis]) < split.bin;
+    };
+    PrimRef* mid = std::partition(prims.data() + task.begin, prims.data() + task.end, goes_left);
     const auto middle = static_cast<std::uint32_t>(mid - prims.data());
     const auto left = static_cast<std::uint32_t>(bvh.nodes_.size());
     node.first = left;
@@ -347,7 +433,7 @@ Bvh Bvh::build(const TriangleMesh& mesh) {
                                     task.depth + 1, split.left_bounds, split.left_centroids};
   }
   bvh.depth_ = max_depth;
-  bvh.bounds_ = Aabb{root_bounds.lo, root_bounds.hi};
+  bvh.bounds_ = Aabb{root_bounds.lo3(), root_bounds.hi3()};
 
   bvh.triangles_.reserve(prims.size());
   bvh.triangle_ids_.reserve(prims.size());
@@ -360,41 +446,43 @@ Bvh Bvh::build(const TriangleMesh& mesh) {
   return bvh;
 }
 
-template <bool kAnyHit>
-bool Bvh::traverse(const Ray& ray, const RayCastOptions& options, RayHit* out_hit) const {
-  if (nodes_.empty()) return false;
-  PreparedRay r;
-  if (!prepare(ray, &r)) return false;
+namespace {
 
-  float best_t = r.max_distance;
-  std::uint32_t best_triangle = std::numeric_limits<std::uint32_t>::max();
-
+// The traversal loop, compiled once per axis permutation of the watertight test so that the
+// triangle test reads fixed components.
+template <bool kAnyHit, int kX, int kY, int kZ, typename NodeT, typename TriangleT>
+bool traverse_nodes(const NodeT* nodes, const TriangleT* triangles, const PreparedRay& r,
+                    bool hit_back_faces, float* io_best_t, std::uint32_t* out_best_triangle) {
+  float best_t = *io_best_t;
+  bool found_any = false;
   struct Entry {
     std::uint32_t node;
     float t_near;
   };
-  std::array<Entry, kMaxDepth> stack;
+  std::array<Entry, Bvh::kMaxDepth> stack;
   std::size_t stack_size = 0;
 
-  if (intersect_box(r, nodes_[0], best_t) == kInfinity) return false;
+  if (intersect_box(r, nodes[0], best_t) == kInfinity) return false;
   std::uint32_t current = 0;
   for (;;) {
-    const Node& node = nodes_[current];
+    const NodeT& node = nodes[current];
     if (node.count > 0) {
       for (std::uint32_t i = node.first, end = node.first + node.count; i < end; ++i) {
-        const LeafTriangle& tri = triangles_[i];
-        const float t = intersect_triangle(r, tri.a, tri.b, tri.c, best_t, options.hit_back_faces);
+        const TriangleT& tri = triangles[i];
+        const float t =
+            intersect_triangle<kX, kY, kZ>(r, tri.a, tri.b, tri.c, best_t, hit_back_faces);
         if (t >= 0.0f) {
           if constexpr (kAnyHit) return true;
           best_t = t;
-          best_triangle = i;
+          *out_best_triangle = i;
+          found_any = true;
         }
       }
     } else {
       std::uint32_t near_child = node.first;
       std::uint32_t far_child = node.first + 1;
-      float t_near = intersect_box(r, nodes_[near_child], best_t);
-      float t_far = intersect_box(r, nodes_[far_child], best_t);
+      float t_near = intersect_box(r, nodes[near_child], best_t);
+      float t_far = intersect_box(r, nodes[far_child], best_t);
       if (t_far < t_near) {
         std::swap(near_child, far_child);
         std::swap(t_near, t_far);
@@ -406,26 +494,64 @@ bool Bvh::traverse(const Ray& ray, const RayCastOptions& options, RayHit* out_hi
       }
     }
     // Pop the next subtree that can still hold a closer hit.
-    bool found = false;
+    bool popped = false;
     while (stack_size > 0) {
       const Entry e = stack[--stack_size];
       if (e.t_near <= best_t) {
         current = e.node;
-        found = true;
+        popped = true;
         break;
       }
     }
-    if (!found) break;
+    if (!popped) break;
   }
-  if (best_triangle == std::numeric_limits<std::uint32_t>::max()) return false;
-  const LeafTriangle& tri = triangles_[best_triangle];
+  *io_best_t = best_t;
+  return found_any;
+}
+
+}  // namespace
+
+template <bool kAnyHit>
+bool Bvh::traverse(const Ray& ray, const RayCastOptions& options, RayHit* out_hit) const {
+  if (nodes_.empty()) return false;
+  PreparedRay r;
+  if (!prepare(ray, &r)) return false;
+  float best_t = r.max_distance;
+  std::uint32_t best = 0;
+  const Node* nodes = nodes_.data();
+  const LeafTriangle* tris = triangles_.data();
+  const bool back = options.hit_back_faces;
+  bool hit = false;
+  // (kx, ky) is the cyclic successor pair of kz, swapped when the direction along kz is negative.
+  switch (r.kz * 2 + (r.kx == (r.kz + 1) % 3 ? 0 : 1)) {
+    case 0:
+      hit = traverse_nodes<kAnyHit, 1, 2, 0>(nodes, tris, r, back, &best_t, &best);
+      break;
+    case 1:
+      hit = traverse_nodes<kAnyHit, 2, 1, 0>(nodes, tris, r, back, &best_t, &best);
+      break;
+    case 2:
+      hit = traverse_nodes<kAnyHit, 2, 0, 1>(nodes, tris, r, back, &best_t, &best);
+      break;
+    case 3:
+      hit = traverse_nodes<kAnyHit, 0, 2, 1>(nodes, tris, r, back, &best_t, &best);
+      break;
+    case 4:
+      hit = traverse_nodes<kAnyHit, 0, 1, 2>(nodes, tris, r, back, &best_t, &best);
+      break;
+    default:
+      hit = traverse_nodes<kAnyHit, 1, 0, 2>(nodes, tris, r, back, &best_t, &best);
+      break;
+  }
+  if (!hit || kAnyHit) return hit;
+  const LeafTriangle& tri = triangles_[best];
   out_hit->distance = best_t;
   out_hit->point = r.origin + best_t * r.direction;
   // In double: the cross product of a huge (but valid) triangle would overflow in float.
   const glm::dvec3 normal =
       glm::cross(glm::dvec3(tri.b) - glm::dvec3(tri.a), glm::dvec3(tri.c) - glm::dvec3(tri.a));
   out_hit->normal = glm::vec3(normal / glm::length(normal));
-  out_hit->triangle = triangle_ids_[best_triangle];
+  out_hit->triangle = triangle_ids_[best];
   return true;
 }
 
