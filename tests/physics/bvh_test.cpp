@@ -82,12 +82,11 @@ TEST(Bvh, StructureAndBounds) {
   const TriangleMesh mesh = random_soup(7, 1000, 10.0f, 0.5f);
   const Bvh bvh = Bvh::build(mesh);
   EXPECT_EQ(bvh.triangle_count(), 1000u);
-  // A binary tree: an odd number of nodes, fewer than two per triangle.
-  EXPECT_EQ(bvh.node_count() % 2, 1u);
-  EXPECT_LT(bvh.node_count(), 2u * 1000u);
-  // With leaves of at most 4, there are at least 1000 / 4 leaves.
-  EXPECT_GE(bvh.node_count(), 2u * (1000u / 4u) - 1u);
-  EXPECT_GE(bvh.depth(), 9u);  // log2(250) levels at least
+  // 4-wide nodes over leaves of at most 4 triangles: at least 1000 / 16 nodes, and fewer nodes
+  // than leaves (each node but the root is one of its parent's four children).
+  EXPECT_GE(bvh.node_count(), 1000u / 16u);
+  EXPECT_LT(bvh.node_count(), 1000u / 2u);
+  EXPECT_GE(bvh.depth(), 3u);  // log4(1000 / 4) levels at least
   EXPECT_LE(bvh.depth(), static_cast<std::size_t>(Bvh::kMaxDepth));
   glm::vec3 lo(mesh.positions[0]), hi(mesh.positions[0]);
   for (const glm::vec3& p : mesh.positions) {

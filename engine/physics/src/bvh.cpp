@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #if defined(__SSE2__)
 #include <immintrin.h>
@@ -133,9 +134,25 @@ struct Box {
 };
 
 struct Bin {
-  Box bounds;
-  Box centroids;  // bounds of (lo + hi), i.e. twice the centroids
-  std::uint32_t count = 0;
+  struct RawBox {
+    F4 lo, hi;
+  };
+  RawBox bounds_raw;
+  RawBox centroids_raw;  // bounds of (lo + hi), i.e. twice the centroids
+  std::uint32_t count;
+  void reset() {
+    bounds_raw = centroids_raw = RawBox{F4::splat(kInfinity), F4::splat(-kInfinity)};
+    count = 0;
+  }
+  void add(F4 lo, F4 hi, F4 c2) {
+    bounds_raw.lo = min(bounds_raw.lo, lo);
+    bounds_raw.hi = max(bounds_raw.hi, hi);
+    centroids_raw.lo = min(centroids_raw.lo, c2);
+    centroids_raw.hi = max(centroids_raw.hi, c2);
+    ++count;
+  }
+  Box bounds() const { return Box{bounds_raw.lo, bounds_raw.hi}; }
+  Box centroids() const { return Box{centroids_raw.lo, centroids_raw.hi}; }
 };
 
 struct BuildTask {
@@ -177,9 +194,12 @@ Split find_split(const PrimRef* prims, const BuildTask& task) {
     }
   }
   const F4 scale = F4::make(scale_lanes[0], scale_lanes[1], scale_lanes[2]);
+  // Left uninitialised on purpose (Bin's members have no initialisers): only the bin_count bins in
+  // use are reset, which matters for the many small nodes.
+  static_assert(std::is_trivially_default_constructible_v<Bin>);
   std::array<std::array<Bin, Bvh::kBinCount>, 3> bins;
   for (auto& axis_bins : bins) {
-    for (std::uint32_t k = 0; k < bin_count; ++k) axis_bins[k] = Bin{};
+    for (std::uint32_t k = 0; k < bin_count; ++k) axis_bins[k].reset();
   }
   for (std::uint32_t i = task.begin; i < task.end; ++i) {
     const PrimRef& p = prims[i];
@@ -189,10 +209,7 @@ Split find_split(const PrimRef* prims, const BuildTask& task) {
     std::int32_t k[4];
     bins_of(c2, task.centroids.lo, scale, last_bin, k);
     for (int axis = 0; axis < 3; ++axis) {
-      Bin& bin = bins[axis][k[axis]];
-      bin.bounds.grow(lo, hi);
-      bin.centroids.grow(c2, c2);
-      ++bin.count;
+      bins[axis][k[axis]].add(lo, hi, c2);
     }
   }
   for (int axis = 0; axis < 3; ++axis) {
@@ -203,14 +220,14 @@ Split find_split(const PrimRef* prims, const BuildTask& task) {
     Box acc;
     std::uint32_t count = 0;
     for (std::uint32_t k = bin_count - 1; k > 0; --k) {
-      acc.grow(b[k].bounds);
+      acc.grow(b[k].bounds());
       count += b[k].count;
       right_cost[k] = acc.half_area() * static_cast<float>(count);
     }
     Box left;
     count = 0;
     for (std::uint32_t k = 1; k < bin_count; ++k) {
-      left.grow(b[k - 1].bounds);
+      left.grow(b[k - 1].bounds());
       count += b[k - 1].count;
       const float cost = left.half_area() * static_cast<float>(count) + right_cost[k];
       if (count > 0 && count < count_total && cost < best.cost) {
@@ -226,11 +243,11 @@ Split find_split(const PrimRef* prims, const BuildTask& task) {
     const auto& b = bins[best.axis];
     for (std::uint32_t k = 0; k < bin_count; ++k) {
       if (k < best.bin) {
-        best.left_bounds.grow(b[k].bounds);
-        best.left_centroids.grow(b[k].centroids);
+        best.left_bounds.grow(b[k].bounds());
+        best.left_centroids.grow(b[k].centroids());
       } else {
-        best.right_bounds.grow(b[k].bounds);
-        best.right_centroids.grow(b[k].centroids);
+        best.right_bounds.grow(b[k].bounds());
+        best.right_centroids.grow(b[k].centroids());
       }
     }
   }
@@ -333,27 +350,92 @@ inline float intersect_triangle(const PreparedRay& r, const glm::vec3& a, const 
   return t <= t_max ? t : -1.0f;
 }
 
-// Entry distance of the ray into the node's box, or +inf when it misses it within [0, t_max].
+}  // namespace
+
+namespace {
+
+// The binary tree the SAH build makes. Inner: count == 0, children at first and first + 1.
+// Leaf: triangles [first, first + count).
+struct BinaryNode {
+  float min[3];
+  std::uint32_t first;
+  float max[3];
+  std::uint32_t count;
+};
+
+float half_area(const BinaryNode& n) {
+  const float ex = n.max[0] - n.min[0], ey = n.max[1] - n.min[1], ez = n.max[2] - n.min[2];
+  return ex * ey + ey * ez + ez * ex;
+}
+
+// Turns the binary subtree at `root` into 4-wide nodes appended to `out`: each 4-wide node takes
+// the binary node's children and keeps opening the largest inner one until it has four. Returns
+// the depth of the 4-wide subtree. Empty slots get an inverted box (min +inf, max -inf) that no
+// ray enters.
 template <typename NodeT>
-inline float intersect_box(const PreparedRay& r, const NodeT& node, float t_max) {
-  const float tx0 = (node.min[0] - r.origin.x) * r.inverse_direction.x;
-  const float tx1 = (node.max[0] - r.origin.x) * r.inverse_direction.x;
-  const float ty0 = (node.min[1] - r.origin.y) * r.inverse_direction.y;
-  const float ty1 = (node.max[1] - r.origin.y) * r.inverse_direction.y;
-  const float tz0 = (node.min[2] - r.origin.z) * r.inverse_direction.z;
-  const float tz1 = (node.max[2] - r.origin.z) * r.inverse_direction.z;
-  const float t_near = std::max(std::max(std::min(tx0, tx1), std::min(ty0, ty1)),
-                                std::max(std::min(tz0, tz1), 0.0f));
-  const float t_far = std::min(std::min(std::max(tx0, tx1), std::max(ty0, ty1)),
-                               std::min(std::max(tz0, tz1), t_max)) *
-                      kSlabFarScale;
-  return t_near <= t_far ? t_near : kInfinity;
+std::size_t collapse(const std::vector<BinaryNode>& binary, std::uint32_t root,
+                     std::vector<NodeT>* out) {
+  std::array<std::uint32_t, 4> slots{};
+  std::uint32_t used = 0;
+  if (binary[root].count > 0) {
+    slots[used++] = root;  // a tree that is a single leaf
+  } else {
+    slots[used++] = binary[root].first;
+    slots[used++] = binary[root].first + 1;
+    while (used < 4) {
+      int widest = -1;
+      float widest_area = -1.0f;
+      for (std::uint32_t i = 0; i < used; ++i) {
+        const BinaryNode& n = binary[slots[i]];
+        if (n.count == 0 && half_area(n) > widest_area) {
+          widest_area = half_area(n);
+          widest = static_cast<int>(i);
+        }
+      }
+      if (widest < 0) break;
+      const std::uint32_t opened = slots[widest];
+      slots[widest] = binary[opened].first;
+      slots[used++] = binary[opened].first + 1;
+    }
+  }
+  const auto index = static_cast<std::uint32_t>(out->size());
+  out->push_back(NodeT{});
+  {
+    NodeT& node = (*out)[index];
+    for (int lane = 0; lane < 4; ++lane) {
+      for (int axis = 0; axis < 3; ++axis) {
+        node.bounds[axis][lane] = kInfinity;
+        node.bounds[3 + axis][lane] = -kInfinity;
+      }
+      node.child[lane] = 0;
+      node.count[lane] = 0;
+    }
+  }
+  std::size_t depth = 1;
+  for (std::uint32_t lane = 0; lane < used; ++lane) {
+    const BinaryNode& n = binary[slots[lane]];
+    std::uint32_t child = n.first;
+    if (n.count == 0) {
+      const auto child_index = static_cast<std::uint32_t>(out->size());
+      depth = std::max(depth, 1 + collapse(binary, slots[lane], out));  // may reallocate
+      child = child_index;
+    }
+    NodeT& node = (*out)[index];
+    for (int axis = 0; axis < 3; ++axis) {
+      node.bounds[axis][lane] = n.min[axis];
+      node.bounds[3 + axis][lane] = n.max[axis];
+    }
+    node.child[lane] = child;
+    node.count[lane] = n.count;
+  }
+  return depth;
 }
 
 }  // namespace
 
 Bvh Bvh::build(const TriangleMesh& mesh) {
-  static_assert(sizeof(Node) == 32, "BVH nodes are meant to be 32 bytes");
+  static_assert(sizeof(BinaryNode) == 32, "binary build nodes are meant to be 32 bytes");
+  static_assert(sizeof(Node) == 128, "4-wide nodes are meant to be 128 bytes (two cache lines)");
   mesh.validate();
   Bvh bvh;
   const std::size_t triangle_count = mesh.triangle_count();
@@ -367,15 +449,16 @@ Bvh Bvh::build(const TriangleMesh& mesh) {
     // Zero-area triangles are never hit: leave them out. In double, like the hit normal, so every
     // triangle in the tree has a normal of non-zero length.
     const glm::dvec3 n = glm::cross(glm::dvec3(b) - glm::dvec3(a), glm::dvec3(c) - glm::dvec3(a));
-    if (!(glm::length(n) > 0.0)) continue;
+    if (n.x == 0.0 && n.y == 0.0 && n.z == 0.0) continue;
     prims.push_back(PrimRef{glm::min(a, glm::min(b, c)), static_cast<std::uint32_t>(t),
                             glm::max(a, glm::max(b, c)), 0});
   }
   if (prims.empty()) return bvh;
 
   const auto prim_count = static_cast<std::uint32_t>(prims.size());
-  bvh.nodes_.reserve(2 * static_cast<std::size_t>(prim_count));
-  bvh.nodes_.push_back(Node{});
+  std::vector<BinaryNode> binary;
+  binary.reserve(2 * static_cast<std::size_t>(prim_count));
+  binary.push_back(BinaryNode{});
 
   // Depth-first with an explicit stack: the stack holds at most one pending sibling per level.
   std::array<BuildTask, kMaxDepth + 1> stack;
@@ -391,14 +474,14 @@ Bvh Bvh::build(const TriangleMesh& mesh) {
   while (stack_size > 0) {
     const BuildTask task = stack[--stack_size];
     max_depth = std::max<std::size_t>(max_depth, task.depth);
-    Node& node = bvh.nodes_[task.node];
+    BinaryNode& node = binary[task.node];
     for (int axis = 0; axis < 3; ++axis) {
       node.min[axis] = pad_down(task.bounds.lo[axis]);
       node.max[axis] = pad_up(task.bounds.hi[axis]);
     }
     const std::uint32_t count = task.end - task.begin;
     Split split;
-    if (count > 1 && task.depth < kMaxDepth) split = find_split(prims.data(), task);
+    if (count > kMaxLeafTriangles && task.depth < kMaxDepth) split = find_split(prims.data(), task);
     const float leaf_cost = kTriangleCost * static_cast<float>(count);
     const float split_cost =
         kTraversalCost + kTriangleCost * split.cost / std::max(task.bounds.half_area(), 1e-30f);
@@ -422,17 +505,19 @@ Bvh Bvh::build(const TriangleMesh& mesh) {
     };
     PrimRef* mid = std::partition(prims.data() + task.begin, prims.data() + task.end, goes_left);
     const auto middle = static_cast<std::uint32_t>(mid - prims.data());
-    const auto left = static_cast<std::uint32_t>(bvh.nodes_.size());
+    const auto left = static_cast<std::uint32_t>(binary.size());
     node.first = left;
     node.count = 0;
-    bvh.nodes_.push_back(Node{});  // invalidates `node`
-    bvh.nodes_.push_back(Node{});
+    binary.push_back(BinaryNode{});  // invalidates `node`
+    binary.push_back(BinaryNode{});
     stack[stack_size++] = BuildTask{
         left + 1, middle, task.end, task.depth + 1, split.right_bounds, split.right_centroids};
     stack[stack_size++] = BuildTask{left,           task.begin,        middle,
                                     task.depth + 1, split.left_bounds, split.left_centroids};
   }
-  bvh.depth_ = max_depth;
+  (void)max_depth;
+  bvh.nodes_.reserve(binary.size() / 2 + 1);
+  bvh.depth_ = collapse(binary, 0, &bvh.nodes_);
   bvh.bounds_ = Aabb{root_bounds.lo3(), root_bounds.hi3()};
 
   bvh.triangles_.reserve(prims.size());
@@ -455,19 +540,34 @@ bool traverse_nodes(const NodeT* nodes, const TriangleT* triangles, const Prepar
                     bool hit_back_faces, float* io_best_t, std::uint32_t* out_best_triangle) {
   float best_t = *io_best_t;
   bool found_any = false;
+  // Near and far planes by the sign of the direction: rows 0-2 hold the minima, 3-5 the maxima.
+  const int near_x = r.inverse_direction.x >= 0.0f ? 0 : 3;
+  const int near_y = r.inverse_direction.y >= 0.0f ? 1 : 4;
+  const int near_z = r.inverse_direction.z >= 0.0f ? 2 : 5;
+  const int far_x = 3 - near_x, far_y = 5 - near_y, far_z = 7 - near_z;
+#if defined(__SSE2__)
+  const __m128 ox = _mm_set1_ps(r.origin.x), oy = _mm_set1_ps(r.origin.y),
+               oz = _mm_set1_ps(r.origin.z);
+  const __m128 ix = _mm_set1_ps(r.inverse_direction.x), iy = _mm_set1_ps(r.inverse_direction.y),
+               iz = _mm_set1_ps(r.inverse_direction.z);
+  const __m128 far_scale = _mm_set1_ps(kSlabFarScale);
+#endif
+
+  // Each visit pushes at most three entries and the depth is at most kMaxDepth.
   struct Entry {
-    std::uint32_t node;
+    std::uint32_t child;
+    std::uint32_t count;  // > 0: a leaf's triangle count
     float t_near;
   };
-  std::array<Entry, Bvh::kMaxDepth> stack;
+  std::array<Entry, 3 * Bvh::kMaxDepth + 1> stack;
   std::size_t stack_size = 0;
+  stack[stack_size++] = Entry{0, 0, 0.0f};
 
-  if (intersect_box(r, nodes[0], best_t) == kInfinity) return false;
-  std::uint32_t current = 0;
-  for (;;) {
-    const NodeT& node = nodes[current];
-    if (node.count > 0) {
-      for (std::uint32_t i = node.first, end = node.first + node.count; i < end; ++i) {
+  while (stack_size > 0) {
+    const Entry entry = stack[--stack_size];
+    if (entry.t_near > best_t) continue;
+    if (entry.count > 0) {
+      for (std::uint32_t i = entry.child, end = entry.child + entry.count; i < end; ++i) {
         const TriangleT& tri = triangles[i];
         const float t =
             intersect_triangle<kX, kY, kZ>(r, tri.a, tri.b, tri.c, best_t, hit_back_faces);
@@ -478,32 +578,53 @@ bool traverse_nodes(const NodeT* nodes, const TriangleT* triangles, const Prepar
           found_any = true;
         }
       }
-    } else {
-      std::uint32_t near_child = node.first;
-      std::uint32_t far_child = node.first + 1;
-      float t_near = intersect_box(r, nodes[near_child], best_t);
-      float t_far = intersect_box(r, nodes[far_child], best_t);
-      if (t_far < t_near) {
-        std::swap(near_child, far_child);
-        std::swap(t_near, t_far);
-      }
-      if (t_near != kInfinity) {
-        if (t_far != kInfinity) stack[stack_size++] = Entry{far_child, t_far};
-        current = near_child;
-        continue;
-      }
+      continue;
     }
-    // Pop the next subtree that can still hold a closer hit.
-    bool popped = false;
-    while (stack_size > 0) {
-      const Entry e = stack[--stack_size];
-      if (e.t_near <= best_t) {
-        current = e.node;
-        popped = true;
-        break;
-      }
+    const NodeT& node = nodes[entry.child];
+    alignas(16) float t_near[4];
+    int hit_mask;
+#if defined(__SSE2__)
+    const __m128 tnx = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.bounds[near_x]), ox), ix);
+    const __m128 tny = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.bounds[near_y]), oy), iy);
+    const __m128 tnz = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.bounds[near_z]), oz), iz);
+    const __m128 tfx = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.bounds[far_x]), ox), ix);
+    const __m128 tfy = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.bounds[far_y]), oy), iy);
+    const __m128 tfz = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.bounds[far_z]), oz), iz);
+    const __m128 tn = _mm_max_ps(_mm_max_ps(tnx, tny), _mm_max_ps(tnz, _mm_setzero_ps()));
+    const __m128 tf = _mm_mul_ps(
+        _mm_min_ps(_mm_min_ps(tfx, tfy), _mm_min_ps(tfz, _mm_set1_ps(best_t))), far_scale);
+    hit_mask = _mm_movemask_ps(_mm_cmple_ps(tn, tf));
+    _mm_store_ps(t_near, tn);
+#else
+    hit_mask = 0;
+    for (int lane = 0; lane < 4; ++lane) {
+      const float tnx = (node.bounds[near_x][lane] - r.origin.x) * r.inverse_direction.x;
+      const float tny = (node.bounds[near_y][lane] - r.origin.y) * r.inverse_direction.y;
+      const float tnz = (node.bounds[near_z][lane] - r.origin.z) * r.inverse_direction.z;
+      const float tfx = (node.bounds[far_x][lane] - r.origin.x) * r.inverse_direction.x;
+      const float tfy = (node.bounds[far_y][lane] - r.origin.y) * r.inverse_direction.y;
+      const float tfz = (node.bounds[far_z][lane] - r.origin.z) * r.inverse_direction.z;
+      const float tn = std::max(std::max(tnx, tny), std::max(tnz, 0.0f));
+      const float tf = std::min(std::min(tfx, tfy), std::min(tfz, best_t)) * kSlabFarScale;
+      t_near[lane] = tn;
+      if (tn <= tf) hit_mask |= 1 << lane;
     }
-    if (!popped) break;
+#endif
+    if (hit_mask == 0) continue;
+    // Push the children hit, farthest first, so the nearest is popped next.
+    Entry hits[4];
+    int hit_count = 0;
+    for (int lane = 0; lane < 4; ++lane) {
+      if (!(hit_mask & (1 << lane))) continue;
+      Entry e{node.child[lane], node.count[lane], t_near[lane]};
+      int j = hit_count++;
+      while (j > 0 && hits[j - 1].t_near < e.t_near) {
+        hits[j] = hits[j - 1];
+        --j;
+      }
+      hits[j] = e;
+    }
+    for (int i = 0; i < hit_count; ++i) stack[stack_size++] = hits[i];
   }
   *io_best_t = best_t;
   return found_any;

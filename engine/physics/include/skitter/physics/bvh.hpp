@@ -2,11 +2,13 @@
 // A bounding volume hierarchy over a triangle mesh, for closest-hit and any-hit ray casts.
 //
 // Built with a binned surface area heuristic (16 bins on each axis, leaves of up to 4 triangles)
-// in O(n log n) with no allocation per node. The tree is flattened into 32-byte nodes whose two
-// children sit next to each other; the triangles are copied into leaf order, so the Bvh does not
-// refer to the mesh after the build. Queries are const, thread-safe, allocate nothing (a fixed
-// traversal stack: the build caps the depth) and use a watertight ray/triangle test (see ray.hpp
-// for the hit rules). Degenerate (zero-area or non-finite) triangles are left out of the tree.
+// in O(n log n) with no allocation per node, as a binary tree of 32-byte nodes; that tree is then
+// collapsed into 4-wide nodes (four child boxes in SoA form, tested in one SSE pass, children
+// visited nearest first, near/far slab planes picked by the sign of the ray direction). The
+// triangles are copied into leaf order, so the Bvh does not refer to the mesh after the build.
+// Queries are const, thread-safe, allocate nothing (a fixed traversal stack: the build caps the
+// depth) and use a watertight ray/triangle test (see ray.hpp for the hit rules). Degenerate
+// (zero-area) triangles are left out of the tree.
 
 #include <cstddef>
 #include <cstdint>
@@ -42,21 +44,25 @@ class Bvh {
   // Whether any triangle is hit within [0, ray.max_distance]; stops at the first one found.
   bool any_hit(const Ray& ray, const RayCastOptions& options = {}) const;
 
+  // 4-wide nodes in the tree (at least 1 unless empty).
   std::size_t node_count() const { return nodes_.size(); }
   // Triangles in the tree: the mesh's triangles less the degenerate ones.
   std::size_t triangle_count() const { return triangles_.size(); }
-  // Levels of the tree (1 for a single leaf, 0 when empty); at most kMaxDepth.
+  // Levels of 4-wide nodes (1 when the root's children are all leaves, 0 when empty); at most
+  // kMaxDepth.
   std::size_t depth() const { return depth_; }
   // Bounds of the triangles in the tree; all zero when the tree is empty.
   Aabb bounds() const { return bounds_; }
 
  private:
-  // Inner node: count == 0, children at first and first + 1. Leaf: triangles [first, first+count).
-  struct Node {
-    float min[3];
-    std::uint32_t first;
-    float max[3];
-    std::uint32_t count;
+  // A 4-wide node: the boxes of up to four children in SoA form (rows min x, y, z, max x, y, z),
+  // so one SIMD pass tests all four. Child `lane` is a leaf with triangles
+  // [child, child + count) when count > 0, else the node at index child; empty lanes have an
+  // inverted box.
+  struct alignas(16) Node {
+    float bounds[6][4];
+    std::uint32_t child[4];
+    std::uint32_t count[4];
   };
   struct LeafTriangle {
     glm::vec3 a, b, c;
