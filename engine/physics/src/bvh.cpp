@@ -617,6 +617,16 @@ bool traverse_nodes(const NodeT* nodes, const TriangleT* triangles, const Prepar
     for (int lane = 0; lane < 4; ++lane) {
       if (!(hit_mask & (1 << lane))) continue;
       Entry e{node.child[lane], node.count[lane], t_near[lane]};
+#if defined(__SSE2__)
+      // Traversal is bound by memory latency: start fetching every child that will be visited.
+      if (e.count > 0) {
+        _mm_prefetch(reinterpret_cast<const char*>(triangles + e.child), _MM_HINT_T0);
+        _mm_prefetch(reinterpret_cast<const char*>(triangles + e.child) + 64, _MM_HINT_T0);
+      } else {
+        _mm_prefetch(reinterpret_cast<const char*>(nodes + e.child), _MM_HINT_T0);
+        _mm_prefetch(reinterpret_cast<const char*>(nodes + e.child) + 64, _MM_HINT_T0);
+      }
+#endif
       int j = hit_count++;
       while (j > 0 && hits[j - 1].t_near < e.t_near) {
         hits[j] = hits[j - 1];
