@@ -1,8 +1,9 @@
 #pragma once
 // A bounding volume hierarchy over a triangle mesh, for closest-hit and any-hit ray casts.
 //
-// Built with a binned surface area heuristic (16 bins on each axis, leaves of up to 4 triangles)
-// in O(n log n) with no allocation per node, as a binary tree of 32-byte nodes; that tree is then
+// Built with a binned surface area heuristic (16 bins on each axis; leaves of up to 4 triangles,
+// more only where triangles cannot be told apart: equal centroids, or the depth cap) in
+// O(n log n) with no allocation per node, as a binary tree of 32-byte nodes; that tree is then
 // collapsed into 4-wide nodes (four child boxes in SoA form, tested in one SSE pass, children
 // visited nearest first, near/far slab planes picked by the sign of the ray direction). The
 // triangles are copied into leaf order, so the Bvh does not refer to the mesh after the build.
