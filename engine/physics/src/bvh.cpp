@@ -368,12 +368,12 @@ float half_area(const BinaryNode& n) {
   return ex * ey + ey * ez + ez * ex;
 }
 
-// Turns the binary subtree at `root` into 4-wide nodes appended to `out`: each 4-wide node takes
-// the binary node's children and keeps opening the largest inner one until it has four. Returns
-// the depth of the 4-wide subtree. Empty slots get an inverted box (min +inf, max -inf) that no
-// ray enters.
+// Turns the binary subtree at `root` into 4-wide node `index` of `out` and its descendants: each
+// 4-wide node takes the binary node's children and keeps opening the largest inner one until it has
+// four. Returns the depth of the 4-wide subtree. Empty slots get an inverted box (min +inf, max
+// -inf) that no ray enters.
 template <typename NodeT>
-std::size_t collapse(const std::vector<BinaryNode>& binary, std::uint32_t root,
+std::size_t collapse(const std::vector<BinaryNode>& binary, std::uint32_t root, std::uint32_t index,
                      std::vector<NodeT>* out) {
   std::array<std::uint32_t, 4> slots{};
   std::uint32_t used = 0;
@@ -398,8 +398,6 @@ std::size_t collapse(const std::vector<BinaryNode>& binary, std::uint32_t root,
       slots[used++] = binary[opened].first + 1;
     }
   }
-  const auto index = static_cast<std::uint32_t>(out->size());
-  out->push_back(NodeT{});
   {
     NodeT& node = (*out)[index];
     for (int lane = 0; lane < 4; ++lane) {
@@ -411,22 +409,24 @@ std::size_t collapse(const std::vector<BinaryNode>& binary, std::uint32_t root,
       node.count[lane] = 0;
     }
   }
-  std::size_t depth = 1;
+  // The inner children are allocated side by side, so siblings share cache lines and pages.
+  auto next = static_cast<std::uint32_t>(out->size());
   for (std::uint32_t lane = 0; lane < used; ++lane) {
     const BinaryNode& n = binary[slots[lane]];
-    std::uint32_t child = n.first;
-    if (n.count == 0) {
-      const auto child_index = static_cast<std::uint32_t>(out->size());
-      depth = std::max(depth, 1 + collapse(binary, slots[lane], out));  // may reallocate
-      child = child_index;
-    }
     NodeT& node = (*out)[index];
     for (int axis = 0; axis < 3; ++axis) {
       node.bounds[axis][lane] = n.min[axis];
       node.bounds[3 + axis][lane] = n.max[axis];
     }
-    node.child[lane] = child;
+    node.child[lane] = n.count > 0 ? n.first : next++;
     node.count[lane] = n.count;
+  }
+  out->resize(next);  // invalidates references into out
+  std::size_t depth = 1;
+  for (std::uint32_t lane = 0; lane < used; ++lane) {
+    if (binary[slots[lane]].count > 0) continue;
+    const std::uint32_t child = (*out)[index].child[lane];
+    depth = std::max(depth, 1 + collapse(binary, slots[lane], child, out));
   }
   return depth;
 }
@@ -517,7 +517,8 @@ Bvh Bvh::build(const TriangleMesh& mesh) {
   }
   (void)max_depth;
   bvh.nodes_.reserve(binary.size() / 2 + 1);
-  bvh.depth_ = collapse(binary, 0, &bvh.nodes_);
+  bvh.nodes_.resize(1);
+  bvh.depth_ = collapse(binary, 0, 0, &bvh.nodes_);
   bvh.bounds_ = Aabb{root_bounds.lo3(), root_bounds.hi3()};
 
   bvh.triangles_.reserve(prims.size());
