@@ -43,8 +43,9 @@ void BM_SpiderFixedStep(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(state.iterations() * spiders);
-  state.counters["us_per_spider"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) * spiders * 1e-6,
+  // Seconds per spider step (printed with an SI prefix, e.g. "4.1u" for 4.1 microseconds).
+  state.counters["time_per_spider"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * spiders,
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_SpiderFixedStep)->Arg(1)->Arg(64)->Arg(1024)->Unit(benchmark::kMicrosecond);
