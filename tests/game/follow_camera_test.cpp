@@ -1,0 +1,62 @@
+#include "follow_camera.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace skitter::game {
+namespace {
+
+constexpr float kPi = 3.14159265358979323846f;
+
+// Side view: the eye sits `distance` from the look point at `pitch` above the horizon, behind the
+// spider (opposite its forward):
+//      eye
+//        .   distance
+//     pitch .
+//  ----------- look point (body + look_height) ---> spider's forward
+TEST(FollowCamera, StartsBehindAndAboveLookingAtTheSpider) {
+  FollowCameraSettings s;
+  const glm::vec3 body(1, 2, 3);
+  const FollowCamera camera(s, body, 0.0f);  // spider faces +Z
+  const CameraView v = camera.view();
+  const glm::vec3 look = body + glm::vec3(0, s.look_height, 0);
+  EXPECT_NEAR(v.target.y, look.y, 1e-6f);
+  EXPECT_NEAR(glm::length(v.eye - look), s.distance, 1e-5f);
+  EXPECT_NEAR(v.eye.y - look.y, s.distance * std::sin(s.pitch), 1e-5f);
+  EXPECT_NEAR(v.eye.z - look.z, -s.distance * std::cos(s.pitch), 1e-5f);  // behind: -Z
+  EXPECT_NEAR(v.eye.x, look.x, 1e-6f);
+}
+
+TEST(FollowCamera, LagsThenSettlesBehindAMovedSpider) {
+  FollowCameraSettings s;
+  FollowCamera camera(s, glm::vec3(0), 0.0f);
+  const glm::vec3 moved(5, 0, 0);
+  const float yaw = 0.5f * kPi;  // now facing +X
+  camera.update(0.02f, moved, yaw);
+  EXPECT_GT(glm::length(camera.view().eye - camera.desired_eye(moved, yaw)), 1.0f) << "it lags";
+  for (int i = 0; i < 1000; ++i) camera.update(0.02f, moved, yaw);
+  EXPECT_NEAR(glm::length(camera.view().eye - camera.desired_eye(moved, yaw)), 0.0f, 1e-3f);
+  EXPECT_NEAR(camera.view().eye.x, 5.0f - s.distance * std::cos(s.pitch), 1e-3f);  // behind: -X
+}
+
+TEST(FollowCamera, OrbitAndZoomAreClamped) {
+  FollowCameraSettings s;
+  FollowCamera camera(s, glm::vec3(0), 0.0f);
+  camera.zoom(1.0f);
+  EXPECT_NEAR(camera.distance(), s.distance * s.zoom_per_notch, 1e-5f);
+  camera.zoom(100.0f);
+  EXPECT_EQ(camera.distance(), s.min_distance);
+  camera.zoom(-1000.0f);
+  EXPECT_EQ(camera.distance(), s.max_distance);
+  camera.orbit(0.0f, 1e6f);
+  EXPECT_EQ(camera.pitch(), s.max_pitch);
+  camera.orbit(100.0f, std::nanf(""));
+  EXPECT_NEAR(camera.orbit_yaw(), -100.0f * s.radians_per_pixel, 1e-6f);
+  EXPECT_EQ(camera.pitch(), s.max_pitch);
+}
+
+}  // namespace
+}  // namespace skitter::game
