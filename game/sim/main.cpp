@@ -13,8 +13,10 @@ constexpr const char* kUsage =
     "usage: skitter-sim response --f F --zeta Z --r R --dt T --duration D --input "
     "step|ramp-stop|sine\n"
     "                            [--method seed|exact] [--svg FILE]\n"
-    "       skitter-sim walk --legs N --terrain flat|hills|steps --path line|square|circle\n"
-    "                        --seconds S --hz H --seed K --json [--trace FILE.csv]\n";
+    "       skitter-sim walk --legs N --terrain flat|hills|steps|world --path "
+    "line|square|circle|demo\n"
+    "                        --seconds S --hz H --seed K --json [--trace FILE.csv]\n"
+    "       (world is the game's ground, demo the game's course steered by its autopilot)\n";
 }  // namespace
 
 int main(int argc, char** argv) {

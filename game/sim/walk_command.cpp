@@ -5,9 +5,11 @@
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 #include <string>
 
+#include "autopilot.hpp"
 #include "cli_args.hpp"
 #include "commands.hpp"
 #include "skitter/anim/spider.hpp"
@@ -16,6 +18,7 @@
 #include "skitter/physics/terrain.hpp"
 #include "walk_metrics.hpp"
 #include "walk_path.hpp"
+#include "world_geometry.hpp"
 
 namespace skitter::sim {
 
@@ -66,8 +69,9 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   const long long legs = cli.integer("legs", 4);
   if (legs != 4 && legs != 6 && legs != 8) throw CliError("--legs must be 4, 6 or 8");
   const std::string terrain_name = cli.text("terrain", "flat");
-  if (terrain_name != "flat" && terrain_name != "hills" && terrain_name != "steps") {
-    throw CliError("--terrain must be flat, hills or steps (got '" + terrain_name + "')");
+  if (terrain_name != "flat" && terrain_name != "hills" && terrain_name != "steps" &&
+      terrain_name != "world") {
+    throw CliError("--terrain must be flat, hills, steps or world (got '" + terrain_name + "')");
   }
   const PathShape shape = path_shape_from_name(cli.text("path", "line"));
   const double seconds = cli.number("seconds", 20.0);
@@ -85,13 +89,24 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
     trace << std::setprecision(9);
   }
 
+  const auto useed = static_cast<std::uint64_t>(seed);
   const physics::MeshCollider ground(
-      physics::Heightfield(
-          physics::terrain_desc_from_name(terrain_name, static_cast<std::uint64_t>(seed)))
-          .to_mesh());
+      terrain_name == "world"
+          ? game::build_world_geometry(useed).mesh
+          : physics::Heightfield(physics::terrain_desc_from_name(terrain_name, useed)).to_mesh());
   const anim::SpiderConfig config = anim::default_spider_config(static_cast<int>(legs));
-  const WalkPath path(shape, config.walk_speed);
-  const PathSample start = path.sample(0.0f);
+  // The demo course is steered by the game's autopilot, through the same input a player gives.
+  std::optional<game::Autopilot> autopilot;
+  std::vector<glm::vec2> demo_points{game::demo_start()};
+  if (shape == PathShape::kDemo) {
+    autopilot.emplace(game::demo_course());
+    for (const game::Waypoint& w : autopilot->course()) demo_points.push_back(w.position);
+  }
+  const WalkPath path =
+      shape == PathShape::kDemo ? WalkPath(demo_points) : WalkPath(shape, config.walk_speed);
+  const PathSample start = shape == PathShape::kDemo
+                               ? PathSample{game::demo_start(), game::demo_start_yaw()}
+                               : path.sample(0.0f);
   anim::Spider spider(config, ground, glm::vec3(start.position.x, 0.0f, start.position.y),
                       start.heading);
   WalkMetricsRecorder recorder(spider, ground);
@@ -107,10 +122,14 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   }
   for (std::uint64_t i = 1; i <= total_steps; ++i) {
     const double t = static_cast<double>(i) * step_seconds;
-    const PathSample target = path.sample(static_cast<float>(t));
-    yaw += heading_delta(last_heading, target.heading);
-    last_heading = target.heading;
-    spider.controller().set_target(glm::vec3(target.position.x, 0.0f, target.position.y), yaw);
+    if (autopilot) {
+      spider.set_input(autopilot->steer(spider.controller()));
+    } else {
+      const PathSample target = path.sample(static_cast<float>(t));
+      yaw += heading_delta(last_heading, target.heading);
+      last_heading = target.heading;
+      spider.controller().set_target(glm::vec3(target.position.x, 0.0f, target.position.y), yaw);
+    }
     spider.step(dt);
     const glm::vec3 body = spider.pose().body_position;
     recorder.record(spider, path.distance_to(glm::vec2(body.x, body.z)));
@@ -135,8 +154,10 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
         << ", \"body_height_error_max\": " << json_number(m.body_height_error_max)
         << ", \"body_height_samples\": " << m.body_height_samples
         << ", \"foot_penetration_max\": " << json_number(m.foot_penetration_max)
-        << ", \"path_error_max\": " << json_number(m.path_error_max) << ", \"final_body\": ["
-        << json_number(body.x) << ", " << json_number(body.y) << ", " << json_number(body.z) << "]"
+        << ", \"path_error_max\": " << json_number(m.path_error_max) << ", \"course_finished\": "
+        << (autopilot ? (autopilot->finished() ? "true" : "false") : "null")
+        << ", \"final_body\": [" << json_number(body.x) << ", " << json_number(body.y) << ", "
+        << json_number(body.z) << "]"
         << ", \"state_hash\": \"" << hash.hex() << "\", \"nan\": " << (m.nan ? "true" : "false")
         << "}\n";
   } else {

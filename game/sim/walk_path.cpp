@@ -40,10 +40,16 @@ PathShape path_shape_from_name(std::string_view name) {
   if (name == "line") return PathShape::kLine;
   if (name == "square") return PathShape::kSquare;
   if (name == "circle") return PathShape::kCircle;
-  throw CliError("--path must be line, square or circle (got '" + std::string(name) + "')");
+  if (name == "demo") return PathShape::kDemo;
+  throw CliError("--path must be line, square, circle or demo (got '" + std::string(name) + "')");
 }
 
 WalkPath::WalkPath(PathShape shape, float speed) : shape_(shape), speed_(speed) {}
+
+WalkPath::WalkPath(std::vector<glm::vec2> polyline)
+    : shape_(PathShape::kDemo), polyline_(std::move(polyline)) {
+  if (polyline_.empty()) polyline_.push_back(glm::vec2(0.0f));
+}
 
 PathSample WalkPath::sample(float seconds) const {
   const float s = std::max(0.0f, seconds) * speed_;
@@ -61,6 +67,8 @@ PathSample WalkPath::sample(float seconds) const {
       const float t = (lap - static_cast<float>(k) * side) / side;
       return {a + (b - a) * t, heading_of(b - a)};
     }
+    case PathShape::kDemo:
+      return {polyline_.front(), 0.0f};
     case PathShape::kCircle: {
       // From (R, 0) towards -Z first: p = R (cos a, -sin a), the direction the square goes.
       const float a = s / kCircleRadius;
@@ -84,6 +92,13 @@ float WalkPath::distance_to(const glm::vec2& p) const {
     }
     case PathShape::kCircle:
       return std::abs(glm::length(p) - kCircleRadius);
+    case PathShape::kDemo: {
+      float best = glm::length(p - polyline_.front());
+      for (std::size_t k = 1; k < polyline_.size(); ++k) {
+        best = std::min(best, segment_distance(p, polyline_[k - 1], polyline_[k]));
+      }
+      return best;
+    }
   }
   return 0.0f;
 }

@@ -4,14 +4,16 @@
 // from any point to the course (the path_error metric).
 
 #include <string_view>
+#include <vector>
 
 #include <glm/vec2.hpp>
 
 namespace skitter::sim {
 
-enum class PathShape { kLine, kSquare, kCircle };
+// kDemo is the game's demo course, driven by its autopilot rather than sampled (see walk_command).
+enum class PathShape { kLine, kSquare, kCircle, kDemo };
 
-// Throws CliError for anything but "line", "square" or "circle".
+// Throws CliError for anything but "line", "square", "circle" or "demo".
 PathShape path_shape_from_name(std::string_view name);
 
 struct PathSample {
@@ -25,6 +27,8 @@ class WalkPath {
   // centred on the origin, visiting (-3, -3), (3, -3), (3, 3), (-3, 3); circle: radius 4 m about
   // the origin from (4, 0) towards -z. Square and circle repeat; speed is in m/s.
   WalkPath(PathShape shape, float speed);
+  // A course through the given points (x, z), for kDemo: sample() gives the first point.
+  WalkPath(std::vector<glm::vec2> polyline);
 
   PathSample sample(float seconds) const;
   // Distance in the XZ plane from p to the nearest point of the whole course.
@@ -33,7 +37,8 @@ class WalkPath {
 
  private:
   PathShape shape_;
-  float speed_;
+  float speed_ = 0.0f;
+  std::vector<glm::vec2> polyline_;
 };
 
 }  // namespace skitter::sim

@@ -1,6 +1,7 @@
 # The game's logic that needs no GPU: input, scripts, camera, autopilot. Tested on its own.
 add_library(skitter_game_lib STATIC
   autopilot.cpp
+  world_geometry.cpp
   follow_camera.cpp
   input_script.cpp
   input_state.cpp)

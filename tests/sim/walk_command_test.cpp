@@ -70,6 +70,11 @@ struct WalkCase {
   int hz;
 };
 
+// Readable test names in ctest instead of a byte dump.
+void PrintTo(const WalkCase& c, std::ostream* os) {
+  *os << c.legs << " legs, " << c.terrain << ", " << c.path << ", " << c.hz << " Hz";
+}
+
 class WalkQuality : public ::testing::TestWithParam<WalkCase> {};
 
 TEST_P(WalkQuality, FeetHoldNeighboursAlternateBodyKeepsItsHeight) {
@@ -160,5 +165,30 @@ TEST(WalkCommand, BadArgumentsFailWithOneClearLine) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
   }
 }
+
+}  // namespace
+
+namespace {
+
+// The game's demo course over the game's world (hills, the staircase, the ramp, the boxes), steered
+// by the game's autopilot: the simulation-level checks of issue 4.
+class DemoCourse : public ::testing::TestWithParam<int> {};
+
+TEST_P(DemoCourse, FinishesWithoutSlidingOrNeighboursSwingingTogether) {
+  const RunResult r = run_sim("walk --legs " + std::to_string(GetParam()) +
+                              " --terrain world --path demo --seconds 90 --hz 50 --seed 1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json_field(r.out, "course_finished"), "true") << r.out;
+  EXPECT_LT(json_number(r.out, "max_planted_slide"), 1e-3) << r.out;
+  EXPECT_EQ(json_number(r.out, "adjacent_swing_overlaps"), 0.0) << r.out;
+  EXPECT_LE(json_number(r.out, "max_swing_fraction"), 0.5) << r.out;
+  EXPECT_LT(json_number(r.out, "foot_penetration_max"), 1e-3) << r.out;
+  // Over the steps, boxes and hills the body keeps within 10 cm of its rest height above the
+  // planted feet (it lags a little behind each new foothold, through the height dynamics).
+  EXPECT_LT(json_number(r.out, "body_height_error_max"), 0.1) << r.out;
+  EXPECT_EQ(json_field(r.out, "nan"), "false");
+}
+
+INSTANTIATE_TEST_SUITE_P(LegCounts, DemoCourse, ::testing::Values(4, 6, 8));
 
 }  // namespace
