@@ -14,6 +14,7 @@ skitter_add_module(anim
     src/spider_body.cpp
     src/spider_config.cpp
     src/spider_controller.cpp
+    src/spider_rig.cpp
     src/spider_systems.cpp
     src/step_arc.cpp
     src/two_bone_ik.cpp

@@ -1,0 +1,332 @@
+#include "skitter/anim/spider_rig.hpp"
+
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace skitter::anim {
+namespace {
+
+constexpr float kPi = 3.14159265358979f;
+
+using Matrices = std::array<glm::mat4, kMaxRigJoints>;
+
+void ExpectMatNear(const glm::mat4& a, const glm::mat4& b, float tolerance,
+                   const std::string& what) {
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 4; ++r) {
+      EXPECT_NEAR(a[c][r], b[c][r], tolerance) << what << " [" << c << "][" << r << "]";
+    }
+  }
+}
+
+void ExpectVecNear(const glm::vec3& a, const glm::vec3& b, float tolerance,
+                   const std::string& what) {
+  EXPECT_NEAR(glm::length(a - b), 0.0f, tolerance)
+      << what << ": (" << a.x << ", " << a.y << ", " << a.z << ") vs (" << b.x << ", " << b.y
+      << ", " << b.z << ")";
+}
+
+glm::vec3 Translation(const glm::mat4& m) {
+  return glm::vec3(m[3]);
+}
+
+// The leg points in joint order hip, coxa end, knee, foot.
+glm::vec3 LegPoint(const LegChainPose& leg, int k) {
+  switch (k) {
+    case 0:
+      return leg.hip;
+    case 1:
+      return leg.coxa_end;
+    case 2:
+      return leg.knee;
+    default:
+      return leg.foot;
+  }
+}
+
+Matrices Skin(const SpiderRig& rig, const SpiderPose& pose) {
+  Matrices globals{};
+  Matrices skin{};
+  EXPECT_TRUE(compute_joint_globals(rig, pose, globals));
+  compute_skin_matrices(rig, globals, skin);
+  return skin;
+}
+
+TEST(SpiderRig, JointsAreDepthFirstWithNamedParents) {
+  const SpiderRig rig(default_spider_config(4));
+  ASSERT_EQ(rig.joint_count, 2 + 4 * 4);
+  EXPECT_EQ(rig.joint_name(0), "body");
+  EXPECT_EQ(rig.parents[0], -1);
+  EXPECT_EQ(rig.joint_name(1), "head");
+  EXPECT_EQ(rig.parents[1], 0);
+  // Leg 2 takes joints 10..13: coxa on the body, then a chain.
+  EXPECT_EQ(rig_leg_joint(2, LegJoint::coxa), 10);
+  EXPECT_EQ(rig.joint_name(10), "leg2_coxa");
+  EXPECT_EQ(rig.joint_name(11), "leg2_femur");
+  EXPECT_EQ(rig.joint_name(12), "leg2_tibia");
+  EXPECT_EQ(rig.joint_name(13), "leg2_foot");
+  EXPECT_EQ(rig.parents[10], 0);
+  EXPECT_EQ(rig.parents[11], 10);
+  EXPECT_EQ(rig.parents[12], 11);
+  EXPECT_EQ(rig.parents[13], 12);
+  for (int j = 1; j < rig.joint_count; ++j) EXPECT_LT(rig.parents[j], j) << j;
+  EXPECT_EQ(SpiderRig(default_spider_config(8)).joint_count, 34);
+  EXPECT_EQ(rig.parent_indices().size(), 18u);
+}
+
+TEST(SpiderRig, RestPoseStandsOnTheHomePoints) {
+  const SpiderConfig config = default_spider_config(6);
+  const SpiderPose pose = rest_pose(config);
+  EXPECT_EQ(pose.leg_count, 6);
+  ExpectVecNear(pose.body_position, glm::vec3(0.0f), 0.0f, "body");
+  for (int i = 0; i < 6; ++i) {
+    const LegLayout& leg = config.legs[static_cast<std::size_t>(i)];
+    ExpectVecNear(pose.legs[i].hip, leg.hip_local, 1e-6f, "hip");
+    ExpectVecNear(pose.legs[i].foot, leg.home_local, 1e-4f, "foot on home point");
+  }
+}
+
+TEST(SpiderRig, BindPositionsAreTheRestPoseJoints) {
+  const SpiderConfig config = default_spider_config(4);
+  const SpiderRig rig(config);
+  const SpiderPose rest = rest_pose(config);
+  ExpectVecNear(rig.bind_positions[1], glm::vec3(0, 0, 1.1f * 0.22f), 1e-6f, "head");
+  for (int leg = 0; leg < 4; ++leg) {
+    for (int k = 0; k < 4; ++k) {
+      const int j = rig_leg_joint(leg, static_cast<LegJoint>(k));
+      ExpectVecNear(rig.bind_positions[j], LegPoint(rest.legs[leg], k), 0.0f, rig.joint_name(j));
+      ExpectMatNear(rig.inverse_binds[j] * rig.bind_globals[j], glm::mat4(1.0f), 1e-6f,
+                    "inverse bind");
+    }
+  }
+}
+
+TEST(SpiderRig, RestPoseGivesIdentityJointMatrices) {
+  const SpiderConfig config = default_spider_config(8);
+  const SpiderRig rig(config);
+  Matrices globals{};
+  ASSERT_TRUE(compute_joint_globals(rig, rest_pose(config), globals));
+  Matrices skin{};
+  compute_skin_matrices(rig, globals, skin);
+  for (int j = 0; j < rig.joint_count; ++j) {
+    ExpectMatNear(globals[j], rig.bind_globals[j], 1e-6f, rig.joint_name(j) + " global");
+    ExpectMatNear(skin[j], glm::mat4(1.0f), 1e-6f, rig.joint_name(j) + " skin");
+  }
+}
+
+// The whole standing spider moved and turned as one rigid body: every joint matrix is that
+// rigid transform.
+TEST(SpiderRig, RigidlyMovedSpiderGivesTheBodyTransformEverywhere) {
+  const SpiderConfig config = default_spider_config(4);
+  const SpiderRig rig(config);
+  const glm::vec3 position(1.5f, 0.3f, -2.0f);
+  const glm::quat orientation = glm::angleAxis(0.7f, glm::normalize(glm::vec3(0.2f, 1.0f, -0.3f)));
+  SpiderPose pose = rest_pose(config);
+  pose.body_position = position;
+  pose.body_orientation = orientation;
+  for (int i = 0; i < 4; ++i) {
+    LegChainPose& leg = pose.legs[i];
+    leg.hip = position + orientation * leg.hip;
+    leg.coxa_end = position + orientation * leg.coxa_end;
+    leg.knee = position + orientation * leg.knee;
+    leg.foot = position + orientation * leg.foot;
+  }
+  const glm::mat4 expected =
+      glm::translate(glm::mat4(1.0f), position) * glm::mat4_cast(orientation);
+  const Matrices skin = Skin(rig, pose);
+  for (int j = 0; j < rig.joint_count; ++j) {
+    ExpectMatNear(skin[j], expected, 2e-5f, rig.joint_name(j));
+  }
+}
+
+// Leg 0 (front left) with its knee bent further by 30 degrees in the leg plane:
+//
+//        knee                       knee
+//       /    \          ->         /   \___
+//   coxa      \                coxa        foot'
+//              foot            (the tibia turns about the leg plane normal)
+//
+// The coxa and femur stay put; the tibia and foot joints turn by exactly that rotation about
+// the knee.
+TEST(SpiderRig, BentKneeTurnsTheTibiaByTheBendAngle) {
+  const SpiderConfig config = default_spider_config(4);
+  const SpiderRig rig(config);
+  SpiderPose pose = rest_pose(config);
+  LegChainPose& leg = pose.legs[0];
+  // The default leg 0 points 45 degrees left of forward; its plane holds up and that direction.
+  const glm::vec3 outward = glm::normalize(glm::vec3(1, 0, 1));
+  const glm::vec3 plane_normal = glm::normalize(glm::cross(outward, glm::vec3(0, 1, 0)));
+  const float bend = 30.0f * kPi / 180.0f;
+  const glm::quat turn = glm::angleAxis(bend, plane_normal);
+  const glm::vec3 knee = leg.knee;
+  const glm::vec3 bind_foot = leg.foot;
+  leg.foot = knee + turn * (bind_foot - knee);
+
+  const Matrices skin = Skin(rig, pose);
+  ExpectMatNear(skin[rig_leg_joint(0, LegJoint::coxa)], glm::mat4(1.0f), 1e-5f, "coxa");
+  ExpectMatNear(skin[rig_leg_joint(0, LegJoint::femur)], glm::mat4(1.0f), 1e-5f, "femur");
+  const glm::mat4 about_knee = glm::translate(glm::mat4(1.0f), knee) * glm::mat4_cast(turn) *
+                               glm::translate(glm::mat4(1.0f), -knee);
+  ExpectMatNear(skin[rig_leg_joint(0, LegJoint::tibia)], about_knee, 1e-5f, "tibia");
+  ExpectMatNear(skin[rig_leg_joint(0, LegJoint::foot)], about_knee, 1e-5f, "foot");
+  // A point on the mesh's shin, halfway down in the bind pose, lands halfway down the new shin.
+  const glm::vec3 shin = 0.5f * (knee + bind_foot);
+  ExpectVecNear(glm::vec3(skin[rig_leg_joint(0, LegJoint::tibia)] * glm::vec4(shin, 1.0f)),
+                0.5f * (knee + leg.foot), 1e-5f, "shin point");
+  // The other legs did not move.
+  for (int j = rig_leg_joint(1, LegJoint::coxa); j < rig.joint_count; ++j) {
+    ExpectMatNear(skin[j], glm::mat4(1.0f), 1e-6f, rig.joint_name(j));
+  }
+}
+
+// A pose the simulation could produce: the body moved and tilted, each foot somewhere new, legs
+// solved by LegChainJob.
+SpiderPose SolvedPose(const SpiderConfig& config) {
+  SpiderPose pose;
+  pose.leg_count = config.leg_count;
+  pose.body_position = glm::vec3(0.4f, 0.35f, 0.9f);
+  pose.body_orientation = glm::angleAxis(0.3f, glm::normalize(glm::vec3(0.3f, 1.0f, 0.1f)));
+  for (int i = 0; i < config.leg_count; ++i) {
+    LegChainJob job;
+    job.layout = &config.legs[static_cast<std::size_t>(i)];
+    job.body_position = pose.body_position;
+    job.body_orientation = pose.body_orientation;
+    const glm::vec3 offset(0.05f * static_cast<float>(i % 3) - 0.05f, -0.04f,
+                           0.08f * static_cast<float>(i % 2) - 0.03f);
+    job.foot_target = pose.body_position + pose.body_orientation * job.layout->home_local + offset;
+    EXPECT_TRUE(job.Run());
+    pose.legs[static_cast<std::size_t>(i)] = job.output;
+  }
+  return pose;
+}
+
+TEST(SpiderRig, ChildJointsSitAtTheirBindOffsetsFromTheParentGlobal) {
+  const SpiderConfig config = default_spider_config(6);
+  const SpiderRig rig(config);
+  const SpiderPose pose = SolvedPose(config);
+  Matrices globals{};
+  ASSERT_TRUE(compute_joint_globals(rig, pose, globals));
+  for (int j = 1; j < rig.joint_count; ++j) {
+    const int parent = rig.parents[j];
+    const glm::vec3 offset = rig.bind_positions[j] - rig.bind_positions[parent];
+    ExpectVecNear(glm::vec3(globals[parent] * glm::vec4(offset, 1.0f)), Translation(globals[j]),
+                  2e-5f, rig.joint_name(j));
+  }
+}
+
+TEST(SpiderRig, BonesPointAlongThePoseAndBendInTheLegPlane) {
+  const SpiderConfig config = default_spider_config(8);
+  const SpiderRig rig(config);
+  const SpiderPose pose = SolvedPose(config);
+  Matrices globals{};
+  ASSERT_TRUE(compute_joint_globals(rig, pose, globals));
+  const glm::vec3 up = pose.body_orientation * glm::vec3(0, 1, 0);
+  for (int leg = 0; leg < 8; ++leg) {
+    const LegChainPose& chain = pose.legs[leg];
+    const glm::vec3 plane_normal = glm::normalize(glm::cross(chain.coxa_end - chain.hip, up));
+    for (int k = 0; k < 4; ++k) {
+      const int j = rig_leg_joint(leg, static_cast<LegJoint>(k));
+      const glm::mat3 rotation(globals[j]);
+      ExpectVecNear(Translation(globals[j]), LegPoint(chain, k), 1e-6f, rig.joint_name(j));
+      // Orthonormal and proper.
+      ExpectMatNear(glm::mat4(glm::transpose(rotation) * rotation), glm::mat4(1.0f), 1e-5f,
+                    rig.joint_name(j) + " orthonormal");
+      EXPECT_NEAR(glm::determinant(rotation), 1.0f, 1e-5f);
+      if (k == 3) continue;  // the foot has no child
+      const glm::vec3 bind_dir = glm::normalize(rig.bind_positions[j + 1] - rig.bind_positions[j]);
+      const glm::vec3 dir = glm::normalize(LegPoint(chain, k + 1) - LegPoint(chain, k));
+      ExpectVecNear(rotation * bind_dir, dir, 1e-5f, rig.joint_name(j) + " direction");
+      // No twist: the bind leg plane's normal turns onto the current one.
+      const glm::vec3 bind_normal = glm::normalize(glm::cross(
+          rig.bind_positions[j + 1 - k] - rig.bind_positions[j - k], glm::vec3(0, 1, 0)));
+      ExpectVecNear(rotation * bind_normal, plane_normal, 1e-5f, rig.joint_name(j) + " twist");
+    }
+  }
+}
+
+TEST(SpiderRig, HeadFollowsTheBodyRigidly) {
+  const SpiderConfig config = default_spider_config(4);
+  const SpiderRig rig(config);
+  const SpiderPose pose = SolvedPose(config);
+  Matrices globals{};
+  ASSERT_TRUE(compute_joint_globals(rig, pose, globals));
+  const glm::mat4 body =
+      glm::translate(glm::mat4(1.0f), pose.body_position) * glm::mat4_cast(pose.body_orientation);
+  ExpectMatNear(globals[0], body, 1e-6f, "body");
+  ExpectMatNear(globals[1], body * glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 0.242f)), 1e-6f,
+                "head");
+}
+
+TEST(SpiderRig, InvalidConfigThrows) {
+  SpiderConfig config = default_spider_config(4);
+  config.leg_count = 5;
+  EXPECT_THROW(SpiderRig{config}, std::invalid_argument);
+  EXPECT_THROW(rest_pose(config), std::invalid_argument);
+}
+
+TEST(SpiderRig, JointNameOutsideTheRigThrows) {
+  const SpiderRig rig(default_spider_config(4));
+  EXPECT_THROW(rig.joint_name(-1), std::out_of_range);
+  EXPECT_THROW(rig.joint_name(18), std::out_of_range);
+}
+
+TEST(SpiderRig, ShortOutputSpanThrows) {
+  const SpiderConfig config = default_spider_config(4);
+  const SpiderRig rig(config);
+  std::array<glm::mat4, 17> short_out{};
+  EXPECT_THROW(compute_joint_globals(rig, rest_pose(config), short_out), std::invalid_argument);
+  Matrices globals{};
+  EXPECT_THROW(compute_skin_matrices(rig, std::span<const glm::mat4>(globals.data(), 17), globals),
+               std::invalid_argument);
+  EXPECT_THROW(compute_skin_matrices(rig, globals, short_out), std::invalid_argument);
+}
+
+TEST(SpiderRig, PoseWithAnotherLegCountThrows) {
+  const SpiderRig rig(default_spider_config(4));
+  Matrices out{};
+  EXPECT_THROW(compute_joint_globals(rig, rest_pose(default_spider_config(6)), out),
+               std::invalid_argument);
+}
+
+TEST(SpiderRig, NonFinitePoseLeavesTheOutputUntouched) {
+  const SpiderConfig config = default_spider_config(4);
+  const SpiderRig rig(config);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  Matrices out{};
+  out.fill(glm::mat4(2.0f));
+  SpiderPose pose = rest_pose(config);
+  pose.legs[3].knee.y = nan;
+  EXPECT_FALSE(compute_joint_globals(rig, pose, out));
+  pose = rest_pose(config);
+  pose.body_orientation.w = nan;
+  EXPECT_FALSE(compute_joint_globals(rig, pose, out));
+  pose = rest_pose(config);
+  pose.body_position.x = std::numeric_limits<float>::infinity();
+  EXPECT_FALSE(compute_joint_globals(rig, pose, out));
+  for (const glm::mat4& m : out) ExpectMatNear(m, glm::mat4(2.0f), 0.0f, "untouched");
+}
+
+// A collapsed tibia (knee on the foot) has no direction: the bone keeps its bind direction
+// carried by the body, and the result stays finite.
+TEST(SpiderRig, ZeroLengthBoneKeepsItsBindDirection) {
+  const SpiderConfig config = default_spider_config(4);
+  const SpiderRig rig(config);
+  SpiderPose pose = rest_pose(config);
+  pose.legs[1].foot = pose.legs[1].knee;
+  Matrices globals{};
+  ASSERT_TRUE(compute_joint_globals(rig, pose, globals));
+  ExpectMatNear(glm::mat4(glm::mat3(globals[rig_leg_joint(1, LegJoint::tibia)])), glm::mat4(1.0f),
+                1e-6f, "collapsed tibia");
+}
+
+}  // namespace
+}  // namespace skitter::anim
