@@ -13,7 +13,23 @@ jobs=$(nproc 2>/dev/null || echo 2)
 packages=(
   cmake ninja-build g++ pkg-config
   libglm-dev libgtest-dev libgmock-dev libbenchmark-dev libembree-dev
+  libtinygltf-dev libstb-dev nodejs
 )
+
+# The Khronos glTF-Validator (npm, pinned) that the spider asset test runs with node; it lives in
+# the build tree so the test finds it. Without npm the test is skipped.
+gltf_validator_version=2.0.0-dev.3.10
+install_gltf_validator() {
+  if [ -f "$build/npm/node_modules/gltf-validator/package.json" ] &&
+    grep -q "\"version\": \"$gltf_validator_version\"" "$build/npm/node_modules/gltf-validator/package.json"; then
+    return 0
+  fi
+  if ! command -v npm >/dev/null 2>&1; then
+    echo "dev.sh: npm not found: the glTF-Validator test will be skipped (apt-get install npm)" >&2
+    return 0
+  fi
+  npm install --prefix "$build/npm" --no-audit --no-fund "gltf-validator@$gltf_validator_version"
+}
 
 install_packages() {
   local missing=()
@@ -41,6 +57,7 @@ case "${1:-}" in
   test)
     install_packages
     configure_and_build
+    install_gltf_validator
     ctest --test-dir "$build" -j 2 --output-on-failure --timeout 300
     ;;
   run)

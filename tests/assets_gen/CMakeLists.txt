@@ -1,0 +1,32 @@
+find_package(TinyGLTF REQUIRED)
+
+skitter_add_test(skitter_spider_asset_tests SOURCES spider_asset_test.cpp
+  DEPENDS skitter_spider_asset TinyGLTF::TinyGLTF)
+target_compile_definitions(skitter_spider_asset_tests PRIVATE
+  SKITTER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+
+# The committed .glb files are exactly what the generator writes today.
+add_test(NAME spider_assets_byte_identical
+  COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:skitter-spider-gen>
+          -DSOURCE_ASSETS=${PROJECT_SOURCE_DIR}/assets -DOUT_DIR=${CMAKE_BINARY_DIR}/assets_gen
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_assets.cmake)
+
+# The Khronos glTF-Validator finds no errors in them (needs node and the npm package in
+# ${CMAKE_BINARY_DIR}/npm, see cmake/dev.sh; skipped otherwise).
+find_program(SKITTER_NODE node)
+if(SKITTER_NODE)
+  add_test(NAME spider_assets_gltf_validator
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_validator.sh ${SKITTER_NODE}
+            ${CMAKE_BINARY_DIR}/npm/node_modules ${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.mjs
+            ${PROJECT_SOURCE_DIR}/assets/spider_4legs.glb
+            ${PROJECT_SOURCE_DIR}/assets/spider_6legs.glb
+            ${PROJECT_SOURCE_DIR}/assets/spider_8legs.glb)
+  set_tests_properties(spider_assets_gltf_validator PROPERTIES SKIP_RETURN_CODE 77)
+else()
+  message(STATUS "node not found: the glTF-Validator test of the spider assets is not registered")
+endif()
+
+# A CPU preview of the spider mesh (a developer tool: look at the asset without a GPU).
+add_executable(skitter-spider-preview spider_preview.cpp)
+target_link_libraries(skitter-spider-preview PRIVATE skitter_spider_asset PkgConfig::STB)
+skitter_set_warnings(skitter-spider-preview)
