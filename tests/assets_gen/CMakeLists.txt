@@ -4,6 +4,7 @@ skitter_add_test(skitter_spider_asset_tests SOURCES spider_asset_test.cpp
   DEPENDS skitter_spider_asset TinyGLTF::TinyGLTF)
 target_compile_definitions(skitter_spider_asset_tests PRIVATE
   SKITTER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+add_dependencies(skitter_spider_asset_tests skitter-spider-gen)
 
 # The committed .glb files are exactly what the generator writes today.
 add_test(NAME spider_assets_byte_identical
