@@ -1,2 +1,3 @@
 add_subdirectory(sim)
 add_subdirectory(skitter)
+add_subdirectory(spider_asset)
