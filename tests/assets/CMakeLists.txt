@@ -1,0 +1,39 @@
+skitter_add_test(skitter_assets_tests
+  SOURCES
+    animation_sampling_test.cpp
+    bounds_test.cpp
+    gltf_loader_bad_input_test.cpp
+    gltf_loader_test.cpp
+    model_test.cpp
+    scene_pose_test.cpp
+    skinning_test.cpp
+  DEPENDS skitter::assets)
+# stb_image_write makes the PNG for the external-image test.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB_FOR_TESTS REQUIRED IMPORTED_TARGET stb)
+target_link_libraries(skitter_assets_tests PRIVATE PkgConfig::STB_FOR_TESTS)
+
+# libFuzzer target (clang only): cmake -DCMAKE_CXX_COMPILER=clang++ -DSKITTER_BUILD_FUZZERS=ON.
+# The library is rebuilt with the sanitizers from its sources so the loader itself is instrumented.
+option(SKITTER_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+if(SKITTER_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  get_target_property(assets_sources skitter_assets SOURCES)
+  get_target_property(assets_source_dir skitter_assets SOURCE_DIR)
+  list(TRANSFORM assets_sources PREPEND "${assets_source_dir}/")
+  add_executable(skitter_assets_fuzz fuzz/gltf_loader_fuzz.cpp ${assets_sources})
+  target_include_directories(skitter_assets_fuzz PRIVATE ${assets_source_dir}/include)
+  target_link_libraries(skitter_assets_fuzz PRIVATE glm::glm TinyGLTF::TinyGLTF PkgConfig::STB_FOR_TESTS)
+  target_compile_options(skitter_assets_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -g)
+  target_link_options(skitter_assets_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  # The seed corpus: the hand-written seeds plus the shared real models, copied into the build tree
+  # (libFuzzer adds what it finds to the first folder).
+  set(fuzz_corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
+  file(MAKE_DIRECTORY ${fuzz_corpus})
+  file(GLOB fuzz_seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/*.gltf)
+  file(COPY ${fuzz_seeds} DESTINATION ${fuzz_corpus})
+  set(SKITTER_FUZZ_SECONDS 30 CACHE STRING "Seconds the assets_fuzz_smoke test fuzzes for")
+  add_test(NAME assets_fuzz_smoke
+    COMMAND skitter_assets_fuzz ${fuzz_corpus} ${SKITTER_SHARED_DIR}/testdata/models
+            -max_total_time=${SKITTER_FUZZ_SECONDS} -rss_limit_mb=2048 -timeout=10 -max_len=1048576)
+  set_tests_properties(assets_fuzz_smoke PROPERTIES TIMEOUT 600 LABELS fuzz)
+endif()
