@@ -4,6 +4,8 @@
 #   cmake/dev.sh run    build, then run the main job (a skitter-sim walk)
 #   cmake/dev.sh test   build, then run every test with ctest
 #   cmake/dev.sh build  install packages, configure and build only
+#   cmake/dev.sh fuzz   build the glTF loader fuzzer with clang (separate build dir) and run it
+#                       for SKITTER_FUZZ_SECONDS (default 60) as the ctest assets_fuzz_smoke
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -13,6 +15,7 @@ jobs=$(nproc 2>/dev/null || echo 2)
 packages=(
   cmake ninja-build g++ pkg-config
   libglm-dev libgtest-dev libgmock-dev libbenchmark-dev libembree-dev
+  libtinygltf-dev libstb-dev nlohmann-json3-dev clang
 )
 
 install_packages() {
@@ -52,8 +55,18 @@ case "${1:-}" in
     fi
     "$build/bin/skitter-sim" "$@"
     ;;
+  # --- glTF loader fuzzing: its own clang build dir, so the main build keeps its compiler ---------
+  fuzz)
+    install_packages
+    fuzz_build=${SKITTER_FUZZ_BUILD_DIR:-$root/build-fuzz}
+    CXX=clang++ cmake -S "$root" -B "$fuzz_build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DSKITTER_BUILD_FUZZERS=ON -DSKITTER_BUILD_TOOLS=OFF -DSKITTER_BUILD_BENCHMARKS=OFF \
+      -DSKITTER_FUZZ_SECONDS="${SKITTER_FUZZ_SECONDS:-60}"
+    cmake --build "$fuzz_build" -j "$jobs" --target skitter_assets_fuzz
+    ctest --test-dir "$fuzz_build" -R assets_fuzz_smoke --output-on-failure
+    ;;
   *)
-    echo "usage: cmake/dev.sh run|test|build" >&2
+    echo "usage: cmake/dev.sh run|test|build|fuzz" >&2
     exit 2
     ;;
 esac

@@ -17,6 +17,7 @@ target_link_libraries(skitter_assets_tests PRIVATE PkgConfig::STB_FOR_TESTS)
 # The library is rebuilt with the sanitizers from its sources so the loader itself is instrumented.
 option(SKITTER_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 if(SKITTER_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  find_package(TinyGLTF REQUIRED)
   get_target_property(assets_sources skitter_assets SOURCES)
   get_target_property(assets_source_dir skitter_assets SOURCE_DIR)
   list(TRANSFORM assets_sources PREPEND "${assets_source_dir}/")

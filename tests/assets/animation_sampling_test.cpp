@@ -19,12 +19,13 @@ AnimationSampler sampler(std::vector<float> times, std::vector<glm::vec4> values
 }
 
 TEST(AnimationSampling, StepHoldsTheLastKeyAtOrBeforeT) {
-  const auto s = sampler({0, 1, 2}, {{0, 0, 0, 0}, {10, 0, 0, 0}, {20, 0, 0, 0}}, Interpolation::kStep);
+  const auto s =
+      sampler({0, 1, 2}, {{0, 0, 0, 0}, {10, 0, 0, 0}, {20, 0, 0, 0}}, Interpolation::kStep);
   EXPECT_FLOAT_EQ(sample_channel(s, AnimationPath::kTranslation, 0.5f).x, 0.0f);
   EXPECT_FLOAT_EQ(sample_channel(s, AnimationPath::kTranslation, 1.0f).x, 10.0f);
   EXPECT_FLOAT_EQ(sample_channel(s, AnimationPath::kTranslation, 1.99f).x, 10.0f);
-  EXPECT_FLOAT_EQ(sample_channel(s, AnimationPath::kTranslation, 5.0f).x, 20.0f);   // clamped
-  EXPECT_FLOAT_EQ(sample_channel(s, AnimationPath::kTranslation, -1.0f).x, 0.0f);   // clamped
+  EXPECT_FLOAT_EQ(sample_channel(s, AnimationPath::kTranslation, 5.0f).x, 20.0f);  // clamped
+  EXPECT_FLOAT_EQ(sample_channel(s, AnimationPath::kTranslation, -1.0f).x, 0.0f);  // clamped
 }
 
 TEST(AnimationSampling, LinearTranslationLerps) {
@@ -65,15 +66,15 @@ TEST(AnimationSampling, CubicSplineMatchesHandWorkedHermite) {
   //   v0 = 0, out0 = 1, v1 = 1, in1 = 0.
   // At t = 1, s = 0.5: h00 = 0.5, h10 = 0.125, h01 = 0.5, h11 = -0.125
   //   p = 0.5*0 + 2*0.125*1 + 0.5*1 + 2*(-0.125)*0 = 0.75
-  const auto s = sampler({0, 2}, {{9, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0},
-                                  {0, 0, 0, 0}, {1, 0, 0, 0}, {9, 0, 0, 0}},
-                         Interpolation::kCubicSpline);
+  const auto s = sampler(
+      {0, 2}, {{9, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {9, 0, 0, 0}},
+      Interpolation::kCubicSpline);
   EXPECT_NEAR(sample_channel(s, AnimationPath::kTranslation, 1.0f).x, 0.75f, 1e-6f);
   // With in1 = 3 at t = 0.5 (s = 0.25): h10 = 0.140625, h01 = 0.15625, h11 = -0.046875
   //   p = 2*0.140625*1 + 0.15625*1 + 2*(-0.046875)*3 = 0.15625
-  const auto s2 = sampler({0, 2}, {{9, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0},
-                                   {3, 0, 0, 0}, {1, 0, 0, 0}, {9, 0, 0, 0}},
-                          Interpolation::kCubicSpline);
+  const auto s2 = sampler(
+      {0, 2}, {{9, 0, 0, 0}, {0, 0, 0, 0}, {1, 0, 0, 0}, {3, 0, 0, 0}, {1, 0, 0, 0}, {9, 0, 0, 0}},
+      Interpolation::kCubicSpline);
   EXPECT_NEAR(sample_channel(s2, AnimationPath::kTranslation, 0.5f).x, 0.15625f, 1e-6f);
   // The ends are the key values, never the tangents (the 9s).
   EXPECT_FLOAT_EQ(sample_channel(s, AnimationPath::kTranslation, 0.0f).x, 0.0f);
@@ -125,7 +126,9 @@ TEST(AnimationSampling, CesiumManClipMovesJointsWithinItsRange) {
   sample_animation(m, 0, 1.0f, b);
   float max_change = 0.0f;
   for (std::size_t i = 0; i < a.local.size(); ++i) {
-    max_change = std::max(max_change, std::abs(glm::dot(a.local[i].rotation, b.local[i].rotation)) < 0.999f ? 1.0f : 0.0f);
+    max_change = std::max(
+        max_change,
+        std::abs(glm::dot(a.local[i].rotation, b.local[i].rotation)) < 0.999f ? 1.0f : 0.0f);
     ASSERT_NEAR(glm::length(b.local[i].rotation), 1.0f, 1e-5f);
   }
   EXPECT_EQ(max_change, 1.0f);  // half a walk cycle later some joint has turned

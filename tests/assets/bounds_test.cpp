@@ -24,12 +24,14 @@ TEST(Bounds, StaticMeshUsesTheNodeTransform) {
 }
 
 TEST(Bounds, EmptySceneGivesAnEmptyBox) {
-  const Model m = test::load_text(test::GltfBuilder().json(R"("scenes":[{"nodes":[0]}],"nodes":[{}])"));
+  const Model m =
+      test::load_text(test::GltfBuilder().json(R"("scenes":[{"nodes":[0]}],"nodes":[{}])"));
   EXPECT_TRUE(compute_bounds(m, 0, compute_global_transforms(m, 0, make_rest_pose(m))).empty);
 }
 
 TEST(Bounds, BadArgumentsThrow) {
-  const Model m = test::load_text(test::GltfBuilder().json(R"("scenes":[{"nodes":[0]}],"nodes":[{}])"));
+  const Model m =
+      test::load_text(test::GltfBuilder().json(R"("scenes":[{"nodes":[0]}],"nodes":[{}])"));
   EXPECT_THROW(compute_bounds(m, 1, std::vector<glm::mat4>(1)), std::invalid_argument);
   EXPECT_THROW(compute_bounds(m, 0, std::vector<glm::mat4>(3)), std::invalid_argument);
 }
@@ -68,7 +70,7 @@ TEST(Bounds, TwoBoneSkinnedMeshFramesTheSkinnedVertices) {
   b.add(std::vector<float>{2, 0, 0, 0, 0, 0, 1, 0, 0}, test::kFloat, "VEC3");
   b.add(std::vector<std::uint8_t>{0, 1, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0}, test::kUbyte, "VEC4");
   b.add(std::vector<float>{0.5f, 0.5f, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}, test::kFloat, "VEC4");
-  b.add(std::vector<float>{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1,
+  b.add(std::vector<float>{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0,  0, 0, 1,
                            1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -1, 0, 0, 1},
         test::kFloat, "MAT4");
   const Model m = test::load_text(b.json(

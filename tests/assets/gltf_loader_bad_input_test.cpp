@@ -24,7 +24,8 @@ GltfBuilder triangle(std::vector<std::uint16_t> indices = {0, 1, 2}) {
   b.add(indices, kUshort, "SCALAR");
   return b;
 }
-const char* kTriangleMesh = R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}])";
+const char* kTriangleMesh =
+    R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}])";
 
 std::string valid_glb() {
   std::vector<std::uint8_t> bin(36, 0);
@@ -49,10 +50,11 @@ std::string with_animation(const std::vector<float>& times, const std::vector<fl
   GltfBuilder b;
   b.add(times, kFloat, "SCALAR");
   b.add(values, kFloat, "VEC3");
-  return b.json(std::string(R"("nodes":[{}],"animations":[{"channels":[{"sampler":0,"target":)"
-                            R"({"node":0,"path":"translation"}}],"samplers":[{"input":0,"output":1,)"
-                            R"("interpolation":")") +
-                interpolation + R"("}]}])");
+  return b.json(
+      std::string(R"("nodes":[{}],"animations":[{"channels":[{"sampler":0,"target":)"
+                  R"({"node":0,"path":"translation"}}],"samplers":[{"input":0,"output":1,)"
+                  R"("interpolation":")") +
+      interpolation + R"("}]}])");
 }
 
 std::string two_bone_skinned(int joint_index) {
@@ -60,8 +62,9 @@ std::string two_bone_skinned(int joint_index) {
   b.add(std::vector<float>{0, 0, 0}, kFloat, "VEC3");
   b.add(std::vector<std::uint8_t>{static_cast<std::uint8_t>(joint_index), 0, 0, 0}, kUbyte, "VEC4");
   b.add(std::vector<float>{1, 0, 0, 0}, kFloat, "VEC4");
-  return b.json(R"("nodes":[{"mesh":0,"skin":0},{"children":[2]},{}],"skins":[{"joints":[1,2]}],)"
-                R"("meshes":[{"primitives":[{"attributes":{"POSITION":0,"JOINTS_0":1,"WEIGHTS_0":2}}]}])");
+  return b.json(
+      R"("nodes":[{"mesh":0,"skin":0},{"children":[2]},{}],"skins":[{"joints":[1,2]}],)"
+      R"("meshes":[{"primitives":[{"attributes":{"POSITION":0,"JOINTS_0":1,"WEIGHTS_0":2}}]}])");
 }
 
 struct BadCase {
@@ -91,8 +94,11 @@ std::vector<BadCase> bad_cases() {
        "object"},
       {"missing_asset", [] { return std::string(R"({"nodes":[]})"); }, "/asset", "missing"},
       {"rejected_by_tinygltf",
-       [] { return std::string(R"({"asset":{"version":"2.0"},"accessors":[{"count":1,"type":"VEC3"}]})"); }, "/",
-       "invalid glTF"},
+       [] {
+         return std::string(
+             R"({"asset":{"version":"2.0"},"accessors":[{"count":1,"type":"VEC3"}]})");
+       },
+       "/", "invalid glTF"},
       {"truncated_glb", [] { return valid_glb().substr(0, 16); }, "/", "truncated"},
       {"glb_length_past_eof", [] { return valid_glb().substr(0, valid_glb().size() - 8); }, "/",
        "truncated"},
@@ -123,7 +129,9 @@ std::vector<BadCase> bad_cases() {
        [] { return replace(triangle().json(kTriangleMesh), "\"count\":3,", "\"count\":4,"); },
        "/accessors/0/count", "runs past"},
       {"absurd_count",
-       [] { return replace(triangle().json(kTriangleMesh), "\"count\":3,", "\"count\":2147483648,"); },
+       [] {
+         return replace(triangle().json(kTriangleMesh), "\"count\":3,", "\"count\":2147483648,");
+       },
        "/accessors/0/count", "2147483648"},
       {"accessor_offset_past_view",
        [] {
@@ -132,10 +140,15 @@ std::vector<BadCase> bad_cases() {
        },
        "/accessors/0/byteOffset", "no room"},
       {"accessor_missing_buffer_view",
-       [] { return replace(triangle().json(kTriangleMesh), "{\"bufferView\":0,", "{\"bufferView\":9,"); },
+       [] {
+         return replace(triangle().json(kTriangleMesh), "{\"bufferView\":0,", "{\"bufferView\":9,");
+       },
        "/accessors/0/bufferView", "does not exist"},
       {"buffer_view_past_buffer",
-       [] { return replace(triangle().json(kTriangleMesh), "\"byteLength\":36}", "\"byteLength\":400}"); },
+       [] {
+         return replace(triangle().json(kTriangleMesh), "\"byteLength\":36}",
+                        "\"byteLength\":400}");
+       },
        "/bufferViews/0", "runs past"},
       {"byte_stride_too_small",
        [] {
@@ -143,13 +156,21 @@ std::vector<BadCase> bad_cases() {
                         "\"byteLength\":36,\"byteStride\":8}");
        },
        "/bufferViews/0/byteStride", "smaller"},
-      {"index_out_of_range", [] { return triangle({0, 1, 3}).json(kTriangleMesh); },
+      {"index_out_of_range",
+       [] {
+         return triangle({0, 1, 3}).json(kTriangleMesh);
+       },
        "/meshes/0/primitives/0/indices", "out of range"},
       {"bad_component_type",
-       [] { return replace(triangle().json(kTriangleMesh), "\"componentType\":5126", "\"componentType\":5121"); },
+       [] {
+         return replace(triangle().json(kTriangleMesh), "\"componentType\":5126",
+                        "\"componentType\":5121");
+       },
        "/accessors/0", "component type"},
       {"bad_accessor_type",
-       [] { return replace(triangle().json(kTriangleMesh), "\"type\":\"VEC3\"", "\"type\":\"VEC2\""); },
+       [] {
+         return replace(triangle().json(kTriangleMesh), "\"type\":\"VEC3\"", "\"type\":\"VEC2\"");
+       },
        "/accessors/0", "wrong type"},
       {"sparse_accessor",
        [] {
@@ -159,9 +180,7 @@ std::vector<BadCase> bad_cases() {
        },
        "/accessors/0", "sparse"},
       {"missing_position",
-       [] {
-         return triangle().json(R"("meshes":[{"primitives":[{"attributes":{"NORMAL":0}}]}])");
-       },
+       [] { return triangle().json(R"("meshes":[{"primitives":[{"attributes":{"NORMAL":0}}]}])"); },
        "/meshes/0/primitives/0/attributes/POSITION", "missing"},
       {"attribute_count_mismatch",
        [] {
@@ -171,11 +190,14 @@ std::vector<BadCase> bad_cases() {
        },
        "/meshes/0/primitives/0/attributes/NORMAL", "differs"},
       {"accessor_index_out_of_range",
-       [] { return triangle().json(R"("meshes":[{"primitives":[{"attributes":{"POSITION":5}}]}])"); },
+       [] {
+         return triangle().json(R"("meshes":[{"primitives":[{"attributes":{"POSITION":5}}]}])");
+       },
        "/meshes/0/primitives/0/attributes/POSITION", "does not exist"},
       {"material_out_of_range",
        [] {
-         return triangle().json(R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"material":2}]}])");
+         return triangle().json(
+             R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"material":2}]}])");
        },
        "/meshes/0/primitives/0/material", "does not exist"},
       {"texture_out_of_range",
@@ -188,10 +210,14 @@ std::vector<BadCase> bad_cases() {
        "/textures/0/source", "does not exist"},
       {"node_mesh_out_of_range", [] { return GltfBuilder().json(R"("nodes":[{"mesh":0}])"); },
        "/nodes/0/mesh", "does not exist"},
-      {"node_child_out_of_range", [] { return GltfBuilder().json(R"("nodes":[{"children":[4]}])"); },
-       "/nodes/0/children/0", "does not exist"},
+      {"node_child_out_of_range",
+       [] { return GltfBuilder().json(R"("nodes":[{"children":[4]}])"); }, "/nodes/0/children/0",
+       "does not exist"},
       {"node_cycle",
-       [] { return GltfBuilder().json(R"("nodes":[{"children":[1]},{"children":[2]},{"children":[1]}])"); },
+       [] {
+         return GltfBuilder().json(
+             R"("nodes":[{"children":[1]},{"children":[2]},{"children":[1]}])");
+       },
        "/nodes/", "parents"},
       {"node_cycle_without_root",
        [] { return GltfBuilder().json(R"("nodes":[{"children":[1]},{"children":[0]}])"); },
@@ -202,14 +228,17 @@ std::vector<BadCase> bad_cases() {
        [] { return GltfBuilder().json(R"("nodes":[{"children":[2]},{"children":[2]},{}])"); },
        "/nodes/1/children/0", "two parents"},
       {"scene_node_not_root",
-       [] { return GltfBuilder().json(R"("scenes":[{"nodes":[1]}],"nodes":[{"children":[1]},{}])"); },
+       [] {
+         return GltfBuilder().json(R"("scenes":[{"nodes":[1]}],"nodes":[{"children":[1]},{}])");
+       },
        "/scenes/0/nodes/0", "not a root"},
       {"default_scene_out_of_range",
        [] { return GltfBuilder().json(R"("scene":2,"scenes":[{"nodes":[]}])"); }, "/scene",
        "does not exist"},
       {"missing_buffer_file",
        [] {
-         return std::string(R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":12,"uri":"nowhere.bin"}]})");
+         return std::string(
+             R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":12,"uri":"nowhere.bin"}]})");
        },
        "/buffers/0/uri", "missing"},
       {"bogus_data_uri",
@@ -225,7 +254,9 @@ std::vector<BadCase> bad_cases() {
        },
        "/buffers/0/uri", "base64"},
       {"data_uri_length_mismatch",
-       [] { return replace(triangle().json(kTriangleMesh), "\"byteLength\":42,", "\"byteLength\":40,"); },
+       [] {
+         return replace(triangle().json(kTriangleMesh), "\"byteLength\":42,", "\"byteLength\":40,");
+       },
        "/buffers/0/byteLength", "differs"},
       {"buffer_without_uri",
        [] { return std::string(R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":4}]})"); },
@@ -239,10 +270,9 @@ std::vector<BadCase> bad_cases() {
       {"image_too_large",
        [] {
          // A PNG signature and an IHDR chunk claiming 20000 x 1 pixels: rejected before decoding.
-         std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n',
-                                          0,    0,   0,   13,  'I',  'H',  'D',  'R',
-                                          0,    0,   0x4e, 0x20, 0,  0,    0,    1,
-                                          8,    6,   0,   0,   0,    0,    0,    0, 0};
+         std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0,    0, 0,
+                                          13,   'I', 'H', 'D', 'R',  0,    0,    0x4e, 0x20, 0, 0,
+                                          0,    1,   8,   6,   0,    0,    0,    0,    0,    0, 0};
          return GltfBuilder().json(R"("images":[{"uri":"data:image/png;base64,)" +
                                    test::base64(png) + R"("}])");
        },
@@ -263,19 +293,30 @@ std::vector<BadCase> bad_cases() {
        },
        "/skins/0/inverseBindMatrices", "2 joints"},
       {"vertex_joint_past_skin", [] { return two_bone_skinned(5); }, "/nodes/0", "uses joint 5"},
-      {"nan_animation_time", [nan] { return with_animation({0, nan}, {0, 0, 0, 1, 1, 1}, "LINEAR"); },
+      {"nan_animation_time",
+       [nan] {
+         return with_animation({0, nan}, {0, 0, 0, 1, 1, 1}, "LINEAR");
+       },
        "/animations/0/samplers/0/input", "not finite"},
       {"decreasing_animation_time",
-       [] { return with_animation({1, 0}, {0, 0, 0, 1, 1, 1}, "LINEAR"); },
+       [] {
+         return with_animation({1, 0}, {0, 0, 0, 1, 1, 1}, "LINEAR");
+       },
        "/animations/0/samplers/0/input", "decrease"},
       {"output_count_mismatch",
-       [] { return with_animation({0, 1}, {0, 0, 0, 1, 1, 1, 2, 2, 2}, "LINEAR"); },
+       [] {
+         return with_animation({0, 1}, {0, 0, 0, 1, 1, 1, 2, 2, 2}, "LINEAR");
+       },
        "/animations/0/samplers/0/output", "3 values for 2 keys"},
       {"cubic_output_count_mismatch",
-       [] { return with_animation({0, 1}, {0, 0, 0, 1, 1, 1, 2, 2, 2}, "CUBICSPLINE"); },
+       [] {
+         return with_animation({0, 1}, {0, 0, 0, 1, 1, 1, 2, 2, 2}, "CUBICSPLINE");
+       },
        "/animations/0/samplers/0/output", "CUBICSPLINE"},
       {"unknown_interpolation",
-       [] { return with_animation({0, 1}, {0, 0, 0, 1, 1, 1}, "QUADRATIC"); },
+       [] {
+         return with_animation({0, 1}, {0, 0, 0, 1, 1, 1}, "QUADRATIC");
+       },
        "/animations/0/samplers/0/interpolation", "unknown"},
       {"animated_matrix_node",
        [] {
@@ -290,12 +331,17 @@ std::vector<BadCase> bad_cases() {
        },
        "/animations/0/channels/0/sampler", "does not exist"},
       {"required_extension",
-       [] { return GltfBuilder().json(R"("extensionsRequired":["KHR_draco_mesh_compression"],"extensionsUsed":["KHR_draco_mesh_compression"])"); },
+       [] {
+         return GltfBuilder().json(
+             R"("extensionsRequired":["KHR_draco_mesh_compression"],"extensionsUsed":["KHR_draco_mesh_compression"])");
+       },
        "/extensionsRequired/0", "not supported"},
   };
 }
 
-void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const BadCase& c, std::ostream* os) {
+  *os << c.name;
+}
 
 class GltfLoaderBadInput : public ::testing::TestWithParam<BadCase> {};
 
@@ -323,7 +369,8 @@ TEST(GltfLoaderBadFile, MissingFileNamesThePath) {
     load_gltf("/nonexistent/skitter/model.gltf");
     FAIL();
   } catch (const LoadError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/skitter/model.gltf: /: "), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/skitter/model.gltf: /: "),
+              std::string::npos);
   }
 }
 

@@ -28,7 +28,7 @@ TEST(GltfLoaderRealFiles, CesiumManLoadsWithKnownCounts) {
   EXPECT_EQ(m.skins[0].joints.size(), 19u);
   ASSERT_EQ(m.animations.size(), 1u);
   EXPECT_NEAR(m.animations[0].duration(), 2.0f, 1e-4f);  // the README's 2 s walk clip
-  ASSERT_EQ(m.images.size(), 1u);                         // the embedded JPEG
+  ASSERT_EQ(m.images.size(), 1u);                        // the embedded JPEG
   EXPECT_EQ(m.images[0].width, 1024);
   EXPECT_EQ(m.images[0].height, 1024);
   EXPECT_EQ(m.images[0].rgba.size(), 1024u * 1024u * 4u);
@@ -132,11 +132,16 @@ TEST(GltfLoaderHandMade, JointsAndNormalisedWeightsOfEveryType) {
                        Case{"ubyte/ushort-n", kUbyte, kUshort}}) {
     GltfBuilder b;
     b.add(std::vector<float>{0, 0, 0, 1, 0, 0}, kFloat, "VEC3");
-    if (c.joint_type == kUbyte) b.add(std::vector<std::uint8_t>{0, 1, 0, 0, 1, 0, 0, 0}, kUbyte, "VEC4");
-    else b.add(std::vector<std::uint16_t>{0, 1, 0, 0, 1, 0, 0, 0}, kUshort, "VEC4");
-    if (c.weight_type == kFloat) b.add(std::vector<float>{0.25f, 0.25f, 0, 0, 0.5f, 0, 0, 0}, kFloat, "VEC4");
-    if (c.weight_type == kUbyte) b.add(std::vector<std::uint8_t>{64, 64, 0, 0, 255, 0, 0, 0}, kUbyte, "VEC4", true);
-    if (c.weight_type == kUshort) b.add(std::vector<std::uint16_t>{100, 100, 0, 0, 65535, 0, 0, 0}, kUshort, "VEC4", true);
+    if (c.joint_type == kUbyte)
+      b.add(std::vector<std::uint8_t>{0, 1, 0, 0, 1, 0, 0, 0}, kUbyte, "VEC4");
+    else
+      b.add(std::vector<std::uint16_t>{0, 1, 0, 0, 1, 0, 0, 0}, kUshort, "VEC4");
+    if (c.weight_type == kFloat)
+      b.add(std::vector<float>{0.25f, 0.25f, 0, 0, 0.5f, 0, 0, 0}, kFloat, "VEC4");
+    if (c.weight_type == kUbyte)
+      b.add(std::vector<std::uint8_t>{64, 64, 0, 0, 255, 0, 0, 0}, kUbyte, "VEC4", true);
+    if (c.weight_type == kUshort)
+      b.add(std::vector<std::uint16_t>{100, 100, 0, 0, 65535, 0, 0, 0}, kUshort, "VEC4", true);
     const Model m = load_text(b.json(
         R"("meshes":[{"primitives":[{"attributes":{"POSITION":0,"JOINTS_0":1,"WEIGHTS_0":2}}]}])"));
     const Primitive& p = m.meshes[0].primitives[0];
@@ -173,8 +178,8 @@ TEST(GltfLoaderHandMade, AttributesOfEveryKind) {
 }
 
 TEST(GltfLoaderHandMade, MissingInverseBindMatricesAreIdentity) {
-  const Model m = load_text(GltfBuilder().json(
-      R"("nodes":[{"children":[1]},{}],"skins":[{"joints":[0,1]}])"));
+  const Model m =
+      load_text(GltfBuilder().json(R"("nodes":[{"children":[1]},{}],"skins":[{"joints":[0,1]}])"));
   ASSERT_EQ(m.skins[0].inverse_bind_matrices.size(), 2u);
   EXPECT_EQ(m.skins[0].inverse_bind_matrices[0], glm::mat4(1.0f));
   EXPECT_EQ(m.skins[0].inverse_bind_matrices[1], glm::mat4(1.0f));
@@ -200,7 +205,8 @@ TEST(GltfLoaderHandMade, ExternalBufferAndPngImage) {
   std::filesystem::create_directories(dir);
   {
     const float positions[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
-    std::ofstream(dir / "tri.bin", std::ios::binary).write(reinterpret_cast<const char*>(positions), 36);
+    std::ofstream(dir / "tri.bin", std::ios::binary)
+        .write(reinterpret_cast<const char*>(positions), 36);
     // A 2x1 RGB PNG: red, then blue.
     const unsigned char pixels[6] = {255, 0, 0, 0, 0, 255};
     ASSERT_NE(stbi_write_png((dir / "tex.png").string().c_str(), 2, 1, 3, pixels, 6), 0);

@@ -126,6 +126,8 @@ inline std::string make_glb(std::string json, std::vector<std::uint8_t> bin) {
   return out;
 }
 
-inline std::string shared_models_dir() { return std::string(SKITTER_SHARED_DIR) + "/testdata/models"; }
+inline std::string shared_models_dir() {
+  return std::string(SKITTER_SHARED_DIR) + "/testdata/models";
+}
 
 }  // namespace skitter::assets::test

@@ -18,7 +18,9 @@ TEST(Trs, MatrixAppliesScaleThenRotationThenTranslation) {
   EXPECT_NEAR(p.z, 3.0f, 1e-6f);
 }
 
-TEST(Trs, DefaultIsIdentity) { EXPECT_EQ(Trs{}.to_matrix(), glm::mat4(1.0f)); }
+TEST(Trs, DefaultIsIdentity) {
+  EXPECT_EQ(Trs{}.to_matrix(), glm::mat4(1.0f));
+}
 
 TEST(Model, FindNodeByName) {
   Model m;

@@ -17,7 +17,9 @@ const char* kChain =
     R"({"translation":[0,1,0],"rotation":[0,0,0.70710678,0.70710678],"children":[2]},)"
     R"({"translation":[1,0,0]},{"translation":[5,5,5]}])";
 
-glm::vec3 origin_of(const glm::mat4& m) { return glm::vec3(m[3]); }
+glm::vec3 origin_of(const glm::mat4& m) {
+  return glm::vec3(m[3]);
+}
 
 TEST(ScenePose, GlobalTransformsChainParentsBeforeChildren) {
   const Model m = test::load_text(test::GltfBuilder().json(kChain));

@@ -29,7 +29,7 @@ Model two_bone_model(bool with_inverse_bind_matrices) {
   b.add(std::vector<float>{0, 1, 0, 0, 1, 0, 0, 1, 0}, kFloat, "VEC3");
   b.add(std::vector<std::uint8_t>{0, 1, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0}, kUbyte, "VEC4");
   b.add(std::vector<float>{0.5f, 0.5f, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}, kFloat, "VEC4");
-  b.add(std::vector<float>{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1,
+  b.add(std::vector<float>{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0,  0, 0, 1,
                            1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -1, 0, 0, 1},
         kFloat, "MAT4");
   return test::load_text(b.json(
@@ -66,7 +66,8 @@ TEST(Skinning, TwoBoneBlendMatchesHandComputedPositionsAndNormals) {
 TEST(Skinning, MissingInverseBindMatricesMeanIdentity) {
   // IBM(B) = identity: v2 = (1,0,0) goes through T(1) R90: (0,1,0) + (1,0,0) = (1,1,0).
   const Model m = two_bone_model(false);
-  const auto joints = compute_joint_matrices(m, 0, compute_global_transforms(m, 0, make_rest_pose(m)));
+  const auto joints =
+      compute_joint_matrices(m, 0, compute_global_transforms(m, 0, make_rest_pose(m)));
   std::vector<glm::vec3> positions(3);
   skin_vertices_cpu(m.meshes[0].primitives[0], joints, positions, {});
   expect_near(positions[2], {1, 1, 0});
@@ -111,7 +112,8 @@ TEST(Skinning, FoxAtTheBindPoseIsUnchanged) {
   const Model m = load_gltf(test::shared_models_dir() + "/Fox.glb");
   std::vector<glm::mat4> global(m.nodes.size(), glm::mat4(1.0f));
   for (std::size_t j = 0; j < m.skins[0].joints.size(); ++j)
-    global[static_cast<std::size_t>(m.skins[0].joints[j])] = glm::inverse(m.skins[0].inverse_bind_matrices[j]);
+    global[static_cast<std::size_t>(m.skins[0].joints[j])] =
+        glm::inverse(m.skins[0].inverse_bind_matrices[j]);
   const auto joints = compute_joint_matrices(m, 0, global);
   const Primitive& p = m.meshes[0].primitives[0];
   std::vector<glm::vec3> positions(p.positions.size());
@@ -128,9 +130,11 @@ TEST(Skinning, BadArgumentsThrow) {
   EXPECT_THROW(compute_joint_matrices(m, 3, global), std::invalid_argument);
   EXPECT_THROW(compute_joint_matrices(m, 0, std::vector<glm::mat4>(1)), std::invalid_argument);
   std::vector<glm::vec3> positions(3), wrong(2);
-  EXPECT_THROW(skin_vertices_cpu(m.meshes[0].primitives[0], one, positions, {}), std::invalid_argument);
+  EXPECT_THROW(skin_vertices_cpu(m.meshes[0].primitives[0], one, positions, {}),
+               std::invalid_argument);
   const auto joints = compute_joint_matrices(m, 0, global);
-  EXPECT_THROW(skin_vertices_cpu(m.meshes[0].primitives[0], joints, wrong, {}), std::invalid_argument);
+  EXPECT_THROW(skin_vertices_cpu(m.meshes[0].primitives[0], joints, wrong, {}),
+               std::invalid_argument);
   EXPECT_THROW(skin_vertices_cpu(Primitive{}, joints, {}, {}), std::invalid_argument);
 }
 

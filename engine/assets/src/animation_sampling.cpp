@@ -20,7 +20,8 @@ glm::vec4 slerp(const glm::vec4& a, glm::vec4 b, float s) {
     b = -b;
     cos_theta = -cos_theta;
   }
-  if (cos_theta > 0.9995f) return normalize_quat(a + s * (b - a));  // nearly equal: nlerp is exact enough
+  if (cos_theta > 0.9995f)
+    return normalize_quat(a + s * (b - a));  // nearly equal: nlerp is exact enough
   const float theta = std::acos(std::min(cos_theta, 1.0f));
   const float sin_theta = std::sin(theta);
   return (std::sin((1.0f - s) * theta) * a + std::sin(s * theta) * b) / sin_theta;
@@ -36,7 +37,9 @@ glm::vec4 sample_channel(const AnimationSampler& sampler, AnimationPath path, fl
     throw std::invalid_argument("sample_channel: sampler has " + std::to_string(times.size()) +
                                 " keys and " + std::to_string(sampler.values.size()) + " values");
   // The key value itself (the middle of in-tangent, value, out-tangent for cubic splines).
-  const auto value = [&](std::size_t key) { return sampler.values[key * per_key + (cubic ? 1 : 0)]; };
+  const auto value = [&](std::size_t key) {
+    return sampler.values[key * per_key + (cubic ? 1 : 0)];
+  };
   const bool rotation = path == AnimationPath::kRotation;
   const auto finish = [&](const glm::vec4& v) { return rotation ? normalize_quat(v) : v; };
 

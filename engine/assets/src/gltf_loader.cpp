@@ -123,8 +123,8 @@ void check_json_depth(std::string_view json, const Context& ctx) {
       in_string = true;
     } else if (ch == '[' || ch == '{') {
       if (++depth > ctx.limits.max_json_depth)
-        ctx.fail("/", "JSON nests deeper than " + std::to_string(ctx.limits.max_json_depth) +
-                          " levels");
+        ctx.fail("/",
+                 "JSON nests deeper than " + std::to_string(ctx.limits.max_json_depth) + " levels");
     } else if (ch == ']' || ch == '}') {
       --depth;
     }
@@ -133,7 +133,9 @@ void check_json_depth(std::string_view json, const Context& ctx) {
 
 // --- URIs: data URIs and external files, checked with JSON pointers before tinygltf loads them --
 
-bool is_data_uri(std::string_view uri) { return uri.rfind("data:", 0) == 0; }
+bool is_data_uri(std::string_view uri) {
+  return uri.rfind("data:", 0) == 0;
+}
 
 std::string url_decode(std::string_view s) {
   auto hex = [](char c) -> int {
@@ -179,8 +181,7 @@ bool data_uri_size(std::string_view uri, std::size_t& out_size, std::string& rea
     }
   }
   if (payload.size() % 4 != 0) {
-    reason = "data URI base64 length " + std::to_string(payload.size()) +
-             " is not a multiple of 4";
+    reason = "data URI base64 length " + std::to_string(payload.size()) + " is not a multiple of 4";
     return false;
   }
   out_size = payload.size() / 4 * 3 - padding;
@@ -213,9 +214,9 @@ bool external_file_size(const std::filesystem::path& path, std::size_t& out_size
 void precheck_shape(const nlohmann::json& doc, const Context& ctx) {
   const auto asset = doc.find("asset");
   if (asset == doc.end() || !asset->is_object()) ctx.fail("/asset", "asset object is missing");
-  for (const char* name : {"accessors", "animations", "buffers", "bufferViews", "cameras", "images",
-                           "materials", "meshes", "nodes", "samplers", "scenes", "skins",
-                           "textures"}) {
+  for (const char* name :
+       {"accessors", "animations", "buffers", "bufferViews", "cameras", "images", "materials",
+        "meshes", "nodes", "samplers", "scenes", "skins", "textures"}) {
     const auto it = doc.find(name);
     if (it == doc.end()) continue;
     if (!it->is_array()) ctx.fail(std::string("/") + name, "must be an array");
@@ -296,7 +297,9 @@ bool fs_file_exists(const std::string& path, void* user) {
   return std::filesystem::is_regular_file(path, ec);
 }
 
-std::string fs_expand(const std::string& path, void*) { return path; }
+std::string fs_expand(const std::string& path, void*) {
+  return path;
+}
 
 bool fs_read(std::vector<unsigned char>* out, std::string* err, const std::string& path,
              void* user) {
@@ -456,7 +459,8 @@ struct AccessorView {
 
   float component(std::size_t i, int k) const {
     if (data == nullptr) return 0.0f;
-    const unsigned char* p = data + i * stride + static_cast<std::size_t>(k) * component_size(component_type);
+    const unsigned char* p =
+        data + i * stride + static_cast<std::size_t>(k) * component_size(component_type);
     switch (component_type) {
       case TINYGLTF_COMPONENT_TYPE_FLOAT: {
         float v;
@@ -486,7 +490,8 @@ struct AccessorView {
 
   std::uint32_t unsigned_component(std::size_t i, int k) const {
     if (data == nullptr) return 0;
-    const unsigned char* p = data + i * stride + static_cast<std::size_t>(k) * component_size(component_type);
+    const unsigned char* p =
+        data + i * stride + static_cast<std::size_t>(k) * component_size(component_type);
     switch (component_type) {
       case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
         return *p;
@@ -547,8 +552,8 @@ AccessorView Converter::view(int accessor_index, const std::string& referrer,
   if (std::find(types.begin(), types.end(), a.type) == types.end()) {
     std::string allowed;
     for (int t : types) allowed += (allowed.empty() ? "" : " or ") + type_name(t);
-    ctx_.fail(where, "wrong type " + type_name(a.type) + " for " + usage + " (allowed: " +
-                         allowed + ")");
+    ctx_.fail(where,
+              "wrong type " + type_name(a.type) + " for " + usage + " (allowed: " + allowed + ")");
   }
   const bool rule_ok = std::any_of(rules.begin(), rules.end(), [&](const ComponentRule& r) {
     return r.component_type == a.componentType && r.normalized == a.normalized;
@@ -679,8 +684,8 @@ void Converter::convert_nodes(Model& m) {
       const int child = children[k];
       const std::string where = ptr("nodes", i) + "/children/" + std::to_string(k);
       if (child < 0 || static_cast<std::size_t>(child) >= n)
-        ctx_.fail(where, "node " + std::to_string(child) + " does not exist (" +
-                             std::to_string(n) + " nodes)");
+        ctx_.fail(where, "node " + std::to_string(child) + " does not exist (" + std::to_string(n) +
+                             " nodes)");
       if (static_cast<std::size_t>(child) == i) ctx_.fail(where, "node is its own child (cycle)");
       auto& c = m.nodes[static_cast<std::size_t>(child)];
       if (c.parent >= 0)
@@ -740,8 +745,8 @@ void Converter::convert_images(Model& m) {
     std::size_t size = 0;
     if (src.bufferView >= 0) {
       if (static_cast<std::size_t>(src.bufferView) >= g_.bufferViews.size())
-        ctx_.fail(where + "/bufferView", "bufferView " + std::to_string(src.bufferView) +
-                                             " does not exist");
+        ctx_.fail(where + "/bufferView",
+                  "bufferView " + std::to_string(src.bufferView) + " does not exist");
       const auto& bv = g_.bufferViews[static_cast<std::size_t>(src.bufferView)];
       data = g_.buffers[static_cast<std::size_t>(bv.buffer)].data.data() + bv.byteOffset;
       size = bv.byteLength;
@@ -769,15 +774,16 @@ void Converter::convert_images(Model& m) {
     image.name = src.name;
     image.width = w;
     image.height = h;
-    image.rgba.assign(pixels, pixels + static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
+    image.rgba.assign(pixels,
+                      pixels + static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 4);
     stbi_image_free(pixels);
     m.images.push_back(std::move(image));
   }
   for (std::size_t i = 0; i < g_.textures.size(); ++i) {
     const int source = g_.textures[i].source;
     if (source >= 0 && static_cast<std::size_t>(source) >= m.images.size())
-      ctx_.fail(ptr("textures", i) + "/source", "image " + std::to_string(source) +
-                                                    " does not exist");
+      ctx_.fail(ptr("textures", i) + "/source",
+                "image " + std::to_string(source) + " does not exist");
     m.textures.push_back(Texture{source < 0 ? -1 : source});
   }
 }
@@ -818,8 +824,8 @@ void Converter::convert_meshes(Model& m) {
       if (mode > 6) ctx_.fail(where + "/mode", "mode " + std::to_string(mode) + " is not 0..6");
       p.mode = static_cast<PrimitiveMode>(mode);
       if (src.material >= 0 && static_cast<std::size_t>(src.material) >= m.materials.size())
-        ctx_.fail(where + "/material", "material " + std::to_string(src.material) +
-                                           " does not exist");
+        ctx_.fail(where + "/material",
+                  "material " + std::to_string(src.material) + " does not exist");
       p.material = src.material < 0 ? -1 : src.material;
       const auto attribute = [&](const char* name) -> int {
         const auto it = src.attributes.find(name);
@@ -828,8 +834,8 @@ void Converter::convert_meshes(Model& m) {
       const std::string attr_where = where + "/attributes/";
       const int position_index = attribute("POSITION");
       if (position_index < 0) ctx_.fail(attr_where + "POSITION", "POSITION attribute is missing");
-      const AccessorView pos = view(position_index, attr_where + "POSITION", "POSITION",
-                                    {TINYGLTF_TYPE_VEC3}, {kFloat});
+      const AccessorView pos =
+          view(position_index, attr_where + "POSITION", "POSITION", {TINYGLTF_TYPE_VEC3}, {kFloat});
       const std::size_t n = pos.count;
       p.positions.resize(n);
       for (std::size_t i = 0; i < n; ++i) {
@@ -858,11 +864,11 @@ void Converter::convert_meshes(Model& m) {
       if (auto v = optional_view("TANGENT", {TINYGLTF_TYPE_VEC4}, {kFloat}); v.count > 0) {
         p.tangents.resize(n);
         for (std::size_t i = 0; i < n; ++i)
-          p.tangents[i] = glm::vec4(v.component(i, 0), v.component(i, 1), v.component(i, 2),
-                                    v.component(i, 3));
+          p.tangents[i] =
+              glm::vec4(v.component(i, 0), v.component(i, 1), v.component(i, 2), v.component(i, 3));
       }
-      if (auto v = optional_view("TEXCOORD_0", {TINYGLTF_TYPE_VEC2},
-                                 {kFloat, kUbyteNorm, kUshortNorm});
+      if (auto v =
+              optional_view("TEXCOORD_0", {TINYGLTF_TYPE_VEC2}, {kFloat, kUbyteNorm, kUshortNorm});
           v.count > 0) {
         p.uvs.resize(n);
         for (std::size_t i = 0; i < n; ++i)
@@ -878,8 +884,8 @@ void Converter::convert_meshes(Model& m) {
       }
       const AccessorView joints =
           optional_view("JOINTS_0", {TINYGLTF_TYPE_VEC4}, {kUbyte, kUshort});
-      const AccessorView weights = optional_view("WEIGHTS_0", {TINYGLTF_TYPE_VEC4},
-                                                 {kFloat, kUbyteNorm, kUshortNorm});
+      const AccessorView weights =
+          optional_view("WEIGHTS_0", {TINYGLTF_TYPE_VEC4}, {kFloat, kUbyteNorm, kUshortNorm});
       if ((joints.count > 0) != (weights.count > 0))
         ctx_.fail(attr_where + (joints.count > 0 ? "JOINTS_0" : "WEIGHTS_0"),
                   "JOINTS_0 and WEIGHTS_0 must come together");
@@ -893,8 +899,8 @@ void Converter::convert_meshes(Model& m) {
           for (int k = 0; k < 4; ++k) {
             j[k] = static_cast<std::uint16_t>(joints.unsigned_component(i, k));
             if (!(w[k] >= 0.0f) || !std::isfinite(w[k]))
-              ctx_.fail(attr_where + "WEIGHTS_0", "weight " + std::to_string(k) +
-                                                      " of vertex " + std::to_string(i) +
+              ctx_.fail(attr_where + "WEIGHTS_0", "weight " + std::to_string(k) + " of vertex " +
+                                                      std::to_string(i) +
                                                       " is negative or not finite");
           }
           // Exporters leave sums like 0.19..0.99 (CesiumMan); the spec wants exactly 1.
@@ -917,11 +923,10 @@ void Converter::convert_meshes(Model& m) {
         for (std::size_t i = 0; i < idx.count; ++i) {
           const std::uint32_t value = idx.unsigned_component(i, 0);
           if (value >= n)
-            ctx_.fail(where + "/indices", "index " + std::to_string(value) + " at element " +
-                                              std::to_string(i) + " of accessor " +
-                                              std::to_string(src.indices) +
-                                              " is out of range for " + std::to_string(n) +
-                                              " vertices");
+            ctx_.fail(where + "/indices",
+                      "index " + std::to_string(value) + " at element " + std::to_string(i) +
+                          " of accessor " + std::to_string(src.indices) + " is out of range for " +
+                          std::to_string(n) + " vertices");
           p.indices[i] = value;
         }
       } else {
@@ -944,8 +949,8 @@ void Converter::convert_skins(Model& m) {
     for (std::size_t k = 0; k < src.joints.size(); ++k) {
       const int j = src.joints[k];
       if (j < 0 || static_cast<std::size_t>(j) >= m.nodes.size())
-        ctx_.fail(where + "/joints/" + std::to_string(k), "node " + std::to_string(j) +
-                                                               " does not exist");
+        ctx_.fail(where + "/joints/" + std::to_string(k),
+                  "node " + std::to_string(j) + " does not exist");
       skin.joints.push_back(j);
     }
     if (src.skeleton >= 0 && static_cast<std::size_t>(src.skeleton) >= m.nodes.size())
@@ -1006,8 +1011,8 @@ void Converter::convert_animations(Model& m) {
       const auto& ch = src.channels[ci];
       const std::string ch_where = where + "/channels/" + std::to_string(ci);
       if (ch.sampler < 0 || static_cast<std::size_t>(ch.sampler) >= src.samplers.size())
-        ctx_.fail(ch_where + "/sampler", "sampler " + std::to_string(ch.sampler) +
-                                             " does not exist");
+        ctx_.fail(ch_where + "/sampler",
+                  "sampler " + std::to_string(ch.sampler) + " does not exist");
       AnimationPath path;
       if (ch.target_path == "translation") {
         path = AnimationPath::kTranslation;
@@ -1022,8 +1027,8 @@ void Converter::convert_animations(Model& m) {
       }
       if (ch.target_node < 0) continue;  // no target: the spec says ignore it
       if (static_cast<std::size_t>(ch.target_node) >= m.nodes.size())
-        ctx_.fail(ch_where + "/target/node", "node " + std::to_string(ch.target_node) +
-                                                 " does not exist");
+        ctx_.fail(ch_where + "/target/node",
+                  "node " + std::to_string(ch.target_node) + " does not exist");
       if (m.nodes[static_cast<std::size_t>(ch.target_node)].has_matrix)
         ctx_.fail(ch_where + "/target/node", "animated node " + std::to_string(ch.target_node) +
                                                  " has a matrix (glTF requires TRS)");
@@ -1046,8 +1051,8 @@ void Converter::convert_animations(Model& m) {
       } else {
         ctx_.fail(s_where + "/interpolation", "unknown interpolation '" + s.interpolation + "'");
       }
-      const AccessorView input = view(s.input, s_where + "/input", "animation input",
-                                      {TINYGLTF_TYPE_SCALAR}, {kFloat});
+      const AccessorView input =
+          view(s.input, s_where + "/input", "animation input", {TINYGLTF_TYPE_SCALAR}, {kFloat});
       out.times.resize(input.count);
       for (std::size_t k = 0; k < input.count; ++k) {
         const float t = input.component(k, 0);
@@ -1066,10 +1071,9 @@ void Converter::convert_animations(Model& m) {
                      {TINYGLTF_TYPE_VEC3}, {kFloat});
       const std::size_t per_key = out.interpolation == Interpolation::kCubicSpline ? 3 : 1;
       if (output.count / per_key != input.count || output.count % per_key != 0)
-        ctx_.fail(s_where + "/output",
-                  "output has " + std::to_string(output.count) + " values for " +
-                      std::to_string(input.count) + " keys" +
-                      (per_key == 3 ? " (CUBICSPLINE needs 3 per key)" : ""));
+        ctx_.fail(s_where + "/output", "output has " + std::to_string(output.count) +
+                                           " values for " + std::to_string(input.count) + " keys" +
+                                           (per_key == 3 ? " (CUBICSPLINE needs 3 per key)" : ""));
       out.values.resize(output.count);
       for (std::size_t k = 0; k < output.count; ++k) {
         glm::vec4 v(output.component(k, 0), output.component(k, 1), output.component(k, 2),

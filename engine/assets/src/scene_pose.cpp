@@ -19,7 +19,8 @@ glm::mat4 local_matrix(const Model& model, const Pose& pose, int node_index) {
                                 " or pose size " + std::to_string(pose.local.size()) +
                                 " does not fit the model");
   const Node& node = model.nodes[static_cast<std::size_t>(node_index)];
-  return node.has_matrix ? node.matrix : pose.local[static_cast<std::size_t>(node_index)].to_matrix();
+  return node.has_matrix ? node.matrix
+                         : pose.local[static_cast<std::size_t>(node_index)].to_matrix();
 }
 
 void order_scene_nodes(Model& model) {
@@ -47,8 +48,8 @@ void order_scene_nodes(Model& model) {
 void compute_global_transforms(const Model& model, int scene_index, const Pose& pose,
                                std::span<glm::mat4> out_global) {
   if (scene_index < 0 || static_cast<std::size_t>(scene_index) >= model.scenes.size())
-    throw std::invalid_argument("compute_global_transforms: scene " +
-                                std::to_string(scene_index) + " does not exist");
+    throw std::invalid_argument("compute_global_transforms: scene " + std::to_string(scene_index) +
+                                " does not exist");
   if (pose.local.size() != model.nodes.size() || out_global.size() != model.nodes.size())
     throw std::invalid_argument("compute_global_transforms: pose and output need " +
                                 std::to_string(model.nodes.size()) + " entries");

@@ -64,7 +64,8 @@ void skin_vertices_cpu(const Primitive& primitive, std::span<const glm::mat4> jo
     }
     out_positions[i] = glm::vec3(blended * glm::vec4(primitive.positions[i], 1.0f));
     if (with_normals) {
-      // Normals use the inverse transpose, so non-uniform scale in a joint keeps them perpendicular.
+      // Normals use the inverse transpose, so non-uniform scale in a joint keeps them
+      // perpendicular.
       const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(blended)));
       const glm::vec3 nrm = normal_matrix * primitive.normals[i];
       const float len = glm::length(nrm);

@@ -12,7 +12,7 @@ namespace {
 
 skitter::assets::LoadLimits fuzz_limits() {
   skitter::assets::LoadLimits limits;
-  limits.max_image_side = 1024;                     // keep a single run's decode small
+  limits.max_image_side = 1024;  // keep a single run's decode small
   limits.max_accessor_elements = std::size_t{1} << 20;
   return limits;
 }

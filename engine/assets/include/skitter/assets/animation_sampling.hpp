@@ -6,9 +6,9 @@
 
 namespace skitter::assets {
 
-// Samples every channel of animation `animation_index` at `time_seconds` and overwrites the targeted
-// components of pose.local (others stay as they are, so start from make_rest_pose()).
-// Time is clamped to [start_time, end_time]; loop by passing fmod(t, duration) yourself.
+// Samples every channel of animation `animation_index` at `time_seconds` and overwrites the
+// targeted components of pose.local (others stay as they are, so start from make_rest_pose()). Time
+// is clamped to [start_time, end_time]; loop by passing fmod(t, duration) yourself.
 //  - kStep: the value of the last key at or before t.
 //  - kLinear: lerp for translation/scale, shortest-path slerp for rotations.
 //  - kCubicSpline: glTF's cubic Hermite spline, tangents scaled by the key interval; rotations

@@ -23,6 +23,7 @@ struct Aabb {
 // Static meshes use global(node) * position. Skinned meshes (node with a skin and a skinned
 // primitive) are skinned on the CPU with their joint matrices, computed from global_transforms, so
 // an animated pose is framed correctly. global_transforms comes from compute_global_transforms.
-Aabb compute_bounds(const Model& model, int scene_index, std::span<const glm::mat4> global_transforms);
+Aabb compute_bounds(const Model& model, int scene_index,
+                    std::span<const glm::mat4> global_transforms);
 
 }  // namespace skitter::assets

@@ -46,14 +46,14 @@ enum class PrimitiveMode : int {
 // One draw: every non-empty attribute array has positions.size() elements.
 struct Primitive {
   std::vector<glm::vec3> positions;
-  std::vector<glm::vec3> normals;        // empty when the file has none
-  std::vector<glm::vec4> tangents;       // xyz direction, w handedness (+1 or -1)
-  std::vector<glm::vec2> uvs;            // TEXCOORD_0, normalised integers converted to [0,1]
-  std::vector<glm::vec4> colors;         // COLOR_0 as RGBA (alpha 1 for VEC3 colours)
-  std::vector<glm::u16vec4> joints;      // JOINTS_0, indices into the node's Skin::joints
-  std::vector<glm::vec4> weights;        // WEIGHTS_0, normalised at load to sum to 1
-  std::vector<std::uint32_t> indices;    // always filled: 0..n-1 for a non-indexed primitive
-  int material = -1;                     // index into Model::materials, -1 = default material
+  std::vector<glm::vec3> normals;      // empty when the file has none
+  std::vector<glm::vec4> tangents;     // xyz direction, w handedness (+1 or -1)
+  std::vector<glm::vec2> uvs;          // TEXCOORD_0, normalised integers converted to [0,1]
+  std::vector<glm::vec4> colors;       // COLOR_0 as RGBA (alpha 1 for VEC3 colours)
+  std::vector<glm::u16vec4> joints;    // JOINTS_0, indices into the node's Skin::joints
+  std::vector<glm::vec4> weights;      // WEIGHTS_0, normalised at load to sum to 1
+  std::vector<std::uint32_t> indices;  // always filled: 0..n-1 for a non-indexed primitive
+  int material = -1;                   // index into Model::materials, -1 = default material
   PrimitiveMode mode = PrimitiveMode::kTriangles;
 
   bool is_skinned() const { return !joints.empty() && !weights.empty(); }
