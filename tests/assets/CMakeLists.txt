@@ -26,15 +26,15 @@ if(SKITTER_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   target_link_libraries(skitter_assets_fuzz PRIVATE glm::glm TinyGLTF::TinyGLTF PkgConfig::STB_FOR_TESTS)
   target_compile_options(skitter_assets_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -g)
   target_link_options(skitter_assets_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
-  # The seed corpus: the hand-written seeds plus the shared real models, copied into the build tree
-  # (libFuzzer adds what it finds to the first folder).
+  # The seed corpus: the small hand-written seeds copied into the build tree (libFuzzer adds what it
+  # finds there). The real models are left out on purpose: at 0.6 MB each they slow runs ~100x.
   set(fuzz_corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
   file(MAKE_DIRECTORY ${fuzz_corpus})
   file(GLOB fuzz_seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/*.gltf)
   file(COPY ${fuzz_seeds} DESTINATION ${fuzz_corpus})
   set(SKITTER_FUZZ_SECONDS 30 CACHE STRING "Seconds the assets_fuzz_smoke test fuzzes for")
   add_test(NAME assets_fuzz_smoke
-    COMMAND skitter_assets_fuzz ${fuzz_corpus} ${SKITTER_SHARED_DIR}/testdata/models
-            -max_total_time=${SKITTER_FUZZ_SECONDS} -rss_limit_mb=2048 -timeout=10 -max_len=1048576)
+    COMMAND skitter_assets_fuzz ${fuzz_corpus}
+            -max_total_time=${SKITTER_FUZZ_SECONDS} -rss_limit_mb=2048 -timeout=10 -max_len=65536)
   set_tests_properties(assets_fuzz_smoke PROPERTIES TIMEOUT 600 LABELS fuzz)
 endif()
