@@ -2,8 +2,10 @@
 # One entry point for a fresh Debian 12 machine: installs the apt packages Skitter needs,
 # configures and builds, then runs the requested job.
 #   cmake/dev.sh run    build, then run the main job (a skitter-sim walk)
-#   cmake/dev.sh test   build, then run every test with ctest
+#   cmake/dev.sh test   build, then run every test with ctest, then the glTF loader fuzzer (60 s)
 #   cmake/dev.sh build  install packages, configure and build only
+#   cmake/dev.sh fuzz   build the glTF loader fuzzer with clang (separate build dir) and run it
+#                       for SKITTER_FUZZ_SECONDS (default 60) as the ctest assets_fuzz_smoke
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -13,7 +15,7 @@ jobs=$(nproc 2>/dev/null || echo 2)
 packages=(
   cmake ninja-build g++ pkg-config
   libglm-dev libgtest-dev libgmock-dev libbenchmark-dev libembree-dev
-  libtinygltf-dev libstb-dev nodejs
+  libtinygltf-dev libstb-dev nlohmann-json3-dev clang nodejs
 )
 
 # The Khronos glTF-Validator (npm, pinned) that the spider asset test runs with node; it lives in
@@ -51,6 +53,17 @@ configure_and_build() {
   cmake --build "$build" -j "$jobs"
 }
 
+# The glTF loader's libFuzzer target, in its own clang build dir so the main build keeps its
+# compiler; runs for SKITTER_FUZZ_SECONDS (default 60) as the ctest assets_fuzz_smoke.
+run_fuzz_smoke() {
+  local fuzz_build=${SKITTER_FUZZ_BUILD_DIR:-$root/build-fuzz}
+  CXX=clang++ cmake -S "$root" -B "$fuzz_build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DSKITTER_BUILD_FUZZERS=ON -DSKITTER_BUILD_TOOLS=OFF -DSKITTER_BUILD_BENCHMARKS=OFF \
+    -DSKITTER_FUZZ_SECONDS="${SKITTER_FUZZ_SECONDS:-60}"
+  cmake --build "$fuzz_build" -j "$jobs" --target skitter_assets_fuzz
+  ctest --test-dir "$fuzz_build" -R assets_fuzz_smoke --output-on-failure
+}
+
 case "${1:-}" in
   build)
     install_packages
@@ -61,6 +74,7 @@ case "${1:-}" in
     configure_and_build
     install_gltf_validator
     SKITTER_REQUIRE_GLTF_VALIDATOR=1 ctest --test-dir "$build" -j 2 --output-on-failure --timeout 300
+    run_fuzz_smoke
     ;;
   run)
     install_packages
@@ -71,8 +85,12 @@ case "${1:-}" in
     fi
     "$build/bin/skitter-sim" "$@"
     ;;
+  fuzz)
+    install_packages
+    run_fuzz_smoke
+    ;;
   *)
-    echo "usage: cmake/dev.sh run|test|build" >&2
+    echo "usage: cmake/dev.sh run|test|build|fuzz" >&2
     exit 2
     ;;
 esac
