@@ -21,10 +21,15 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(SkitterTargets)
+include(SkitterPackage)
+include(SkitterDocs)
 
 find_package(glm REQUIRED)
 
 add_subdirectory(engine)
+# After every module: skitter::engine, <skitter/version.hpp>, install rules and export().
+skitter_export_package()
+skitter_add_docs()
 if(SKITTER_BUILD_TOOLS)
   add_subdirectory(game)
 endif()

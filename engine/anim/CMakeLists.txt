@@ -17,4 +17,25 @@ skitter_add_module(anim
     src/spider_systems.cpp
     src/step_arc.cpp
     src/two_bone_ik.cpp
+  HEADERS
+    include/skitter/anim.hpp
+    include/skitter/anim/dynamics_batch.hpp
+    include/skitter/anim/dynamics_coefficients.hpp
+    include/skitter/anim/dynamics_params.hpp
+    include/skitter/anim/fabrik.hpp
+    include/skitter/anim/gait.hpp
+    include/skitter/anim/landing_prediction.hpp
+    include/skitter/anim/leg_chain.hpp
+    include/skitter/anim/leg_fix.hpp
+    include/skitter/anim/plane_fit.hpp
+    include/skitter/anim/rotation_dynamics.hpp
+    include/skitter/anim/second_order_dynamics.hpp
+    include/skitter/anim/spider.hpp
+    include/skitter/anim/spider_body.hpp
+    include/skitter/anim/spider_config.hpp
+    include/skitter/anim/spider_controller.hpp
+    include/skitter/anim/spider_systems.hpp
+    include/skitter/anim/step_arc.hpp
+    include/skitter/anim/two_bone_ik.hpp
+  PACKAGES glm
   DEPENDS skitter::core skitter::physics glm::glm)

@@ -5,4 +5,15 @@ skitter_add_module(core
     src/registry.cpp
     src/state_hash.cpp
     src/system_schedule.cpp
+  HEADERS
+    include/skitter/core.hpp
+    include/skitter/core/component_storage.hpp
+    include/skitter/core/entity.hpp
+    include/skitter/core/fixed_step_clock.hpp
+    include/skitter/core/math.hpp
+    include/skitter/core/registry.hpp
+    include/skitter/core/state_hash.hpp
+    include/skitter/core/system_schedule.hpp
+    include/skitter/core/view.hpp
+  PACKAGES glm
   DEPENDS glm::glm)

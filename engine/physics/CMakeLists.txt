@@ -4,4 +4,12 @@ skitter_add_module(physics
     src/mesh_collider.cpp
     src/terrain.cpp
     src/triangle_mesh.cpp
+  HEADERS
+    include/skitter/physics.hpp
+    include/skitter/physics/bvh.hpp
+    include/skitter/physics/mesh_collider.hpp
+    include/skitter/physics/ray.hpp
+    include/skitter/physics/terrain.hpp
+    include/skitter/physics/triangle_mesh.hpp
+  PACKAGES glm
   DEPENDS skitter::core glm::glm)

@@ -1,0 +1,19 @@
+#pragma once
+/// @file
+/// Everything in skitter::core, the module every other one builds on: the ECS (entities,
+/// sparse-set component storage, views, the registry, the system schedule), the fixed-step clock,
+/// math helpers and the state hash used for determinism checks. Link `skitter::core`.
+
+#include "skitter/version.hpp"
+
+#include "skitter/core/component_storage.hpp"
+#include "skitter/core/entity.hpp"
+#include "skitter/core/fixed_step_clock.hpp"
+#include "skitter/core/math.hpp"
+#include "skitter/core/registry.hpp"
+#include "skitter/core/state_hash.hpp"
+#include "skitter/core/system_schedule.hpp"
+#include "skitter/core/view.hpp"
+
+/// The ECS, the fixed-step clock and the math the other modules share.
+namespace skitter::core {}

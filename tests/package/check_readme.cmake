@@ -1,0 +1,23 @@
+# cmake -DREADME=<README.md> -DCONSUMER_DIR=<tests/package/consumer> -P check_readme.cmake
+# The README's "Use from another project" section must show the consumer's files verbatim, so the
+# example users copy is the one ctest builds and runs.
+cmake_minimum_required(VERSION 3.25)
+file(READ "${README}" readme)
+set(errors "")
+string(FIND "${readme}" "## Use from another project" section)
+if(section EQUAL -1)
+  string(APPEND errors "  no section \"## Use from another project\"\n")
+endif()
+foreach(file CMakeLists.txt main.cpp)
+  file(READ "${CONSUMER_DIR}/${file}" text)
+  string(FIND "${readme}" "${text}" at)
+  if(at EQUAL -1)
+    string(APPEND errors "  ${CONSUMER_DIR}/${file} does not appear verbatim\n")
+  elseif(at LESS section)
+    string(APPEND errors "  ${file} appears before the section\n")
+  endif()
+endforeach()
+if(errors)
+  message(FATAL_ERROR "${README}:\n${errors}")
+endif()
+message(STATUS "README.md shows the consumer example verbatim")
