@@ -1,9 +1,10 @@
 #pragma once
-// One leg's foothold logic, the thesis's LegFix: a home point fixed to the body is projected onto
-// the ground by a ray cast; the foot stays planted in world space until that ground target is
-// farther than the step threshold (or the leg is over-stretched, or the body has stopped with the
-// foot off home), then, when the gait allows it, it swings along a StepArc to a landing point
-// predicted from the body's motion. The Spider drives these; the struct only holds the state.
+/// @file
+/// One leg's foothold logic, the thesis's LegFix: a home point fixed to the body is projected onto
+/// the ground by a ray cast; the foot stays planted in world space until that ground target is
+/// farther than the step threshold (or the leg is over-stretched, or the body has stopped with the
+/// foot off home), then, when the gait allows it, it swings along a StepArc to a landing point
+/// predicted from the body's motion. The Spider drives these; the struct only holds the state.
 
 #include <cstdint>
 
@@ -15,24 +16,25 @@ namespace skitter::anim {
 
 enum class LegPhase : std::uint8_t { kPlanted, kSwinging };
 
+/// One leg's foothold state (the thesis's LegFix); the Spider drives it.
 struct LegFix {
   LegPhase phase = LegPhase::kPlanted;
-  glm::vec3 foot{0.0f};           // the foot target IK reaches for this step (world)
-  glm::vec3 planted_at{0.0f};     // the last touchdown point (world)
-  glm::vec3 ground_target{0.0f};  // the ground under the home point, from the latest ray cast
-  bool ground_found = false;      // false while the ray under the home point hits nothing
-  StepArc arc{};                  // the current or last swing
-  float swing_time = 0.0f;        // seconds into the current swing
+  glm::vec3 foot{0.0f};           ///< the foot target IK reaches for this step (world)
+  glm::vec3 planted_at{0.0f};     ///< the last touchdown point (world)
+  glm::vec3 ground_target{0.0f};  ///< the ground under the home point, from the latest ray cast
+  bool ground_found = false;      ///< false while the ray under the home point hits nothing
+  StepArc arc{};                  ///< the current or last swing
+  float swing_time = 0.0f;        ///< seconds into the current swing
   float swing_duration = 0.0f;
-  float urgency = 0.0f;          // metres beyond what the leg tolerates; > 0 wants a step
-  std::uint32_t step_count = 0;  // completed steps
+  float urgency = 0.0f;          ///< metres beyond what the leg tolerates; > 0 wants a step
+  std::uint32_t step_count = 0;  ///< completed steps
 
   bool airborne() const { return phase == LegPhase::kSwinging; }
-  // Progress through the current swing in [0, 1]; 0 while planted.
+  /// Progress through the current swing in [0, 1]; 0 while planted.
   float swing_phase() const {
     return airborne() && swing_duration > 0.0f ? swing_time / swing_duration : 0.0f;
   }
-  // Where the leg bears (or will bear) weight: the planted point, or the landing point mid-swing.
+  /// Where the leg bears (or will bear) weight: the planted point, or the landing point mid-swing.
   const glm::vec3& support_point() const { return airborne() ? arc.end : planted_at; }
 };
 

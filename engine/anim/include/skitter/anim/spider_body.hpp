@@ -1,8 +1,9 @@
 #pragma once
-// The body's height and tilt. The legs' support points (planted feet, and where swinging feet will
-// land) define a least-squares ground plane; the body aims to sit rest_height above it along its
-// normal, tilted to it, with the yaw the controller asks for. Height and orientation each follow
-// their aim through second-order dynamics, so stepping onto a ledge lifts the body smoothly.
+/// @file
+/// The body's height and tilt. The legs' support points (planted feet, and where swinging feet will
+/// land) define a least-squares ground plane; the body aims to sit rest_height above it along its
+/// normal, tilted to it, with the yaw the controller asks for. Height and orientation each follow
+/// their aim through second-order dynamics, so stepping onto a ledge lifts the body smoothly.
 
 #include <span>
 
@@ -17,24 +18,25 @@
 namespace skitter::anim {
 
 struct BodyAim {
-  float height = 0.0f;  // world y the body centre aims for
+  float height = 0.0f;  ///< world y the body centre aims for
   glm::quat orientation{1, 0, 0, 0};
-  bool from_feet = false;  // false when the feet gave no valid plane and the fallback was used
+  bool from_feet = false;  ///< false when the feet gave no valid plane and the fallback was used
 };
 
+/// The body's height and tilt, following the ground plane under the feet.
 class SpiderBody {
  public:
-  // The body never tilts more than this away from world up, however steep the feet's plane.
+  /// The body never tilts more than this away from world up, however steep the feet's plane.
   static constexpr float kMaxTiltRadians = 0.6f;
 
   SpiderBody(const SpiderConfig& config, const glm::vec3& position, const glm::quat& orientation);
 
-  // The aim for a body at planar position (x, z) with the given yaw: from the plane through
-  // support_points when it is valid, else rest_height above fallback_ground_y, level.
+  /// The aim for a body at planar position (x, z) with the given yaw: from the plane through
+  /// support_points when it is valid, else rest_height above fallback_ground_y, level.
   BodyAim aim(float x, float z, float yaw, std::span<const glm::vec3> support_points,
               float fallback_ground_y) const;
 
-  // Moves height and orientation towards the aim by dt; the planar position is the controller's.
+  /// Moves height and orientation towards the aim by dt; the planar position is the controller's.
   void update(float dt, float x, float z, const BodyAim& aim);
   void reset(const glm::vec3& position, const glm::quat& orientation);
   void set_dynamics(const DynamicsParams& height, const DynamicsParams& orientation);
@@ -55,7 +57,7 @@ class SpiderBody {
   RotationDynamics orientation_;
 };
 
-// The unit quaternion for a heading about +Y (0 faces +Z).
+/// The unit quaternion for a heading about +Y (0 faces +Z).
 glm::quat yaw_rotation(float yaw);
 
 }  // namespace skitter::anim

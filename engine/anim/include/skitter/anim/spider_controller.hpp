@@ -1,8 +1,9 @@
 #pragma once
-// The thesis's SpiderController: the player never moves the body, only an invisible target; the
-// body's ground-plane position follows the target through second-order dynamics, which is where
-// the lag, the overshoot and the settling come from. Yaw is steered the same way: input turns the
-// target's heading, and the body's orientation follows it (see SpiderBody).
+/// @file
+/// The thesis's SpiderController: the player never moves the body, only an invisible target; the
+/// body's ground-plane position follows the target through second-order dynamics, which is where
+/// the lag, the overshoot and the settling come from. Yaw is steered the same way: input turns the
+/// target's heading, and the body's orientation follows it (see SpiderBody).
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -12,37 +13,38 @@
 
 namespace skitter::anim {
 
-// One fixed step's worth of steering, in the target's frame. Axes are clamped to [-1, 1]; NaN
-// counts as 0.
+/// One fixed step's worth of steering, in the target's frame. Axes are clamped to [-1, 1]; NaN
+/// counts as 0.
 struct SpiderInput {
-  float forward = 0.0f;  // W = +1, S = -1
-  float strafe = 0.0f;   // D = +1 (to the right), A = -1
-  float turn = 0.0f;     // E = +1 (clockwise seen from above), Q = -1
-  bool run = false;      // Shift
+  float forward = 0.0f;  ///< W = +1, S = -1
+  float strafe = 0.0f;   ///< D = +1 (to the right), A = -1
+  float turn = 0.0f;     ///< E = +1 (clockwise seen from above), Q = -1
+  bool run = false;      ///< Shift
 };
 
+/// Moves the invisible target from input; the body's planar position follows it.
 class SpiderController {
  public:
-  // Throws std::invalid_argument for an invalid config or a non-finite start.
+  /// Throws std::invalid_argument for an invalid config or a non-finite start.
   SpiderController(const SpiderConfig& config, const glm::vec3& start_position, float start_yaw);
 
-  // Moves the target by the input over dt seconds (the game's WASD).
+  /// Moves the target by the input over dt seconds (the game's WASD).
   void apply_input(const SpiderInput& input, float dt);
-  // Places the target directly (scripted paths). Non-finite values are ignored.
+  /// Places the target directly (scripted paths). Non-finite values are ignored.
   void set_target(const glm::vec3& position, float yaw);
-  // Teleports target and body; the dynamics restart at rest.
+  /// Teleports target and body; the dynamics restart at rest.
   void reset(const glm::vec3& position, float yaw);
-  // Advances the body's ground-plane position towards the target by dt seconds.
+  /// Advances the body's ground-plane position towards the target by dt seconds.
   void update(float dt);
   void set_position_dynamics(const DynamicsParams& params) { planar_.set_params(params); }
 
-  // The target on the ground plane (y is whatever the caller gave; the body's height is
-  // SpiderBody's business).
+  /// The target on the ground plane (y is whatever the caller gave; the body's height is
+  /// SpiderBody's business).
   const glm::vec3& target_position() const { return target_position_; }
-  // Unwrapped heading in radians about +Y (0 faces +Z); it does not wrap at 2*pi, so the
-  // orientation dynamics never see a jump.
+  /// Unwrapped heading in radians about +Y (0 faces +Z); it does not wrap at 2*pi, so the
+  /// orientation dynamics never see a jump.
   float target_yaw() const { return target_yaw_; }
-  // The body's x and z as the dynamics carried them, and their velocity.
+  /// The body's x and z as the dynamics carried them, and their velocity.
   glm::vec2 body_planar_position() const { return planar_.value(); }
   glm::vec2 body_planar_velocity() const { return planar_.velocity(); }
 
@@ -53,7 +55,7 @@ class SpiderController {
   Vec2Dynamics planar_;
 };
 
-// Unit forward vector (+Z rotated by yaw about +Y).
+/// Unit forward vector (+Z rotated by yaw about +Y).
 glm::vec3 forward_from_yaw(float yaw);
 
 }  // namespace skitter::anim

@@ -1,8 +1,9 @@
 #pragma once
-// Sparse-set storage of one component type: a sparse array maps an entity index to a position in
-// two dense arrays (entities and components), so iteration is a linear walk over packed data and
-// add, remove and lookup are O(1). Removal swaps the last element into the hole, so the dense order
-// depends only on the sequence of operations: iteration is deterministic.
+/// @file
+/// Sparse-set storage of one component type: a sparse array maps an entity index to a position in
+/// two dense arrays (entities and components), so iteration is a linear walk over packed data and
+/// add, remove and lookup are O(1). Removal swaps the last element into the hole, so the dense
+/// order depends only on the sequence of operations: iteration is deterministic.
 
 #include <cstddef>
 #include <cstdint>

@@ -1,6 +1,7 @@
 #pragma once
-// An entity is an index into the registry plus the generation that index had when the entity was
-// created: destroying an entity bumps the generation, so a stale handle never aliases a new one.
+/// @file
+/// An entity is an index into the registry plus the generation that index had when the entity was
+/// created: destroying an entity bumps the generation, so a stale handle never aliases a new one.
 
 #include <compare>
 #include <cstdint>
@@ -8,6 +9,7 @@
 
 namespace skitter::core {
 
+/// A handle to an entity: registry index plus generation (see the file comment).
 struct Entity {
   static constexpr std::uint32_t kInvalidIndex = 0xFFFFFFFFu;
 

@@ -1,9 +1,10 @@
 #pragma once
-// The ECS registry: creates and destroys entities, owns one sparse-set storage per component type,
-// and hands out views. Structural changes (emplace, remove, destroy) while a view is being iterated
-// would invalidate the iteration, so they throw std::logic_error then; queue
-// them with defer_emplace/defer_remove/defer_destroy instead: the registry applies them, in the
-// order they were recorded, when the outermost iteration ends.
+/// @file
+/// The ECS registry: creates and destroys entities, owns one sparse-set storage per component type,
+/// and hands out views. Structural changes (emplace, remove, destroy) while a view is being
+/// iterated would invalidate the iteration, so they throw std::logic_error then; queue them with
+/// defer_emplace/defer_remove/defer_destroy instead: the registry applies them, in the order they
+/// were recorded, when the outermost iteration ends.
 
 #include <cstdint>
 #include <functional>
@@ -29,15 +30,16 @@ std::uint32_t component_type_id() {
 }
 }  // namespace detail
 
+/// The ECS registry: entities, one sparse-set storage per component type, views.
 class Registry {
  public:
   Registry() = default;
   Registry(const Registry&) = delete;
   Registry& operator=(const Registry&) = delete;
 
-  // Safe at any time, also during iteration: a new entity has no components yet.
+  /// Safe at any time, also during iteration: a new entity has no components yet.
   Entity create();
-  // Removes every component of the entity and retires its handle. A stale handle is ignored.
+  /// Removes every component of the entity and retires its handle. A stale handle is ignored.
   void destroy(Entity entity);
   bool alive(Entity entity) const;
   std::size_t alive_count() const { return alive_count_; }
@@ -67,7 +69,7 @@ class Registry {
     return s != nullptr ? s->try_get(entity) : nullptr;
   }
 
-  // Throws std::out_of_range when the entity lacks the component (or is stale).
+  /// Throws std::out_of_range when the entity lacks the component (or is stale).
   template <typename Component>
   Component& get(Entity entity) {
     if (Component* c = try_get<Component>(entity)) return *c;
@@ -79,7 +81,7 @@ class Registry {
     return View<Components...>(*this, &storage<Components>()...);
   }
 
-  // Deferred structural changes; applied when the outermost iteration ends.
+  /// Deferred structural changes; applied when the outermost iteration ends.
   template <typename Component>
   void defer_emplace(Entity entity, Component component) {
     deferred_.push_back([entity, c = std::move(component)](Registry& r) mutable {
@@ -94,7 +96,7 @@ class Registry {
   }
   void defer_destroy(Entity entity);
   std::size_t deferred_count() const { return deferred_.size(); }
-  // Applies the deferred changes now; a no-op while iterating.
+  /// Applies the deferred changes now; a no-op while iterating.
   void flush_deferred();
 
   bool iterating() const { return iteration_depth_ > 0; }

@@ -1,6 +1,7 @@
 #pragma once
-// Systems run once per fixed step in the order they were added, never reordered, so a step is
-// reproducible. Deferred structural changes are applied after each system.
+/// @file
+/// Systems run once per fixed step in the order they were added, never reordered, so a step is
+/// reproducible. Deferred structural changes are applied after each system.
 
 #include <functional>
 #include <span>
@@ -11,6 +12,7 @@
 
 namespace skitter::core {
 
+/// Runs systems once per fixed step in the order they were added.
 class SystemSchedule {
  public:
   using SystemFn = std::function<void(Registry&, double step_seconds)>;
@@ -20,7 +22,7 @@ class SystemSchedule {
     SystemFn run;
   };
 
-  // Throws std::invalid_argument for an empty function or a name already in the schedule.
+  /// Throws std::invalid_argument for an empty function or a name already in the schedule.
   void add(std::string name, SystemFn fn);
   void run(Registry& registry, double step_seconds) const;
   std::span<const System> systems() const { return systems_; }

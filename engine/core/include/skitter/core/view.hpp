@@ -1,7 +1,8 @@
 #pragma once
-// A view over the entities that have all of Components. It walks the smallest of the storages in
-// its dense order and probes the others, so iteration order is deterministic: it depends only on
-// the sequence of structural changes, never on addresses or hashing.
+/// @file
+/// A view over the entities that have all of Components. It walks the smallest of the storages in
+/// its dense order and probes the others, so iteration order is deterministic: it depends only on
+/// the sequence of structural changes, never on addresses or hashing.
 
 #include <array>
 #include <cstddef>
@@ -23,8 +24,9 @@ class View {
   View(Registry& registry, ComponentStorage<Components>*... storages)
       : registry_(&registry), storages_(storages...) {}
 
-  // Calls fn(Entity, Components&...) or fn(Components&...) for each matching entity. Structural
-  // changes inside fn must go through Registry::defer_*; they are applied after the outermost loop.
+  /// Calls fn(Entity, Components&...) or fn(Components&...) for each matching entity. Structural
+  /// changes inside fn must go through Registry::defer_*; they are applied after the outermost
+  /// loop.
   template <typename Fn>
   void each(Fn&& fn) {
     IterationGuard guard(*registry_);
@@ -41,7 +43,7 @@ class View {
     }
   }
 
-  // Number of entities that have all of Components (walks the smallest storage).
+  /// Number of entities that have all of Components (walks the smallest storage).
   std::size_t count() const {
     std::size_t n = 0;
     for (const Entity entity : smallest().entities()) n += contains_all(entity) ? 1 : 0;

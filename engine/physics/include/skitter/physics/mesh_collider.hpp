@@ -1,5 +1,6 @@
 #pragma once
-// A triangle mesh together with its BVH: the static world the legs ray-cast against.
+/// @file
+/// A triangle mesh together with its BVH: the static world the legs ray-cast against.
 
 #include <optional>
 
@@ -9,9 +10,10 @@
 
 namespace skitter::physics {
 
+/// A triangle mesh and its BVH: static ground that rays are cast against.
 class MeshCollider {
  public:
-  // Validates the mesh (throws std::invalid_argument) and builds its BVH.
+  /// Validates the mesh (throws std::invalid_argument) and builds its BVH.
   explicit MeshCollider(TriangleMesh mesh);
 
   const TriangleMesh& mesh() const { return mesh_; }

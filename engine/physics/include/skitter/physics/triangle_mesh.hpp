@@ -1,5 +1,6 @@
 #pragma once
-// An indexed triangle mesh: the input of the BVH, and what the terrain generator produces.
+/// @file
+/// An indexed triangle mesh: the input of the BVH, and what the terrain generator produces.
 
 #include <cstddef>
 #include <cstdint>
@@ -9,22 +10,23 @@
 
 namespace skitter::physics {
 
+/// An indexed triangle mesh: positions and three indices per triangle.
 struct TriangleMesh {
   std::vector<glm::vec3> positions;
-  // Three indices into positions per triangle. Counter-clockwise seen from the front side.
+  /// Three indices into positions per triangle. Counter-clockwise seen from the front side.
   std::vector<std::uint32_t> indices;
 
   std::size_t triangle_count() const { return indices.size() / 3; }
 
-  // Throws std::invalid_argument naming the first problem found: an index count that is not a
-  // multiple of 3, an index out of range, or a non-finite position. Degenerate (zero-area)
-  // triangles are valid: queries simply never hit them.
+  /// Throws std::invalid_argument naming the first problem found: an index count that is not a
+  /// multiple of 3, an index out of range, or a non-finite position. Degenerate (zero-area)
+  /// triangles are valid: queries simply never hit them.
   void validate() const;
 };
 
-// Appends a closed box (8 vertices, 12 triangles, front faces outward) centred at `center`, with
-// half sizes `half_extents`, turned by `yaw_radians` about +Y. Throws std::invalid_argument for a
-// non-finite argument or a half extent that is not > 0.
+/// Appends a closed box (8 vertices, 12 triangles, front faces outward) centred at `center`, with
+/// half sizes `half_extents`, turned by `yaw_radians` about +Y. Throws std::invalid_argument for a
+/// non-finite argument or a half extent that is not > 0.
 void append_box(TriangleMesh& mesh, const glm::vec3& center, const glm::vec3& half_extents,
                 float yaw_radians);
 
