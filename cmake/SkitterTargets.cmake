@@ -63,6 +63,13 @@ function(skitter_module_packages name)
   set_property(TARGET skitter_${name} APPEND PROPERTY SKITTER_PACKAGES ${ARGN})
 endfunction()
 
+# skitter_module_internal_targets(<name> <target> ...): in-tree helper libraries (e.g. embedded
+# shaders, a vendored library's implementation) that skitter_<name> links. A static library's
+# consumers link them too, so they are installed and exported with the module.
+function(skitter_module_internal_targets name)
+  set_property(TARGET skitter_${name} APPEND PROPERTY SKITTER_INTERNAL_TARGETS ${ARGN})
+endfunction()
+
 # skitter_add_test(<name> SOURCES ... DEPENDS ...): one GoogleTest executable, its tests registered
 # with ctest one by one.
 function(skitter_add_test name)
