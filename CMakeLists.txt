@@ -21,10 +21,20 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(SkitterTargets)
+include(SkitterPackage)
+include(SkitterDocs)
 
 find_package(glm REQUIRED)
+# stb, Debian's shared build (libstb.so, headers in /usr/include/stb): PNG/JPEG decoding and PNG
+# writing for the assets, the spider generator, the renderer's image output and tests. Linked by
+# path, so the installed package of a static module that uses it needs nothing to find it.
+find_path(SKITTER_STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
+find_library(SKITTER_STB_LIBRARY stb REQUIRED)
 
 add_subdirectory(engine)
+# After every module: skitter::engine, <skitter/version.hpp>, install rules and export().
+skitter_export_package()
+skitter_add_docs()
 if(SKITTER_BUILD_TOOLS)
   add_subdirectory(game)
 endif()

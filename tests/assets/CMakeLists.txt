@@ -9,9 +9,8 @@ skitter_add_test(skitter_assets_tests
     skinning_test.cpp
   DEPENDS skitter::assets)
 # stb_image_write makes the PNG for the external-image test.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(STB_FOR_TESTS REQUIRED IMPORTED_TARGET stb)
-target_link_libraries(skitter_assets_tests PRIVATE PkgConfig::STB_FOR_TESTS)
+target_link_libraries(skitter_assets_tests PRIVATE ${SKITTER_STB_LIBRARY})
+target_include_directories(skitter_assets_tests PRIVATE ${SKITTER_STB_INCLUDE_DIR})
 
 # libFuzzer target (clang only): cmake -DCMAKE_CXX_COMPILER=clang++ -DSKITTER_BUILD_FUZZERS=ON.
 # The library is rebuilt with the sanitizers from its sources so the loader itself is instrumented.
@@ -23,14 +22,16 @@ if(SKITTER_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   list(TRANSFORM assets_sources PREPEND "${assets_source_dir}/")
   add_executable(skitter_assets_fuzz fuzz/gltf_loader_fuzz.cpp ${assets_sources})
   target_include_directories(skitter_assets_fuzz PRIVATE ${assets_source_dir}/include)
-  target_link_libraries(skitter_assets_fuzz PRIVATE glm::glm TinyGLTF::TinyGLTF PkgConfig::STB_FOR_TESTS)
+  target_link_libraries(skitter_assets_fuzz PRIVATE glm::glm TinyGLTF::TinyGLTF ${SKITTER_STB_LIBRARY})
+  target_include_directories(skitter_assets_fuzz PRIVATE ${SKITTER_STB_INCLUDE_DIR})
   target_compile_options(skitter_assets_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -g)
   target_link_options(skitter_assets_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
   # The seed corpus: the small hand-written seeds copied into the build tree (libFuzzer adds what it
   # finds there). The real models are left out on purpose: at 0.6 MB each they slow runs ~100x.
   set(fuzz_corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
   file(MAKE_DIRECTORY ${fuzz_corpus})
-  file(GLOB fuzz_seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/*.gltf)
+  set(fuzz_seeds fuzz/seeds/skin_anim.gltf fuzz/seeds/triangle.gltf)
+  list(TRANSFORM fuzz_seeds PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
   file(COPY ${fuzz_seeds} DESTINATION ${fuzz_corpus})
   set(SKITTER_FUZZ_SECONDS 30 CACHE STRING "Seconds the assets_fuzz_smoke test fuzzes for")
   add_test(NAME assets_fuzz_smoke

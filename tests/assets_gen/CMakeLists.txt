@@ -29,5 +29,6 @@ endif()
 
 # A CPU preview of the spider mesh (a developer tool: look at the asset without a GPU).
 add_executable(skitter-spider-preview spider_preview.cpp)
-target_link_libraries(skitter-spider-preview PRIVATE skitter_spider_asset PkgConfig::STB)
+target_link_libraries(skitter-spider-preview PRIVATE skitter_spider_asset ${SKITTER_STB_LIBRARY})
+target_include_directories(skitter-spider-preview PRIVATE ${SKITTER_STB_INCLUDE_DIR})
 skitter_set_warnings(skitter-spider-preview)
