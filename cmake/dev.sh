@@ -13,6 +13,7 @@ jobs=$(nproc 2>/dev/null || echo 2)
 packages=(
   cmake ninja-build g++ pkg-config
   libglm-dev libgtest-dev libgmock-dev libbenchmark-dev libembree-dev
+  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools libglfw3-dev libstb-dev xvfb xauth
 )
 
 install_packages() {

@@ -1,3 +1,4 @@
 add_subdirectory(core)
 add_subdirectory(physics)
 add_subdirectory(anim)
+add_subdirectory(render)

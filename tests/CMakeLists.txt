@@ -7,6 +7,7 @@ set(SKITTER_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/
 add_subdirectory(core)
 add_subdirectory(physics)
 add_subdirectory(anim)
+add_subdirectory(render)
 if(SKITTER_BUILD_TOOLS)
   add_subdirectory(sim)
 endif()

@@ -1,0 +1,45 @@
+#pragma once
+// The light types of the thesis's model (section 1.3): ambient (a scene colour), directional,
+// point and spot, with attenuation 1 / (kc + kl*d + kq*d^2) and the spot factor max(-R.L, 0)^p.
+// The fragment shader computes, per pixel, with diffuse colour D and ambient A:
+//   K = D*A + D * sum_i C_i * max(N.L_i, 0) + Ks * sum_i C_i * max(N.H_i, 0)^shininess  (N.L_i > 0)
+
+#include <glm/vec3.hpp>
+
+namespace skitter::render {
+
+struct Attenuation {
+  float constant = 1.0f;   // kc
+  float linear = 0.0f;     // kl, per metre
+  float quadratic = 0.0f;  // kq, per square metre
+};
+
+struct DirectionalLight {
+  glm::vec3 direction{0.0f, -1.0f, 0.0f};  // the way the light travels; normalised when added
+  glm::vec3 color{1.0f};                   // C0
+};
+
+struct PointLight {
+  glm::vec3 position{0.0f};
+  glm::vec3 color{1.0f};
+  Attenuation attenuation{};
+};
+
+struct SpotLight {
+  glm::vec3 position{0.0f};
+  glm::vec3 direction{0.0f, -1.0f, 0.0f};  // R, the spot's axis; normalised when added
+  glm::vec3 color{1.0f};
+  float exponent = 8.0f;  // p >= 0; larger is tighter
+  Attenuation attenuation{};
+};
+
+// Linear distance fog on the distance d from the eye: the colour is kept fully up to `start`,
+// mixed towards `color` and fully fog colour from `end` on: f = clamp((end - d)/(end - start)).
+struct Fog {
+  bool enabled = false;
+  glm::vec3 color{0.7f};
+  float start = 10.0f;
+  float end = 50.0f;  // > start
+};
+
+}  // namespace skitter::render

@@ -1,0 +1,62 @@
+#pragma once
+// Plain input types for renderer resources: meshes, textures and materials. No Vulkan here; a
+// loader (skitter::assets) or a generator fills them, Renderer uploads them.
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/gtc/type_precision.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "skitter/render/handle.hpp"
+
+namespace skitter::render {
+
+// One primitive, de-interleaved. Optional attributes are empty or have one entry per position.
+struct MeshData {
+  std::vector<glm::vec3> positions;  // required, at least one
+  std::vector<glm::vec3> normals;    // required, one per position
+  std::vector<glm::vec2> uvs;        // optional (0, 0)
+  std::vector<glm::vec4> colors;     // optional (1, 1, 1, 1)
+  std::vector<glm::u16vec4> joints;  // optional; present = skinned, then weights too
+  std::vector<glm::vec4> weights;    // with joints; each sums to 1 (normalised by the loader)
+  // Triangle list, counter-clockwise front faces. Empty: non-indexed, vertices 0, 1, 2, ...
+  std::vector<std::uint32_t> indices;
+
+  bool is_skinned() const { return !joints.empty(); }
+  // Throws std::invalid_argument naming the first problem: no positions, a size mismatch, an
+  // index out of range, a count that is not a multiple of 3, a non-finite value.
+  void validate() const;
+};
+
+// Tightly packed RGBA8 rows, top row first; colours are used as stored (no sRGB decode).
+struct TextureData {
+  std::uint32_t width = 0;
+  std::uint32_t height = 0;
+  std::vector<std::uint8_t> rgba;  // width * height * 4 bytes
+
+  // Throws std::invalid_argument for a zero or absurd size (> 16384) or a wrong byte count.
+  void validate() const;
+};
+
+enum class TextureFilter {
+  kNearest,    // nearest texel, base level only
+  kBilinear,   // linear within the base level
+  kTrilinear,  // linear within and between mip levels
+};
+
+struct MaterialDesc {
+  glm::vec4 base_color_factor{1.0f};
+  TextureHandle base_color_texture{};  // invalid: plain white
+  TextureFilter filter = TextureFilter::kTrilinear;
+  bool double_sided = false;       // no back-face culling; back faces lit with the flipped normal
+  glm::vec3 specular_color{0.2f};  // Blinn-Phong Ks; zero turns the specular term off
+  float shininess = 32.0f;         // Blinn-Phong exponent, > 0
+
+  // Throws std::invalid_argument for non-finite or negative factors or shininess <= 0.
+  void validate() const;
+};
+
+}  // namespace skitter::render

@@ -1,0 +1,75 @@
+#pragma once
+// Uploads meshes, textures and materials and draws Scenes into FrameTargets.
+//
+// Instances that share a mesh and a material are drawn with one instanced draw call (their model
+// matrices and joint-matrix offsets come from one storage buffer, the joint matrices of every
+// skinned instance from another), so 64 spiders cost one draw per primitive, not 64.
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+
+#include "skitter/render/frame_target.hpp"
+#include "skitter/render/handle.hpp"
+#include "skitter/render/mesh_data.hpp"
+#include "skitter/render/scene.hpp"
+
+namespace skitter::render {
+
+class Device;
+
+struct FrameStats {
+  bool drawn = false;  // false: the target had nothing to draw into (minimised), frame skipped
+  std::uint32_t draw_calls = 0;  // mesh draws plus the line draw
+  std::uint32_t instances = 0;
+  std::uint64_t triangles = 0;
+  std::uint32_t lines = 0;
+};
+
+// The skinning function of the vertex shader applied to a mesh: model-space positions (w = 1) and
+// normals (not normalised, w = 0), one each per vertex.
+struct SkinningCapture {
+  std::vector<glm::vec4> positions;
+  std::vector<glm::vec4> normals;
+};
+
+class Renderer {
+ public:
+  static constexpr std::uint32_t kFramesInFlight = 2;
+
+  explicit Renderer(Device& device);
+  ~Renderer();  // waits for the GPU, then frees everything in reverse order of creation
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Each validates its input (std::invalid_argument) and uploads it; resources live as long as the
+  // Renderer.
+  MeshHandle create_mesh(const MeshData& mesh);
+  TextureHandle create_texture(const TextureData& texture);  // builds the full mip chain
+  MaterialHandle create_material(const MaterialDesc& material);
+
+  // Draws the scene into the target and submits it (does not wait). Returns false when the frame
+  // was skipped (minimised window). Throws std::invalid_argument for a scene naming unknown
+  // handles, a skinned instance of a static mesh, or too few joint matrices for the mesh.
+  bool draw(FrameTarget& target, const Scene& scene);
+  // Waits until every submitted frame is finished.
+  void wait_idle();
+
+  const FrameStats& last_frame_stats() const { return stats_; }
+
+  // Runs the vertex shader's skinning function (shaders/include/skinning.glsl) on the uploaded
+  // mesh in a compute pass and reads the result back. For tests; allocates.
+  SkinningCapture capture_skinning(MeshHandle mesh, std::span<const glm::mat4> joint_matrices);
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+  FrameStats stats_;
+};
+
+}  // namespace skitter::render

@@ -1,0 +1,756 @@
+#include "skitter/render/renderer.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+#include "deletion_queue.hpp"
+#include "device_impl.hpp"
+#include "frame_target_impl.hpp"
+#include "gpu_buffer.hpp"
+#include "gpu_image.hpp"
+#include "gpu_layout.hpp"
+#include "pipeline_builder.hpp"
+#include "shader_library.hpp"
+#include "skitter/render/device.hpp"
+#include "vk_check.hpp"
+
+namespace skitter::render {
+
+using detail::GpuBuffer;
+using detail::GpuImage;
+
+namespace {
+
+// Attribute offsets inside a mesh's one buffer, each aligned for binding as a storage buffer too
+// (the skinning capture reads the uploaded data).
+struct GpuMesh {
+  GpuBuffer buffer;
+  VkDeviceSize positions = 0, normals = 0, uvs = 0, colors = 0, joints = 0, weights = 0,
+               indices = 0;
+  std::uint32_t vertex_count = 0;
+  std::uint32_t index_count = 0;
+  std::uint32_t joint_count = 0;  // max joint index + 1; 0 for a static mesh
+  bool skinned = false;
+};
+
+struct GpuMaterial {
+  detail::MaterialConstants constants;
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  bool double_sided = false;
+};
+
+struct FrameResources {
+  VkCommandBuffer cmd = VK_NULL_HANDLE;
+  VkFence fence = VK_NULL_HANDLE;
+  GpuBuffer uniforms;
+  GpuBuffer instances;
+  GpuBuffer joints;
+  GpuBuffer lines;
+  VkDescriptorSet set = VK_NULL_HANDLE;
+};
+
+struct PipelineKey {
+  VkFormat color;
+  VkFormat depth;
+  int variant;  // 0..3: skinned * 2 + double_sided; 4: lines
+  VkPipeline pipeline;
+};
+
+constexpr VkDeviceSize kStorageAlignment = 256;  // >= minStorageBufferOffsetAlignment everywhere
+
+VkDeviceSize align_up(VkDeviceSize value, VkDeviceSize alignment) {
+  return (value + alignment - 1) / alignment * alignment;
+}
+
+// Inverse transpose of the upper 3x3, through the cofactor matrix times sign(det): the direction
+// of the inverse transpose (the shader normalises) without dividing by a zero determinant.
+glm::mat4 normal_matrix(const glm::mat4& model) {
+  const glm::vec3 a(model[0]), b(model[1]), c(model[2]);
+  const float det = glm::dot(a, glm::cross(b, c));
+  const float sign = det < 0.0f ? -1.0f : 1.0f;
+  const glm::mat3 cofactor(glm::cross(b, c) * sign, glm::cross(c, a) * sign,
+                           glm::cross(a, b) * sign);
+  return glm::mat4(cofactor);
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  Device::Impl& d;
+  detail::DeletionQueue deletion;  // device objects made at construction, freed in reverse
+
+  VkDescriptorSetLayout frame_layout = VK_NULL_HANDLE;
+  VkDescriptorSetLayout material_layout = VK_NULL_HANDLE;
+  VkDescriptorSetLayout capture_layout = VK_NULL_HANDLE;
+  VkPipelineLayout pipeline_layout = VK_NULL_HANDLE;
+  VkPipelineLayout capture_pipeline_layout = VK_NULL_HANDLE;
+  VkPipeline capture_pipeline = VK_NULL_HANDLE;
+  std::array<VkShaderModule, 6> modules{};
+  VkDescriptorPool frame_pool = VK_NULL_HANDLE;
+  std::vector<VkDescriptorPool> material_pools;
+  std::uint32_t materials_in_last_pool = 0;
+  static constexpr std::uint32_t kMaterialsPerPool = 64;
+  std::array<VkSampler, 3> samplers{};  // indexed by TextureFilter
+  VkCommandPool frame_command_pool = VK_NULL_HANDLE;
+
+  std::vector<GpuMesh> meshes;
+  std::vector<GpuImage> textures;
+  std::vector<GpuMaterial> materials;
+  TextureHandle white_texture;
+  std::vector<PipelineKey> pipelines;
+  std::array<FrameResources, kFramesInFlight> frames;
+  std::uint32_t frame_index = 0;
+
+  // Per-frame scratch, kept between frames.
+  std::vector<std::uint32_t> order;
+
+  explicit Impl(Device::Impl& device) : d(device) {}
+
+  ~Impl() {
+    vkDeviceWaitIdle(d.device);
+    for (FrameResources& f : frames) {
+      f.uniforms.destroy(d.device);
+      f.instances.destroy(d.device);
+      f.joints.destroy(d.device);
+      f.lines.destroy(d.device);
+      if (f.fence) vkDestroyFence(d.device, f.fence, nullptr);
+    }
+    for (PipelineKey& p : pipelines) vkDestroyPipeline(d.device, p.pipeline, nullptr);
+    for (auto it = textures.rbegin(); it != textures.rend(); ++it) it->destroy(d.device);
+    for (auto it = meshes.rbegin(); it != meshes.rend(); ++it) it->buffer.destroy(d.device);
+    for (auto it = material_pools.rbegin(); it != material_pools.rend(); ++it) {
+      vkDestroyDescriptorPool(d.device, *it, nullptr);
+    }
+    deletion.flush();
+  }
+
+  template <class T, class Destroy>
+  T keep(T object, Destroy destroy) {
+    deletion.push([this, object, destroy] { destroy(d.device, object, nullptr); });
+    return object;
+  }
+
+  void create_layouts() {
+    VkDescriptorSetLayoutBinding frame_bindings[3]{};
+    frame_bindings[0] = {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
+                         VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    frame_bindings[1] = {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT,
+                         nullptr};
+    frame_bindings[2] = {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT,
+                         nullptr};
+    VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    info.bindingCount = 3;
+    info.pBindings = frame_bindings;
+    SKITTER_VK_CHECK(vkCreateDescriptorSetLayout(d.device, &info, nullptr, &frame_layout));
+    keep(frame_layout, vkDestroyDescriptorSetLayout);
+
+    VkDescriptorSetLayoutBinding texture_binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+                                                 VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    info.bindingCount = 1;
+    info.pBindings = &texture_binding;
+    SKITTER_VK_CHECK(vkCreateDescriptorSetLayout(d.device, &info, nullptr, &material_layout));
+    keep(material_layout, vkDestroyDescriptorSetLayout);
+
+    VkDescriptorSetLayoutBinding capture_bindings[6]{};
+    for (std::uint32_t i = 0; i < 6; ++i) {
+      capture_bindings[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT,
+                             nullptr};
+    }
+    info.bindingCount = 6;
+    info.pBindings = capture_bindings;
+    SKITTER_VK_CHECK(vkCreateDescriptorSetLayout(d.device, &info, nullptr, &capture_layout));
+    keep(capture_layout, vkDestroyDescriptorSetLayout);
+
+    const VkDescriptorSetLayout sets[2] = {frame_layout, material_layout};
+    VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(detail::MaterialConstants)};
+    VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    layout_info.setLayoutCount = 2;
+    layout_info.pSetLayouts = sets;
+    layout_info.pushConstantRangeCount = 1;
+    layout_info.pPushConstantRanges = &push;
+    SKITTER_VK_CHECK(vkCreatePipelineLayout(d.device, &layout_info, nullptr, &pipeline_layout));
+    keep(pipeline_layout, vkDestroyPipelineLayout);
+
+    VkPushConstantRange capture_push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(std::uint32_t)};
+    layout_info.setLayoutCount = 1;
+    layout_info.pSetLayouts = &capture_layout;
+    layout_info.pPushConstantRanges = &capture_push;
+    SKITTER_VK_CHECK(
+        vkCreatePipelineLayout(d.device, &layout_info, nullptr, &capture_pipeline_layout));
+    keep(capture_pipeline_layout, vkDestroyPipelineLayout);
+  }
+
+  void create_shaders() {
+    using detail::ShaderId;
+    const ShaderId ids[6] = {ShaderId::kMeshStaticVert, ShaderId::kMeshSkinnedVert,
+                             ShaderId::kMeshFrag,       ShaderId::kLineVert,
+                             ShaderId::kLineFrag,       ShaderId::kSkinCaptureComp};
+    for (int i = 0; i < 6; ++i) {
+      modules[i] = keep(detail::create_shader_module(d.device, detail::shader_code(ids[i])),
+                        vkDestroyShaderModule);
+    }
+    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    info.stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+    info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+    info.stage.module = modules[5];
+    info.stage.pName = "main";
+    info.layout = capture_pipeline_layout;
+    SKITTER_VK_CHECK(
+        vkCreateComputePipelines(d.device, VK_NULL_HANDLE, 1, &info, nullptr, &capture_pipeline));
+    keep(capture_pipeline, vkDestroyPipeline);
+  }
+
+  void create_samplers() {
+    for (int i = 0; i < 3; ++i) {
+      const auto filter = TextureFilter(i);
+      VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+      const bool linear = filter != TextureFilter::kNearest;
+      info.magFilter = linear ? VK_FILTER_LINEAR : VK_FILTER_NEAREST;
+      info.minFilter = info.magFilter;
+      info.mipmapMode = filter == TextureFilter::kTrilinear ? VK_SAMPLER_MIPMAP_MODE_LINEAR
+                                                            : VK_SAMPLER_MIPMAP_MODE_NEAREST;
+      info.addressModeU = info.addressModeV = info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+      info.minLod = 0.0f;
+      // Nearest and bilinear read the base level only.
+      info.maxLod = filter == TextureFilter::kTrilinear ? VK_LOD_CLAMP_NONE : 0.0f;
+      SKITTER_VK_CHECK(vkCreateSampler(d.device, &info, nullptr, &samplers[i]));
+      keep(samplers[i], vkDestroySampler);
+    }
+  }
+
+  void create_frames() {
+    VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight},
+                                     {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * kFramesInFlight}};
+    VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    pool_info.maxSets = kFramesInFlight;
+    pool_info.poolSizeCount = 2;
+    pool_info.pPoolSizes = sizes;
+    SKITTER_VK_CHECK(vkCreateDescriptorPool(d.device, &pool_info, nullptr, &frame_pool));
+    keep(frame_pool, vkDestroyDescriptorPool);
+
+    VkCommandPoolCreateInfo command_pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    command_pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    command_pool_info.queueFamilyIndex = d.queue_family;
+    SKITTER_VK_CHECK(
+        vkCreateCommandPool(d.device, &command_pool_info, nullptr, &frame_command_pool));
+    keep(frame_command_pool, vkDestroyCommandPool);
+
+    for (FrameResources& f : frames) {
+      VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+      alloc.commandPool = frame_command_pool;
+      alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+      alloc.commandBufferCount = 1;
+      SKITTER_VK_CHECK(vkAllocateCommandBuffers(d.device, &alloc, &f.cmd));
+      VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+      fence_info.flags = VK_FENCE_CREATE_SIGNALED_BIT;
+      SKITTER_VK_CHECK(vkCreateFence(d.device, &fence_info, nullptr, &f.fence));
+      VkDescriptorSetAllocateInfo set_alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+      set_alloc.descriptorPool = frame_pool;
+      set_alloc.descriptorSetCount = 1;
+      set_alloc.pSetLayouts = &frame_layout;
+      SKITTER_VK_CHECK(vkAllocateDescriptorSets(d.device, &set_alloc, &f.set));
+      f.uniforms = GpuBuffer::create(d, sizeof(detail::FrameUniforms),
+                                     VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
+      f.instances = GpuBuffer::create(d, 64 * sizeof(detail::GpuInstance),
+                                      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+      f.joints =
+          GpuBuffer::create(d, 256 * sizeof(glm::mat4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+      f.lines = GpuBuffer::create(d, 256 * sizeof(Scene::LineVertex),
+                                  VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, true);
+      write_frame_set(f);
+    }
+  }
+
+  void write_frame_set(FrameResources& f) {
+    VkDescriptorBufferInfo buffers[3] = {{f.uniforms.buffer, 0, VK_WHOLE_SIZE},
+                                         {f.instances.buffer, 0, VK_WHOLE_SIZE},
+                                         {f.joints.buffer, 0, VK_WHOLE_SIZE}};
+    VkWriteDescriptorSet writes[3]{};
+    for (std::uint32_t i = 0; i < 3; ++i) {
+      writes[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+      writes[i].dstSet = f.set;
+      writes[i].dstBinding = i;
+      writes[i].descriptorCount = 1;
+      writes[i].descriptorType =
+          i == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+      writes[i].pBufferInfo = &buffers[i];
+    }
+    vkUpdateDescriptorSets(d.device, 3, writes, 0, nullptr);
+  }
+
+  // Grows a per-frame buffer to at least `needed` bytes (doubling). Only called after the frame's
+  // fence was waited on, so nothing still reads the old buffer. Returns true when it was replaced.
+  bool ensure_capacity(GpuBuffer& buffer, VkDeviceSize needed, VkBufferUsageFlags usage) {
+    if (needed <= buffer.size) return false;
+    const VkDeviceSize size = std::max(needed, buffer.size * 2);
+    buffer.destroy(d.device);
+    buffer = GpuBuffer::create(d, size, usage, true);
+    return true;
+  }
+
+  VkPipeline pipeline_for(VkFormat color, VkFormat depth, int variant) {
+    for (const PipelineKey& p : pipelines) {
+      if (p.color == color && p.depth == depth && p.variant == variant) return p.pipeline;
+    }
+    detail::PipelineBuilder builder;
+    builder.color_format = color;
+    builder.depth_format = depth;
+    builder.layout = pipeline_layout;
+    if (variant == 4) {
+      builder.vertex = modules[3];
+      builder.fragment = modules[4];
+      builder.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
+      builder.cull = VK_CULL_MODE_NONE;
+      builder.depth_write = false;
+      // One interleaved binding: vec4 position, vec4 colour.
+      builder.bindings.push_back({0, sizeof(Scene::LineVertex), VK_VERTEX_INPUT_RATE_VERTEX});
+      builder.attributes.push_back({0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0});
+      builder.attributes.push_back({1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 16});
+    } else {
+      const bool skinned = variant >= 2;
+      builder.vertex = modules[skinned ? 1 : 0];
+      builder.fragment = modules[2];
+      builder.cull = (variant & 1) ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
+      builder.add_attribute(0, VK_FORMAT_R32G32B32_SFLOAT, 12);
+      builder.add_attribute(1, VK_FORMAT_R32G32B32_SFLOAT, 12);
+      builder.add_attribute(2, VK_FORMAT_R32G32_SFLOAT, 8);
+      builder.add_attribute(3, VK_FORMAT_R32G32B32A32_SFLOAT, 16);
+      if (skinned) {
+        builder.add_attribute(4, VK_FORMAT_R16G16B16A16_UINT, 8);
+        builder.add_attribute(5, VK_FORMAT_R32G32B32A32_SFLOAT, 16);
+      }
+    }
+    const VkPipeline pipeline = builder.build(d.device);
+    pipelines.push_back({color, depth, variant, pipeline});
+    return pipeline;
+  }
+
+  VkDescriptorSet allocate_material_set() {
+    if (material_pools.empty() || materials_in_last_pool == kMaterialsPerPool) {
+      VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kMaterialsPerPool};
+      VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+      info.maxSets = kMaterialsPerPool;
+      info.poolSizeCount = 1;
+      info.pPoolSizes = &size;
+      VkDescriptorPool pool = VK_NULL_HANDLE;
+      SKITTER_VK_CHECK(vkCreateDescriptorPool(d.device, &info, nullptr, &pool));
+      material_pools.push_back(pool);
+      materials_in_last_pool = 0;
+    }
+    VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    alloc.descriptorPool = material_pools.back();
+    alloc.descriptorSetCount = 1;
+    alloc.pSetLayouts = &material_layout;
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    SKITTER_VK_CHECK(vkAllocateDescriptorSets(d.device, &alloc, &set));
+    ++materials_in_last_pool;
+    return set;
+  }
+};
+
+Renderer::Renderer(Device& device) : impl_(std::make_unique<Impl>(device.impl())) {
+  impl_->create_layouts();
+  impl_->create_shaders();
+  impl_->create_samplers();
+  impl_->create_frames();
+  TextureData white;
+  white.width = white.height = 1;
+  white.rgba = {255, 255, 255, 255};
+  impl_->white_texture = create_texture(white);
+}
+
+Renderer::~Renderer() = default;
+
+MeshHandle Renderer::create_mesh(const MeshData& mesh) {
+  mesh.validate();
+  Impl& r = *impl_;
+  GpuMesh gpu;
+  gpu.vertex_count = std::uint32_t(mesh.positions.size());
+  gpu.skinned = mesh.is_skinned();
+  std::vector<std::uint32_t> generated;
+  const std::vector<std::uint32_t>* indices = &mesh.indices;
+  if (mesh.indices.empty()) {
+    generated.resize(mesh.positions.size());
+    for (std::uint32_t i = 0; i < generated.size(); ++i) generated[i] = i;
+    indices = &generated;
+  }
+  gpu.index_count = std::uint32_t(indices->size());
+
+  const std::size_t n = mesh.positions.size();
+  VkDeviceSize offset = 0;
+  auto place = [&](VkDeviceSize bytes) {
+    const VkDeviceSize at = align_up(offset, kStorageAlignment);
+    offset = at + bytes;
+    return at;
+  };
+  gpu.positions = place(n * 12);
+  gpu.normals = place(n * 12);
+  gpu.uvs = place(n * 8);
+  gpu.colors = place(n * 16);
+  if (gpu.skinned) {
+    gpu.joints = place(n * 8);
+    gpu.weights = place(n * 16);
+  }
+  gpu.indices = place(indices->size() * 4);
+
+  std::vector<std::uint8_t> bytes(offset, 0);
+  std::memcpy(&bytes[gpu.positions], mesh.positions.data(), n * 12);
+  std::memcpy(&bytes[gpu.normals], mesh.normals.data(), n * 12);
+  if (!mesh.uvs.empty()) std::memcpy(&bytes[gpu.uvs], mesh.uvs.data(), n * 8);
+  if (!mesh.colors.empty()) {
+    std::memcpy(&bytes[gpu.colors], mesh.colors.data(), n * 16);
+  } else {
+    const glm::vec4 white(1.0f);
+    for (std::size_t i = 0; i < n; ++i) std::memcpy(&bytes[gpu.colors + i * 16], &white, 16);
+  }
+  if (gpu.skinned) {
+    std::memcpy(&bytes[gpu.joints], mesh.joints.data(), n * 8);
+    std::memcpy(&bytes[gpu.weights], mesh.weights.data(), n * 16);
+    for (const glm::u16vec4& j : mesh.joints) {
+      gpu.joint_count = std::max<std::uint32_t>(
+          gpu.joint_count, std::max(std::max(j.x, j.y), std::max(j.z, j.w)) + 1u);
+    }
+  }
+  std::memcpy(&bytes[gpu.indices], indices->data(), indices->size() * 4);
+  gpu.buffer = detail::create_buffer_with_data(r.d, bytes.data(), bytes.size(),
+                                               VK_BUFFER_USAGE_VERTEX_BUFFER_BIT |
+                                                   VK_BUFFER_USAGE_INDEX_BUFFER_BIT |
+                                                   VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  r.meshes.push_back(gpu);
+  return MeshHandle{std::uint32_t(r.meshes.size() - 1)};
+}
+
+TextureHandle Renderer::create_texture(const TextureData& texture) {
+  texture.validate();
+  impl_->textures.push_back(detail::create_texture(impl_->d, texture));
+  return TextureHandle{std::uint32_t(impl_->textures.size() - 1)};
+}
+
+MaterialHandle Renderer::create_material(const MaterialDesc& material) {
+  material.validate();
+  Impl& r = *impl_;
+  const TextureHandle texture =
+      material.base_color_texture.valid() ? material.base_color_texture : r.white_texture;
+  if (texture.index >= r.textures.size()) {
+    throw std::invalid_argument("Renderer::create_material: unknown texture handle " +
+                                std::to_string(texture.index));
+  }
+  GpuMaterial gpu;
+  gpu.constants.base_color_factor = material.base_color_factor;
+  gpu.constants.specular = glm::vec4(material.specular_color, material.shininess);
+  gpu.double_sided = material.double_sided;
+  gpu.set = r.allocate_material_set();
+  VkDescriptorImageInfo image{r.samplers[int(material.filter)], r.textures[texture.index].view,
+                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  write.dstSet = gpu.set;
+  write.dstBinding = 0;
+  write.descriptorCount = 1;
+  write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  write.pImageInfo = &image;
+  vkUpdateDescriptorSets(r.d.device, 1, &write, 0, nullptr);
+  r.materials.push_back(gpu);
+  return MaterialHandle{std::uint32_t(r.materials.size() - 1)};
+}
+
+bool Renderer::draw(FrameTarget& target, const Scene& scene) {
+  Impl& r = *impl_;
+  const auto instances = scene.instances();
+  // Validate before touching any GPU state, so a bad scene leaves the renderer usable.
+  for (const Scene::Instance& instance : instances) {
+    if (instance.mesh.index >= r.meshes.size()) {
+      throw std::invalid_argument("Renderer::draw: unknown mesh handle " +
+                                  std::to_string(instance.mesh.index));
+    }
+    if (instance.material.index >= r.materials.size()) {
+      throw std::invalid_argument("Renderer::draw: unknown material handle " +
+                                  std::to_string(instance.material.index));
+    }
+    const GpuMesh& mesh = r.meshes[instance.mesh.index];
+    if (instance.joint_count > 0 && !mesh.skinned) {
+      throw std::invalid_argument("Renderer::draw: skinned instance of static mesh " +
+                                  std::to_string(instance.mesh.index));
+    }
+    if (instance.joint_count > 0 && instance.joint_count < mesh.joint_count) {
+      throw std::invalid_argument("Renderer::draw: mesh " + std::to_string(instance.mesh.index) +
+                                  " uses " + std::to_string(mesh.joint_count) +
+                                  " joints but the instance has " +
+                                  std::to_string(instance.joint_count));
+    }
+  }
+
+  stats_ = {};
+  FrameResources& frame = r.frames[r.frame_index];
+  SKITTER_VK_CHECK(vkWaitForFences(r.d.device, 1, &frame.fence, VK_TRUE, UINT64_MAX));
+  detail::TargetImpl& t = target.impl();
+  detail::AcquiredImage image;
+  if (!t.acquire(r.frame_index, image)) return false;
+  SKITTER_VK_CHECK(vkResetFences(r.d.device, 1, &frame.fence));
+
+  // Per-frame data into this frame's host-visible buffers (grown only when too small).
+  const auto joints = scene.joint_matrices();
+  const auto lines = scene.line_vertices();
+  bool rebind = r.ensure_capacity(
+      frame.instances, std::max<std::size_t>(1, instances.size()) * sizeof(detail::GpuInstance),
+      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  rebind |=
+      r.ensure_capacity(frame.joints, std::max<std::size_t>(1, joints.size()) * sizeof(glm::mat4),
+                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  if (rebind) r.write_frame_set(frame);
+  r.ensure_capacity(frame.lines, std::max<std::size_t>(1, lines.size()) * sizeof(Scene::LineVertex),
+                    VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+
+  auto* uniforms = static_cast<detail::FrameUniforms*>(frame.uniforms.mapped);
+  uniforms->view = scene.camera.view;
+  uniforms->projection = scene.camera.projection;
+  uniforms->camera_position = glm::vec4(scene.camera.position, 1.0f);
+  uniforms->ambient = glm::vec4(scene.ambient, 0.0f);
+  uniforms->fog_color = glm::vec4(scene.fog.color, scene.fog.enabled ? 1.0f : 0.0f);
+  uniforms->fog_range = glm::vec4(scene.fog.start, scene.fog.end, 0.0f, 0.0f);
+  const auto lights = scene.lights();
+  uniforms->light_count = glm::ivec4(int(lights.size()), 0, 0, 0);
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    const Scene::Light& l = lights[i];
+    uniforms->lights[i] = {
+        glm::vec4(l.position, float(int(l.type))), glm::vec4(l.direction, l.exponent),
+        glm::vec4(l.color, 0.0f),
+        glm::vec4(l.attenuation.constant, l.attenuation.linear, l.attenuation.quadratic, 0.0f)};
+  }
+  if (!joints.empty()) std::memcpy(frame.joints.mapped, joints.data(), joints.size_bytes());
+  if (!lines.empty()) std::memcpy(frame.lines.mapped, lines.data(), lines.size_bytes());
+
+  // Instances sorted by (pipeline variant, mesh, material): each run of equal (mesh, material) is
+  // one instanced draw. std::sort works in place, and `order` keeps its capacity.
+  auto variant_of = [&](const Scene::Instance& instance) {
+    return (instance.joint_count > 0 ? 2 : 0) +
+           (r.materials[instance.material.index].double_sided ? 1 : 0);
+  };
+  r.order.resize(instances.size());
+  for (std::uint32_t i = 0; i < r.order.size(); ++i) r.order[i] = i;
+  std::sort(r.order.begin(), r.order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const Scene::Instance& x = instances[a];
+    const Scene::Instance& y = instances[b];
+    const int vx = variant_of(x), vy = variant_of(y);
+    if (vx != vy) return vx < vy;
+    if (x.mesh.index != y.mesh.index) return x.mesh.index < y.mesh.index;
+    if (x.material.index != y.material.index) return x.material.index < y.material.index;
+    return a < b;
+  });
+  auto* gpu_instances = static_cast<detail::GpuInstance*>(frame.instances.mapped);
+  for (std::size_t k = 0; k < r.order.size(); ++k) {
+    const Scene::Instance& instance = instances[r.order[k]];
+    gpu_instances[k] = {instance.model, normal_matrix(instance.model),
+                        glm::uvec4(instance.joint_offset, 0, 0, 0)};
+  }
+
+  VkCommandBuffer cmd = frame.cmd;
+  SKITTER_VK_CHECK(vkResetCommandBuffer(cmd, 0));
+  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  SKITTER_VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+  // The previous contents are not needed: UNDEFINED. The source stages cover the previous frame's
+  // use of the same images (attachment writes, the readback copy).
+  detail::transition(cmd, image.color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                     VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT,
+                     VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT);
+  detail::transition(
+      cmd, image.depth, image.depth_aspect, VK_IMAGE_LAYOUT_UNDEFINED,
+      VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
+      VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+      VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
+      VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+
+  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  color.imageView = image.color_view;
+  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  color.clearValue.color = {
+      {scene.clear_color.r, scene.clear_color.g, scene.clear_color.b, scene.clear_color.a}};
+  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depth.imageView = image.depth_view;
+  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  depth.clearValue.depthStencil = {1.0f, 0};
+  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  rendering.renderArea = {{0, 0}, image.extent};
+  rendering.layerCount = 1;
+  rendering.colorAttachmentCount = 1;
+  rendering.pColorAttachments = &color;
+  rendering.pDepthAttachment = &depth;
+  r.d.cmd_begin_rendering(cmd, &rendering);
+
+  const VkViewport viewport{0.0f, 0.0f, float(image.extent.width), float(image.extent.height),
+                            0.0f, 1.0f};
+  const VkRect2D scissor{{0, 0}, image.extent};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipeline_layout, 0, 1, &frame.set,
+                          0, nullptr);
+
+  const VkFormat color_format = t.color_format(), depth_format = t.depth_format();
+  int bound_variant = -1;
+  for (std::size_t k = 0; k < r.order.size();) {
+    const Scene::Instance& first = instances[r.order[k]];
+    std::size_t end = k + 1;
+    while (end < r.order.size() && instances[r.order[end]].mesh == first.mesh &&
+           instances[r.order[end]].material == first.material &&
+           variant_of(instances[r.order[end]]) == variant_of(first)) {
+      ++end;
+    }
+    const int variant = variant_of(first);
+    if (variant != bound_variant) {
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                        r.pipeline_for(color_format, depth_format, variant));
+      bound_variant = variant;
+    }
+    const GpuMesh& mesh = r.meshes[first.mesh.index];
+    const GpuMaterial& material = r.materials[first.material.index];
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipeline_layout, 1, 1,
+                            &material.set, 0, nullptr);
+    vkCmdPushConstants(cmd, r.pipeline_layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                       sizeof(detail::MaterialConstants), &material.constants);
+    const VkBuffer buffers[6] = {mesh.buffer.buffer, mesh.buffer.buffer, mesh.buffer.buffer,
+                                 mesh.buffer.buffer, mesh.buffer.buffer, mesh.buffer.buffer};
+    const VkDeviceSize offsets[6] = {mesh.positions, mesh.normals, mesh.uvs,
+                                     mesh.colors,    mesh.joints,  mesh.weights};
+    vkCmdBindVertexBuffers(cmd, 0, variant >= 2 ? 6 : 4, buffers, offsets);
+    vkCmdBindIndexBuffer(cmd, mesh.buffer.buffer, mesh.indices, VK_INDEX_TYPE_UINT32);
+    const auto count = std::uint32_t(end - k);
+    vkCmdDrawIndexed(cmd, mesh.index_count, count, 0, 0, std::uint32_t(k));
+    ++stats_.draw_calls;
+    stats_.instances += count;
+    stats_.triangles += std::uint64_t(mesh.index_count / 3) * count;
+    k = end;
+  }
+  if (!lines.empty()) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                      r.pipeline_for(color_format, depth_format, 4));
+    const VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &frame.lines.buffer, &zero);
+    vkCmdDraw(cmd, std::uint32_t(lines.size()), 1, 0, 0);
+    ++stats_.draw_calls;
+    stats_.lines = std::uint32_t(lines.size() / 2);
+  }
+  r.d.cmd_end_rendering(cmd);
+  detail::transition(cmd, image.color, VK_IMAGE_ASPECT_COLOR_BIT,
+                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, t.final_layout(),
+                     VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, t.final_stage(), t.final_access());
+  SKITTER_VK_CHECK(vkEndCommandBuffer(cmd));
+
+  VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  const VkPipelineStageFlags wait_stage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+  if (image.wait_semaphore) {
+    submit.waitSemaphoreCount = 1;
+    submit.pWaitSemaphores = &image.wait_semaphore;
+    submit.pWaitDstStageMask = &wait_stage;
+  }
+  submit.commandBufferCount = 1;
+  submit.pCommandBuffers = &cmd;
+  if (image.signal_semaphore) {
+    submit.signalSemaphoreCount = 1;
+    submit.pSignalSemaphores = &image.signal_semaphore;
+  }
+  SKITTER_VK_CHECK(vkQueueSubmit(r.d.queue, 1, &submit, frame.fence));
+  t.present(image);
+  r.frame_index = (r.frame_index + 1) % kFramesInFlight;
+  stats_.drawn = true;
+  return true;
+}
+
+void Renderer::wait_idle() {
+  SKITTER_VK_CHECK(vkDeviceWaitIdle(impl_->d.device));
+}
+
+SkinningCapture Renderer::capture_skinning(MeshHandle handle,
+                                           std::span<const glm::mat4> joint_matrices) {
+  Impl& r = *impl_;
+  if (handle.index >= r.meshes.size())
+    throw std::invalid_argument("capture_skinning: unknown mesh handle");
+  const GpuMesh& mesh = r.meshes[handle.index];
+  if (!mesh.skinned) throw std::invalid_argument("capture_skinning: the mesh is not skinned");
+  if (joint_matrices.size() < mesh.joint_count) {
+    throw std::invalid_argument("capture_skinning: mesh uses " + std::to_string(mesh.joint_count) +
+                                " joints, got " + std::to_string(joint_matrices.size()));
+  }
+  const VkDeviceSize output_size = VkDeviceSize(mesh.vertex_count) * 2 * sizeof(glm::vec4);
+  GpuBuffer joints =
+      GpuBuffer::create(r.d, joint_matrices.size_bytes(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+  GpuBuffer output = GpuBuffer::create(r.d, output_size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+  std::memcpy(joints.mapped, joint_matrices.data(), joint_matrices.size_bytes());
+  VkDescriptorPool pool = VK_NULL_HANDLE;
+  SkinningCapture capture;
+  try {
+    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 6};
+    VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    pool_info.maxSets = 1;
+    pool_info.poolSizeCount = 1;
+    pool_info.pPoolSizes = &size;
+    SKITTER_VK_CHECK(vkCreateDescriptorPool(r.d.device, &pool_info, nullptr, &pool));
+    VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    alloc.descriptorPool = pool;
+    alloc.descriptorSetCount = 1;
+    alloc.pSetLayouts = &r.capture_layout;
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    SKITTER_VK_CHECK(vkAllocateDescriptorSets(r.d.device, &alloc, &set));
+    const VkDeviceSize n = mesh.vertex_count;
+    const VkDescriptorBufferInfo infos[6] = {
+        {joints.buffer, 0, VK_WHOLE_SIZE},          {mesh.buffer.buffer, mesh.positions, n * 12},
+        {mesh.buffer.buffer, mesh.normals, n * 12}, {mesh.buffer.buffer, mesh.joints, n * 8},
+        {mesh.buffer.buffer, mesh.weights, n * 16}, {output.buffer, 0, VK_WHOLE_SIZE}};
+    VkWriteDescriptorSet writes[6]{};
+    for (std::uint32_t i = 0; i < 6; ++i) {
+      writes[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+      writes[i].dstSet = set;
+      writes[i].dstBinding = i;
+      writes[i].descriptorCount = 1;
+      writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+      writes[i].pBufferInfo = &infos[i];
+    }
+    vkUpdateDescriptorSets(r.d.device, 6, writes, 0, nullptr);
+    r.d.submit_and_wait([&](VkCommandBuffer cmd) {
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, r.capture_pipeline);
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, r.capture_pipeline_layout, 0, 1,
+                              &set, 0, nullptr);
+      vkCmdPushConstants(cmd, r.capture_pipeline_layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, 4,
+                         &mesh.vertex_count);
+      vkCmdDispatch(cmd, (mesh.vertex_count + 63) / 64, 1, 1);
+      VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+      barrier.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+      barrier.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+      vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0,
+                           1, &barrier, 0, nullptr, 0, nullptr);
+    });
+    const auto* out = static_cast<const glm::vec4*>(output.mapped);
+    capture.positions.resize(mesh.vertex_count);
+    capture.normals.resize(mesh.vertex_count);
+    for (std::uint32_t v = 0; v < mesh.vertex_count; ++v) {
+      capture.positions[v] = out[2 * v];
+      capture.normals[v] = out[2 * v + 1];
+    }
+  } catch (...) {
+    if (pool) vkDestroyDescriptorPool(r.d.device, pool, nullptr);
+    output.destroy(r.d.device);
+    joints.destroy(r.d.device);
+    throw;
+  }
+  vkDestroyDescriptorPool(r.d.device, pool, nullptr);
+  output.destroy(r.d.device);
+  joints.destroy(r.d.device);
+  return capture;
+}
+
+}  // namespace skitter::render

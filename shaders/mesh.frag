@@ -1,0 +1,66 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+#include "include/frame.glsl"
+
+layout(set = 1, binding = 0) uniform sampler2D base_color_texture;
+
+layout(push_constant) uniform MaterialConstants {
+  vec4 base_color_factor;
+  vec4 specular;  // rgb: specular colour Ks (0 turns specular off); a: Blinn-Phong shininess
+} material;
+
+layout(location = 0) in vec3 in_world_position;
+layout(location = 1) in vec3 in_world_normal;
+layout(location = 2) in vec2 in_uv;
+layout(location = 3) in vec4 in_color;
+
+layout(location = 0) out vec4 out_color;
+
+void main() {
+  // Diffuse colour D: the material factor modulated by the texture and the vertex colour.
+  vec4 base = material.base_color_factor * texture(base_color_texture, in_uv) * in_color;
+  vec3 D = base.rgb;
+  vec3 N = normalize(in_world_normal);
+  if (!gl_FrontFacing) N = -N;  // double-sided materials light their back faces too
+  vec3 V = normalize(frame.camera_position.xyz - in_world_position);
+
+  // K_diffuse = D*A + D * sum_i C_i * max(N.L_i, 0), plus Blinn-Phong specular per light.
+  vec3 light_sum = vec3(0.0);
+  vec3 specular_sum = vec3(0.0);
+  for (int i = 0; i < frame.light_count.x; ++i) {
+    Light light = frame.lights[i];
+    int type = int(light.position_type.w);
+    vec3 L;
+    vec3 C = light.color.rgb;
+    if (type == kLightDirectional) {
+      L = -light.direction_exponent.xyz;
+    } else {
+      vec3 to_light = light.position_type.xyz - in_world_position;
+      float d = length(to_light);
+      L = to_light / max(d, 1e-12);
+      vec3 k = light.attenuation.xyz;
+      C /= (k.x + k.y * d + k.z * d * d);
+      if (type == kLightSpot) {
+        // max(-R.L, 0)^p; nothing reaches past 90 degrees from the axis, also for p = 0.
+        float cos_axis = dot(-light.direction_exponent.xyz, L);
+        C *= cos_axis > 0.0 ? pow(cos_axis, light.direction_exponent.w) : 0.0;
+      }
+    }
+    float n_dot_l = max(dot(N, L), 0.0);
+    light_sum += C * n_dot_l;
+    if (n_dot_l > 0.0) {
+      vec3 H = normalize(L + V);
+      specular_sum += C * pow(max(dot(N, H), 0.0), material.specular.a);
+    }
+  }
+  vec3 color = D * frame.ambient.rgb + D * light_sum + material.specular.rgb * specular_sum;
+
+  // Linear distance fog: f = 1 up to the start distance, 0 from the end distance on.
+  if (frame.fog_color.a > 0.0) {
+    float distance_to_eye = length(frame.camera_position.xyz - in_world_position);
+    float f = clamp((frame.fog_range.y - distance_to_eye) / (frame.fog_range.y - frame.fog_range.x),
+                    0.0, 1.0);
+    color = mix(frame.fog_color.rgb, color, f);
+  }
+  out_color = vec4(color, base.a);
+}

@@ -1,0 +1,255 @@
+// Per-pixel lighting against the thesis's formulas, computed here independently of the shader,
+// and golden images of each light type.
+//
+// Analytic set-up: an orthographic camera 5 m above a large quad on y = 0, looking straight down
+// with screen-up = -Z, covering x, z in [-1, 1]. Pixel (i, j) of the 128x128 image (j from the top)
+// sees the world point
+//   x = -1 + (i + 0.5) * 2/128,  z = -1 + (j + 0.5) * 2/128,  y = 0,  normal N = +Y.
+//
+//          -Z (top row)
+//     +-----------------+
+//     |                 |
+//  -X |       eye       | +X        eye at (0, 5, 0), looking down
+//     |                 |
+//     +-----------------+
+//          +Z (bottom row)
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "image_compare.hpp"
+#include "render_fixture.hpp"
+#include "test_meshes.hpp"
+
+namespace skitter::render {
+namespace {
+
+using testing::kPi;
+using testing::RenderTest;
+
+constexpr std::uint32_t kSize = 128;
+
+glm::vec3 world_at_pixel(int i, int j) {
+  return {-1.0f + (float(i) + 0.5f) * 2.0f / kSize, 0.0f, -1.0f + (float(j) + 0.5f) * 2.0f / kSize};
+}
+
+::testing::AssertionResult pixel_near(const RgbaImage& image, int i, int j, glm::vec3 expected,
+                                      float tolerance = 2.0f) {
+  const glm::u8vec4 p = image.at(i, j);
+  for (int c = 0; c < 3; ++c) {
+    const float want = glm::clamp(expected[c], 0.0f, 1.0f) * 255.0f;
+    if (std::abs(float(p[c]) - want) > tolerance) {
+      return ::testing::AssertionFailure()
+             << "pixel (" << i << ", " << j << ") channel " << c << " = " << int(p[c])
+             << ", expected " << want << " (+-" << tolerance << ")";
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+class LightingTest : public RenderTest {
+ protected:
+  static constexpr glm::vec3 kDiffuse{0.8f, 0.6f, 0.4f};
+  static constexpr glm::vec3 kAmbient{0.1f, 0.2f, 0.3f};
+
+  void SetUp() override {
+    RenderTest::SetUp();
+    quad = renderer->create_mesh(testing::make_quad(40.0f));
+    MaterialDesc desc;
+    desc.base_color_factor = glm::vec4(kDiffuse, 1.0f);
+    desc.specular_color = glm::vec3(0.0f);  // diffuse only: the formulas below are exact
+    matte = renderer->create_material(desc);
+    scene.camera = Camera::orthographic({0, 5, 0}, {0, 0, 0}, {0, 0, -1}, 1.0f, 1.0f, 0.1f, 20.0f);
+    scene.ambient = kAmbient;
+    scene.add_instance(quad, matte, glm::mat4(1.0f));
+  }
+
+  MeshHandle quad;
+  MaterialHandle matte;
+  Scene scene;
+};
+
+TEST_F(LightingTest, AmbientOnlyIsDiffuseTimesAmbient) {
+  const RgbaImage image = render(scene);
+  for (int j = 0; j < int(kSize); j += 9) {
+    for (int i = 0; i < int(kSize); i += 9)
+      ASSERT_TRUE(pixel_near(image, i, j, kDiffuse * kAmbient));
+  }
+}
+
+TEST_F(LightingTest, DirectionalLightFollowsLambert) {
+  // Light arriving 60 degrees from the normal: N.L = cos 60 = 0.5 on every pixel.
+  const float theta = 60.0f * kPi / 180.0f;
+  const glm::vec3 color{0.9f, 0.7f, 0.5f};
+  scene.add_light(DirectionalLight{{-std::sin(theta), -std::cos(theta), 0.0f}, color});
+  const RgbaImage image = render(scene);
+  const glm::vec3 expected = kDiffuse * kAmbient + kDiffuse * color * 0.5f;
+  for (int j = 0; j < int(kSize); j += 7) {
+    for (int i = 0; i < int(kSize); i += 7) ASSERT_TRUE(pixel_near(image, i, j, expected));
+  }
+}
+
+TEST_F(LightingTest, DirectionalLightFromBelowAddsNothing) {
+  scene.add_light(DirectionalLight{{0.3f, 1.0f, 0.0f}, glm::vec3(1.0f)});
+  const RgbaImage image = render(scene);
+  ASSERT_TRUE(pixel_near(image, 64, 64, kDiffuse * kAmbient));
+}
+
+TEST_F(LightingTest, PointLightAttenuatesWithDistance) {
+  const glm::vec3 light_position{0.3f, 0.8f, -0.2f};
+  const glm::vec3 c0{1.0f, 0.9f, 0.8f};
+  const Attenuation att{1.0f, 0.5f, 0.25f};
+  scene.add_light(PointLight{light_position, c0, att});
+  const RgbaImage image = render(scene);
+  for (auto [i, j] : {std::pair{0, 0}, {64, 64}, {83, 51}, {127, 127}, {10, 100}, {120, 5}}) {
+    const glm::vec3 q = world_at_pixel(i, j);
+    const float d = glm::length(light_position - q);
+    const float n_dot_l = light_position.y / d;  // N = +Y, L = (P - Q)/d
+    const glm::vec3 c = c0 / (att.constant + att.linear * d + att.quadratic * d * d);
+    ASSERT_TRUE(pixel_near(image, i, j, kDiffuse * kAmbient + kDiffuse * c * n_dot_l));
+  }
+  // The brightest pixel is the one under the light: (0.3, -0.2) -> i = 83.2, j = 51.2.
+  EXPECT_GT(image.at(83, 51).r, image.at(10, 100).r);
+}
+
+TEST_F(LightingTest, SpotLightUsesExponentAndCutsOffPast90Degrees) {
+  // A spot at (0, 0.5, 0) aimed along +X (tilted slightly down): everything with x < 0 is more
+  // than 90 degrees off the axis and gets ambient only.
+  const glm::vec3 position{0.0f, 0.5f, 0.0f};
+  const glm::vec3 axis = glm::normalize(glm::vec3(1.0f, -0.5f, 0.0f));
+  const float p = 3.0f;
+  const glm::vec3 c0{1.0f, 1.0f, 1.0f};
+  const Attenuation att{1.0f, 0.2f, 0.0f};
+  scene.add_light(SpotLight{position, axis, c0, p, att});
+  const RgbaImage image = render(scene);
+  for (auto [i, j] : {std::pair{70, 64}, {100, 64}, {127, 40}, {90, 110}}) {
+    const glm::vec3 q = world_at_pixel(i, j);
+    const float d = glm::length(position - q);
+    const glm::vec3 l = (position - q) / d;
+    const float spot = std::pow(std::max(glm::dot(-axis, l), 0.0f), p);
+    const glm::vec3 c = spot * c0 / (att.constant + att.linear * d);
+    ASSERT_TRUE(pixel_near(image, i, j, kDiffuse * kAmbient + kDiffuse * c * l.y));
+  }
+  for (auto [i, j] : {std::pair{0, 64}, {30, 10}, {60, 120}}) {
+    ASSERT_TRUE(pixel_near(image, i, j, kDiffuse * kAmbient));
+  }
+}
+
+TEST_F(LightingTest, LinearFogAtKnownDistance) {
+  // Eye 5 m above the plane; fog from 4.9 m to 5.3 m, so every pixel is partly fogged:
+  // f = (end - d) / (end - start), colour = mix(fog, D*A, f).
+  scene.fog = Fog{true, {0.9f, 0.9f, 1.0f}, 4.9f, 5.3f};
+  const RgbaImage image = render(scene);
+  for (auto [i, j] : {std::pair{64, 64}, {0, 0}, {127, 64}, {30, 90}}) {
+    const glm::vec3 q = world_at_pixel(i, j);
+    const float d = glm::length(glm::vec3(0, 5, 0) - q);
+    const float f = glm::clamp((5.3f - d) / (5.3f - 4.9f), 0.0f, 1.0f);
+    ASSERT_TRUE(pixel_near(image, i, j, glm::mix(scene.fog.color, kDiffuse * kAmbient, f)));
+  }
+}
+
+TEST_F(LightingTest, SpecularAddsBlinnPhongHighlight) {
+  // Directional light straight down, eye straight up (orthographic eye at (0,5,0)): at the pixel
+  // under the eye H = N, so the highlight adds Ks * C exactly there.
+  scene.clear();
+  MaterialDesc shiny;
+  shiny.base_color_factor = glm::vec4(kDiffuse, 1.0f);
+  shiny.specular_color = glm::vec3(0.15f);
+  shiny.shininess = 16.0f;
+  scene.add_instance(quad, renderer->create_material(shiny), glm::mat4(1.0f));
+  scene.add_light(DirectionalLight{{0, -1, 0}, glm::vec3(0.5f)});
+  const RgbaImage image = render(scene);
+  const glm::vec3 q = world_at_pixel(64, 64);
+  const glm::vec3 v = glm::normalize(glm::vec3(0, 5, 0) - q);
+  const glm::vec3 h = glm::normalize(glm::vec3(0, 1, 0) + v);
+  const float spec = std::pow(h.y, 16.0f);
+  ASSERT_TRUE(
+      pixel_near(image, 64, 64, kDiffuse * kAmbient + kDiffuse * 0.5f + 0.15f * 0.5f * spec));
+}
+
+TEST_F(LightingTest, NormalsStayPerpendicularUnderNonUniformScale) {
+  // The quad turned 45 degrees about X, then stretched 2x along Y. The true normal is the cross
+  // product of the transformed tangents; transforming the normal with the model matrix itself
+  // (the mistake) would give a different shade.
+  scene.clear();
+  const glm::mat4 model = glm::scale(glm::mat4(1.0f), {1.0f, 2.0f, 1.0f}) *
+                          glm::rotate(glm::mat4(1.0f), kPi / 4, {1.0f, 0.0f, 0.0f});
+  scene.add_instance(quad, matte, model);
+  // True normal (0, 0.447, 0.894), naive (0, 0.894, 0.447): light from straight above tells
+  // them apart (N.L = 0.447 vs 0.894).
+  const glm::vec3 light_dir{0.0f, -1.0f, 0.0f};
+  const glm::vec3 color{0.8f};
+  scene.add_light(DirectionalLight{light_dir, color});
+  const glm::vec3 tx = glm::vec3(model * glm::vec4(1, 0, 0, 0));
+  const glm::vec3 tz = glm::vec3(model * glm::vec4(0, 0, 1, 0));
+  const glm::vec3 n = glm::normalize(glm::cross(tz, tx));
+  const glm::vec3 naive = glm::normalize(glm::vec3(model * glm::vec4(0, 1, 0, 0)));
+  const glm::vec3 expected =
+      kDiffuse * kAmbient + kDiffuse * color * std::max(glm::dot(n, -light_dir), 0.0f);
+  const glm::vec3 wrong =
+      kDiffuse * kAmbient + kDiffuse * color * std::max(glm::dot(naive, -light_dir), 0.0f);
+  ASSERT_GT(std::abs(expected.r - wrong.r) * 255.0f, 10.0f) << "the case must tell them apart";
+  const RgbaImage image = render(scene);
+  ASSERT_TRUE(pixel_near(image, 64, 64, expected));
+  ASSERT_TRUE(pixel_near(image, 20, 100, expected));
+}
+
+// Golden images: a sphere resting on a plane, seen from above at an angle, one light type each.
+class LightingGoldenTest : public RenderTest {
+ protected:
+  void SetUp() override {
+    RenderTest::SetUp();
+    plane = renderer->create_mesh(testing::make_quad(8.0f));
+    sphere = renderer->create_mesh(testing::make_sphere(0.5f));
+    MaterialDesc ground;
+    ground.base_color_factor = {0.7f, 0.7f, 0.7f, 1.0f};
+    ground.specular_color = glm::vec3(0.0f);
+    MaterialDesc ball;
+    ball.base_color_factor = {0.9f, 0.3f, 0.2f, 1.0f};
+    ball.specular_color = glm::vec3(0.4f);
+    ball.shininess = 24.0f;
+    scene.camera = Camera::perspective({0, 3, 4}, {0, 0.3f, 0}, {0, 1, 0}, 0.9f, 1.0f, 0.1f, 30.0f);
+    scene.ambient = glm::vec3(0.08f);
+    scene.clear_color = {0.05f, 0.05f, 0.1f, 1.0f};
+    scene.add_instance(plane, renderer->create_material(ground), glm::mat4(1.0f));
+    ball_material = renderer->create_material(ball);
+    scene.add_instance(sphere, ball_material, glm::translate(glm::mat4(1.0f), {0, 0.5f, 0}));
+  }
+  MeshHandle plane, sphere;
+  MaterialHandle ball_material;
+  Scene scene;
+};
+
+TEST_F(LightingGoldenTest, Directional) {
+  scene.add_light(DirectionalLight{{-0.5f, -1.0f, -0.3f}, {1.0f, 0.95f, 0.9f}});
+  EXPECT_TRUE(testing::matches_golden(render(scene), driver(), "light_directional"));
+}
+
+TEST_F(LightingGoldenTest, Point) {
+  scene.add_light(PointLight{{1.2f, 1.5f, 0.8f}, {1.0f, 1.0f, 1.0f}, {1.0f, 0.3f, 0.3f}});
+  EXPECT_TRUE(testing::matches_golden(render(scene), driver(), "light_point"));
+}
+
+TEST_F(LightingGoldenTest, Spot) {
+  scene.add_light(SpotLight{
+      {-1.0f, 2.5f, 1.0f}, {0.35f, -1.0f, -0.3f}, {1.2f, 1.2f, 1.0f}, 12.0f, {1.0f, 0.0f, 0.05f}});
+  EXPECT_TRUE(testing::matches_golden(render(scene), driver(), "light_spot"));
+}
+
+TEST_F(LightingGoldenTest, Fog) {
+  // A row of spheres running away from the camera into fog.
+  for (int k = 1; k <= 4; ++k) {
+    scene.add_instance(sphere, ball_material,
+                       glm::translate(glm::mat4(1.0f), {1.5f, 0.5f, -1.8f * float(k)}));
+  }
+  scene.add_light(DirectionalLight{{-0.5f, -1.0f, -0.3f}, glm::vec3(0.9f)});
+  scene.fog = Fog{true, {0.6f, 0.65f, 0.7f}, 4.0f, 10.0f};
+  scene.clear_color = {0.6f, 0.65f, 0.7f, 1.0f};
+  EXPECT_TRUE(testing::matches_golden(render(scene), driver(), "fog"));
+}
+
+}  // namespace
+}  // namespace skitter::render

@@ -1,0 +1,85 @@
+// Renderer::draw and OffscreenTarget::read_pixels allocate nothing on the C++ heap once warmed up
+// (the per-frame buffers and scratch keep their capacity). This executable replaces the global
+// operator new to count allocations, so it is its own test binary. It counts what the renderer
+// (and any C++ in the driver) allocates; lavapipe's own malloc calls are not counted.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "skitter/render/device.hpp"
+#include "skitter/render/frame_target.hpp"
+#include "skitter/render/renderer.hpp"
+#include "test_meshes.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+
+namespace skitter::render {
+namespace {
+
+TEST(RenderNoAllocation, WarmedUpFramesAllocateNothing) {
+  ValidationCounter counter;
+  {
+    // No validation layer here: it is C++ and allocates through this operator new for every
+    // command it checks; the window and golden tests run with it.
+    Device device({.validation = false, .validation_counter = &counter});
+    Renderer renderer(device);
+    OffscreenTarget target(device, 64, 64);
+    const MeshHandle beam = renderer.create_mesh(testing::make_two_bone_beam());
+    const MeshHandle sphere = renderer.create_mesh(testing::make_sphere(0.5f, 8, 16));
+    const MaterialHandle material = renderer.create_material({});
+    const std::vector<glm::mat4> joints = {glm::mat4(1.0f), glm::mat4(1.0f)};
+    Scene scene;
+    RgbaImage pixels;
+    auto frame = [&](int n) {
+      scene.clear();
+      scene.camera = Camera::perspective({0, 2, 6}, {0, 0, 0}, {0, 1, 0}, 0.8f, 1.0f, 0.1f, 50.0f);
+      scene.add_light(DirectionalLight{{-1, -1, -1}, glm::vec3(1.0f)});
+      scene.add_light(PointLight{{0, 2, 0}, glm::vec3(1.0f), {1, 0.1f, 0.1f}});
+      for (int k = 0; k < 20; ++k) {
+        const glm::mat4 model = glm::translate(
+            glm::mat4(1.0f), {float(k % 5) - 2.0f, 0.0f, float(k / 5) - 2.0f + 0.01f * n});
+        scene.add_skinned_instance(beam, material, model, joints);
+        scene.add_instance(sphere, material, model);
+        scene.add_line({0, 0, 0}, {0, 1, 0}, {1, 0, 0});
+      }
+      renderer.draw(target, scene);
+      target.read_pixels(pixels);
+    };
+    for (int n = 0; n < 5; ++n) frame(n);  // warm up: pipelines, buffer capacities
+    const long before = g_allocations.load();
+    for (int n = 0; n < 20; ++n) frame(n);
+    EXPECT_EQ(g_allocations.load() - before, 0);
+  }
+  EXPECT_EQ(counter.errors(), 0u);
+  EXPECT_EQ(counter.warnings(), 0u);
+}
+
+TEST(RenderNoAllocation, CounterSeesAllocations) {
+  const long before = g_allocations.load();
+  int* volatile p = new int(3);
+  delete p;
+  EXPECT_EQ(g_allocations.load() - before, 1);
+}
+
+}  // namespace
+}  // namespace skitter::render

@@ -1,0 +1,90 @@
+// Scene: what is stored per frame and every invalid input.
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "skitter/render/scene.hpp"
+
+namespace skitter::render {
+namespace {
+
+constexpr float kNan = std::numeric_limits<float>::quiet_NaN();
+const MeshHandle kMesh{0};
+const MaterialHandle kMaterial{0};
+
+TEST(Scene, StoresNormalisedLightsAndInstances) {
+  Scene scene;
+  scene.add_light(DirectionalLight{{0, -2, 0}, {1, 1, 1}});
+  scene.add_light(SpotLight{{0, 1, 0}, {3, 0, 4}, {1, 0, 0}, 5.0f, {1, 0.5f, 0}});
+  ASSERT_EQ(scene.lights().size(), 2u);
+  EXPECT_EQ(scene.lights()[0].direction, glm::vec3(0, -1, 0));
+  EXPECT_NEAR(scene.lights()[1].direction.x, 0.6f, 1e-6f);
+  EXPECT_NEAR(scene.lights()[1].direction.z, 0.8f, 1e-6f);
+  const glm::mat4 joints[3] = {glm::mat4(1.0f), glm::mat4(2.0f), glm::mat4(3.0f)};
+  scene.add_instance(kMesh, kMaterial, glm::mat4(1.0f));
+  scene.add_skinned_instance(kMesh, kMaterial, glm::mat4(1.0f), joints);
+  scene.add_skinned_instance(kMesh, kMaterial, glm::mat4(1.0f), std::span(joints).first(2));
+  ASSERT_EQ(scene.instances().size(), 3u);
+  EXPECT_EQ(scene.instances()[0].joint_count, 0u);
+  EXPECT_EQ(scene.instances()[1].joint_offset, 0u);
+  EXPECT_EQ(scene.instances()[2].joint_offset, 3u);
+  EXPECT_EQ(scene.instances()[2].joint_count, 2u);
+  EXPECT_EQ(scene.joint_matrices().size(), 5u);
+  scene.add_line({0, 0, 0}, {1, 0, 0}, {1, 1, 0});
+  EXPECT_EQ(scene.line_vertices().size(), 2u);
+  scene.clear();
+  EXPECT_TRUE(scene.lights().empty());
+  EXPECT_TRUE(scene.instances().empty());
+  EXPECT_TRUE(scene.joint_matrices().empty());
+  EXPECT_TRUE(scene.line_vertices().empty());
+}
+
+TEST(Scene, RejectsInvalidLights) {
+  Scene scene;
+  EXPECT_THROW(scene.add_light(DirectionalLight{{0, 0, 0}, {1, 1, 1}}), std::invalid_argument);
+  EXPECT_THROW(scene.add_light(DirectionalLight{{kNan, -1, 0}, {1, 1, 1}}), std::invalid_argument);
+  EXPECT_THROW(scene.add_light(DirectionalLight{{0, -1, 0}, {-1, 1, 1}}), std::invalid_argument);
+  EXPECT_THROW(scene.add_light(PointLight{{kNan, 0, 0}, {1, 1, 1}, {}}), std::invalid_argument);
+  EXPECT_THROW(scene.add_light(PointLight{{0, 0, 0}, {1, 1, 1}, {0, 0, 0}}), std::invalid_argument);
+  EXPECT_THROW(scene.add_light(PointLight{{0, 0, 0}, {1, 1, 1}, {1, -0.5f, 0}}),
+               std::invalid_argument);
+  EXPECT_THROW(scene.add_light(PointLight{{0, 0, 0}, {1, kNan, 1}, {}}), std::invalid_argument);
+  EXPECT_THROW(scene.add_light(SpotLight{{0, 0, 0}, {0, -1, 0}, {1, 1, 1}, -1.0f, {}}),
+               std::invalid_argument);
+  EXPECT_THROW(scene.add_light(SpotLight{{0, 0, 0}, {0, 0, 0}, {1, 1, 1}, 2.0f, {}}),
+               std::invalid_argument);
+  EXPECT_THROW(scene.add_light(SpotLight{{0, 0, 0}, {0, -1, 0}, {1, 1, 1}, kNan, {}}),
+               std::invalid_argument);
+  EXPECT_TRUE(scene.lights().empty());
+}
+
+TEST(Scene, RejectsMoreThanMaxLights) {
+  Scene scene;
+  for (std::size_t i = 0; i < Scene::kMaxLights; ++i) scene.add_light(PointLight{});
+  EXPECT_THROW(scene.add_light(PointLight{}), std::invalid_argument);
+}
+
+TEST(Scene, RejectsInvalidInstancesAndLines) {
+  Scene scene;
+  glm::mat4 bad(1.0f);
+  bad[3][0] = kNan;
+  const glm::mat4 joints[1] = {glm::mat4(1.0f)};
+  EXPECT_THROW(scene.add_instance(MeshHandle{}, kMaterial, glm::mat4(1.0f)), std::invalid_argument);
+  EXPECT_THROW(scene.add_instance(kMesh, MaterialHandle{}, glm::mat4(1.0f)), std::invalid_argument);
+  EXPECT_THROW(scene.add_instance(kMesh, kMaterial, bad), std::invalid_argument);
+  EXPECT_THROW(scene.add_skinned_instance(kMesh, kMaterial, glm::mat4(1.0f), {}),
+               std::invalid_argument);
+  EXPECT_THROW(scene.add_skinned_instance(kMesh, kMaterial, bad, joints), std::invalid_argument);
+  const glm::mat4 bad_joints[1] = {bad};
+  EXPECT_THROW(scene.add_skinned_instance(kMesh, kMaterial, glm::mat4(1.0f), bad_joints),
+               std::invalid_argument);
+  EXPECT_THROW(scene.add_line({kNan, 0, 0}, {1, 0, 0}, {1, 1, 1}), std::invalid_argument);
+  EXPECT_THROW(scene.add_line({0, 0, 0}, {1, 0, 0}, {-1, 1, 1}), std::invalid_argument);
+  EXPECT_TRUE(scene.instances().empty());
+  EXPECT_TRUE(scene.joint_matrices().empty());
+  EXPECT_TRUE(scene.line_vertices().empty());
+}
+
+}  // namespace
+}  // namespace skitter::render
