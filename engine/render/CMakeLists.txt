@@ -60,6 +60,7 @@ skitter_add_module(render
   PACKAGES glm Vulkan glfw3
   DEPENDS glm::glm)
 target_include_directories(skitter_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(skitter_render PRIVATE Vulkan::Vulkan glfw)
+target_link_libraries(skitter_render PRIVATE Vulkan::Vulkan glfw ${SKITTER_STB_LIBRARY})
+target_include_directories(skitter_render PRIVATE ${SKITTER_STB_INCLUDE_DIR})
 # Vulkan structs are written `VkFooInfo info{VK_STRUCTURE_TYPE_FOO_INFO};`, zeroing the rest.
 target_compile_options(skitter_render PRIVATE -Wno-missing-field-initializers)

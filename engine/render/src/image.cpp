@@ -3,17 +3,10 @@
 #include <cstring>
 #include <stdexcept>
 
-#define STB_IMAGE_WRITE_IMPLEMENTATION
-#define STB_IMAGE_IMPLEMENTATION
-#define STBI_ONLY_PNG
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wunused-parameter"
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#include <stb/stb_image.h>
-#include <stb/stb_image_write.h>
-#pragma GCC diagnostic pop
+// Debian's libstb.so holds the implementations (shared with skitter::assets): no
+// STB_*_IMPLEMENTATION here, or a second, differently configured copy would shadow it.
+#include <stb_image.h>
+#include <stb_image_write.h>
 
 namespace skitter::render {
 

@@ -1,0 +1,218 @@
+// skitter-view MODEL [--time T] [--size WxH] [--out FILE.png] [--frames N --fps F --out-dir DIR]
+//              [--validate]
+// Frames a glTF model automatically (camera from its bounds), samples its first animation and
+// writes PNGs, on any Vulkan device (lavapipe included).
+//
+// Exit codes: 0 success; 2 bad arguments; 3 the model could not be loaded; 4 no usable Vulkan;
+// 5 validation reported warnings or errors; 1 anything else. One line on stderr says what failed.
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model_view.hpp"
+#include "skitter/assets/animation_sampling.hpp"
+#include "skitter/assets/bounds.hpp"
+#include "skitter/assets/gltf_loader.hpp"
+#include "skitter/assets/scene_pose.hpp"
+#include "skitter/render/device.hpp"
+#include "skitter/render/error.hpp"
+#include "skitter/render/frame_target.hpp"
+#include "skitter/render/image.hpp"
+
+namespace {
+
+using namespace skitter;
+
+constexpr const char* kUsage =
+    "usage: skitter-view MODEL [--time T] [--size WxH] [--out FILE.png]\n"
+    "                    [--frames N --fps F --out-dir DIR] [--validate]\n";
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Options {
+  std::string model;
+  double time = 0.0;
+  std::uint32_t width = 512, height = 512;
+  std::string out;
+  int frames = 0;  // 0: one image to --out
+  double fps = 30.0;
+  std::string out_dir;
+  bool validate = false;
+};
+
+double parse_number(const std::string& name, const std::string& text) {
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
+    throw UsageError(name + ": '" + text + "' is not a finite number");
+  }
+  return v;
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw UsageError(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--time") {
+      o.time = parse_number(a, value());
+    } else if (a == "--size") {
+      const std::string v = value();
+      unsigned w = 0, h = 0;
+      char tail = 0;
+      if (std::sscanf(v.c_str(), "%ux%u%c", &w, &h, &tail) != 2 || w == 0 || h == 0 ||
+          w > render::OffscreenTarget::kMaxSize || h > render::OffscreenTarget::kMaxSize) {
+        throw UsageError("--size: '" + v + "' is not WxH with both in 1..8192");
+      }
+      o.width = w;
+      o.height = h;
+    } else if (a == "--out") {
+      o.out = value();
+    } else if (a == "--frames") {
+      const double n = parse_number(a, value());
+      if (n < 1 || n > 100000 || n != std::floor(n))
+        throw UsageError("--frames must be a whole number in 1..100000");
+      o.frames = static_cast<int>(n);
+    } else if (a == "--fps") {
+      o.fps = parse_number(a, value());
+      if (!(o.fps > 0.0 && o.fps <= 1000.0)) throw UsageError("--fps must be in (0, 1000]");
+    } else if (a == "--out-dir") {
+      o.out_dir = value();
+    } else if (a == "--validate") {
+      o.validate = true;
+    } else if (a.rfind("--", 0) == 0) {
+      throw UsageError("unknown option '" + a + "'");
+    } else if (o.model.empty()) {
+      o.model = a;
+    } else {
+      throw UsageError("unexpected argument '" + a + "'");
+    }
+  }
+  if (o.model.empty()) throw UsageError("no MODEL given");
+  if (o.frames > 0 && o.out_dir.empty()) throw UsageError("--frames needs --out-dir");
+  if (o.frames == 0 && !o.out_dir.empty()) throw UsageError("--out-dir needs --frames");
+  if (o.frames == 0 && o.out.empty()) {
+    o.out = std::filesystem::path(o.model).stem().string() + ".png";
+  }
+  return o;
+}
+
+// A camera that sees the whole box from the front, a little above and to the right.
+render::Camera frame_camera(const assets::Aabb& box, float aspect) {
+  const glm::vec3 center = box.empty ? glm::vec3(0.0f) : box.center();
+  const float radius = std::max(box.empty ? 1.0f : 0.5f * glm::length(box.extent()), 1e-3f);
+  const float fov = 0.7f;  // 40 degrees vertically
+  const float fit = std::min(fov, 2.0f * std::atan(std::tan(0.5f * fov) * aspect));
+  const float distance = radius / std::sin(0.5f * fit) * 1.05f;
+  const glm::vec3 eye = center + glm::normalize(glm::vec3(0.35f, 0.3f, 1.0f)) * distance;
+  return render::Camera::perspective(eye, center, glm::vec3(0, 1, 0), fov, aspect,
+                                     std::max(distance - 2.0f * radius, distance * 0.01f),
+                                     distance + 2.0f * radius);
+}
+
+void light_scene(render::Scene& scene) {
+  scene.ambient = glm::vec3(0.3f);
+  scene.clear_color = glm::vec4(0.55f, 0.62f, 0.7f, 1.0f);
+  scene.add_light(render::DirectionalLight{glm::vec3(-0.4f, -1.0f, -0.5f), glm::vec3(0.85f)});
+  scene.add_light(render::DirectionalLight{glm::vec3(0.6f, -0.2f, 0.7f), glm::vec3(0.25f)});
+}
+
+int run(const Options& o) {
+  assets::Model model;
+  try {
+    model = assets::load_gltf(o.model);
+  } catch (const assets::LoadError& e) {
+    std::cerr << "skitter-view: " << e.what() << "\n";
+    return 3;
+  }
+  render::ValidationCounter validation;
+  std::optional<render::Device> device;
+  try {
+    device.emplace(render::DeviceDesc{o.validate, false, false, {}, &validation});
+  } catch (const render::VulkanUnavailableError& e) {
+    std::cerr << "skitter-view: " << e.what() << "\n";
+    return 4;
+  }
+  int status = 0;
+  {
+    render::Renderer renderer(*device);
+    view::ModelView view(renderer, model);
+    for (const std::string& s : view.skipped()) std::cerr << "skitter-view: skipped " << s << "\n";
+    render::OffscreenTarget target(*device, o.width, o.height);
+    render::Scene scene;
+    assets::Pose pose = assets::make_rest_pose(model);
+    std::vector<glm::mat4> globals(model.nodes.size());
+    const bool animated = !model.animations.empty();
+    auto pose_at = [&](double t) {
+      pose = assets::make_rest_pose(model);
+      if (animated) assets::sample_animation(model, 0, static_cast<float>(t), pose);
+      if (model.default_scene >= 0)
+        assets::compute_global_transforms(model, model.default_scene, pose, globals);
+    };
+    pose_at(o.time);
+    // The camera is framed once, on the first pose, so an animation does not make it jump.
+    const assets::Aabb box = model.default_scene >= 0
+                                 ? assets::compute_bounds(model, model.default_scene, globals)
+                                 : assets::Aabb{};
+    scene.camera = frame_camera(box, static_cast<float>(o.width) / static_cast<float>(o.height));
+    render::RgbaImage image;
+    const int frames = std::max(o.frames, 1);
+    if (o.frames > 0) std::filesystem::create_directories(o.out_dir);
+    for (int i = 0; i < frames; ++i) {
+      if (i > 0) pose_at(o.time + i / o.fps);
+      scene.clear();
+      light_scene(scene);
+      view.add_to_scene(scene, globals);
+      renderer.draw(target, scene);
+      target.read_pixels(image);
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%04d.png", i);
+      const std::string path =
+          o.frames > 0 ? (std::filesystem::path(o.out_dir) / name).string() : o.out;
+      render::write_png(path, image);
+    }
+    renderer.wait_idle();
+  }
+  device.reset();  // shut down before counting: leak reports arrive at destruction
+  if (o.validate) {
+    std::cout << validation.summary() << "\n";
+    if (validation.errors() + validation.warnings() > 0) {
+      for (const std::string& p : validation.problems()) std::cerr << "skitter-view: " << p << "\n";
+      status = 5;
+    }
+  }
+  return status;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  try {
+    options = parse(argc, argv);
+  } catch (const UsageError& e) {
+    std::cerr << "skitter-view: " << e.what() << "\n" << kUsage;
+    return 2;
+  }
+  try {
+    return run(options);
+  } catch (const std::exception& e) {
+    std::cerr << "skitter-view: " << e.what() << "\n";
+    return 1;
+  }
+}
