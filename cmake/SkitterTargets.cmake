@@ -76,6 +76,7 @@ function(skitter_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} GTest::gtest_main GTest::gmock)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE
     SKITTER_SHARED_DIR="${SKITTER_SHARED_DIR}" SKITTER_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
   skitter_set_warnings(${name})

@@ -93,6 +93,16 @@ std::vector<BadCase> bad_cases() {
        [] { return std::string(R"({"asset":{"version":"2.0"},"nodes":[{},3]})"); }, "/nodes/1",
        "object"},
       {"missing_asset", [] { return std::string(R"({"nodes":[]})"); }, "/asset", "missing"},
+      // Accessor 0 is used by nothing, but names bufferView 3 of a file with one.
+      {"unused_accessor_bad_view",
+       [] {
+         return std::string(
+             R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":4,)"
+             R"("uri":"data:application/octet-stream;base64,AAAAAA=="}],)"
+             R"("bufferViews":[{"buffer":0,"byteLength":4}],)"
+             R"("accessors":[{"bufferView":3,"componentType":5126,"count":1,"type":"SCALAR"}]})");
+       },
+       "/accessors/0/bufferView", "does not exist"},
       {"rejected_by_tinygltf",
        [] {
          return std::string(

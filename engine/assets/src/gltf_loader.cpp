@@ -525,6 +525,7 @@ class Converter {
   AccessorView view(int accessor_index, const std::string& referrer, const std::string& usage,
                     std::initializer_list<int> types, std::initializer_list<ComponentRule> rules);
   void check_buffers();
+  void check_accessors();
   void convert_nodes(Model& m);
   void convert_scenes(Model& m);
   void convert_images(Model& m);
@@ -626,6 +627,23 @@ void Converter::check_buffers() {
                                            " is not a multiple of 4 in [4, 252]");
   }
   (void)bin_size_;
+}
+
+// Every accessor must be consistent, used or not: one that names a missing bufferView or runs past
+// one makes the file broken even where nothing reads it.
+void Converter::check_accessors() {
+  static constexpr int kComponentTypes[] = {5120, 5121, 5122, 5123, 5125, 5126};
+  for (std::size_t i = 0; i < g_.accessors.size(); ++i) {
+    const auto& a = g_.accessors[i];
+    const std::string where = ptr("accessors", i);
+    if (std::find(std::begin(kComponentTypes), std::end(kComponentTypes), a.componentType) ==
+        std::end(kComponentTypes))
+      ctx_.fail(where + "/componentType",
+                "unknown componentType " + std::to_string(a.componentType));
+    if (component_count(a.type) <= 0) ctx_.fail(where + "/type", "unknown accessor type");
+    view(static_cast<int>(i), where, "an accessor", {a.type},
+         {ComponentRule{a.componentType, a.normalized}});
+  }
 }
 
 bool all_finite(std::initializer_list<double> values) {
@@ -1112,6 +1130,7 @@ Model Converter::run() {
     ctx_.fail("/extensionsRequired/" + std::to_string(i),
               "required extension " + g_.extensionsRequired[i] + " is not supported");
   check_buffers();
+  check_accessors();
   Model m;
   m.source_name = ctx_.file;
   convert_nodes(m);
