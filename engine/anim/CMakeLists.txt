@@ -14,6 +14,7 @@ skitter_add_module(anim
     src/spider_body.cpp
     src/spider_config.cpp
     src/spider_controller.cpp
+    src/spider_pose_blend.cpp
     src/spider_rig.cpp
     src/spider_systems.cpp
     src/step_arc.cpp
@@ -35,6 +36,7 @@ skitter_add_module(anim
     include/skitter/anim/spider_body.hpp
     include/skitter/anim/spider_config.hpp
     include/skitter/anim/spider_controller.hpp
+    include/skitter/anim/spider_pose_blend.hpp
     include/skitter/anim/spider_rig.hpp
     include/skitter/anim/spider_systems.hpp
     include/skitter/anim/step_arc.hpp

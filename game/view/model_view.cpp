@@ -4,6 +4,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "skitter/assets/scene_pose.hpp"
 #include "skitter/assets/skinning.hpp"
 
 namespace skitter::view {
@@ -64,6 +65,7 @@ ModelView::ModelView(render::Renderer& renderer, const assets::Model& model) : m
   const render::MaterialHandle default_material = renderer.create_material(render::MaterialDesc{});
 
   if (model.default_scene < 0) return;
+  rest_globals_ = assets::compute_global_transforms(model, model.default_scene, assets::make_rest_pose(model));
   const assets::Scene& scene = model.scenes[static_cast<std::size_t>(model.default_scene)];
   for (const int node_index : scene.node_order) {
     const assets::Node& node = model.nodes[static_cast<std::size_t>(node_index)];
@@ -106,6 +108,21 @@ void ModelView::add_to_scene(render::Scene& scene, std::span<const glm::mat4> gl
     joint_scratch_.resize(skin.joints.size());
     assets::compute_joint_matrices(*model_, draw.skin, globals, joint_scratch_);
     scene.add_skinned_instance(draw.mesh, draw.material, placement, joint_scratch_);
+  }
+}
+
+}  // namespace skitter::view
+
+namespace skitter::view {
+
+void ModelView::add_to_scene_with_joints(render::Scene& scene, std::span<const glm::mat4> joint_matrices,
+                                         const glm::mat4& placement) {
+  for (const Draw& draw : draws_) {
+    if (draw.skin < 0) {
+      scene.add_instance(draw.mesh, draw.material, placement * rest_globals_[static_cast<std::size_t>(draw.node)]);
+    } else {
+      scene.add_skinned_instance(draw.mesh, draw.material, placement, joint_matrices);
+    }
   }
 }
 

@@ -33,6 +33,12 @@ class ModelView {
   void add_to_scene(render::Scene& scene, std::span<const glm::mat4> globals,
                     const glm::mat4& placement = glm::mat4(1.0f));
 
+  // The same with skinning driven from outside (e.g. a procedural rig whose joint j is the skin's
+  // joint j): skinned primitives get `joint_matrices` and `placement`; static ones are placed by
+  // placement * their rest-pose global transform.
+  void add_to_scene_with_joints(render::Scene& scene, std::span<const glm::mat4> joint_matrices,
+                                const glm::mat4& placement = glm::mat4(1.0f));
+
   std::size_t primitive_count() const { return draws_.size(); }
   const std::vector<std::string>& skipped() const { return skipped_; }
 
@@ -47,6 +53,7 @@ class ModelView {
   std::vector<Draw> draws_;
   std::vector<std::string> skipped_;
   std::vector<glm::mat4> joint_scratch_;
+  std::vector<glm::mat4> rest_globals_;
 };
 
 }  // namespace skitter::view

@@ -13,6 +13,7 @@ skitter_add_test(skitter_anim_tests
     spider_body_test.cpp
     spider_config_test.cpp
     spider_controller_test.cpp
+    spider_pose_blend_test.cpp
     spider_rig_test.cpp
     spider_systems_test.cpp
     spider_test.cpp

@@ -19,6 +19,7 @@
 #include "skitter/anim/spider_body.hpp"
 #include "skitter/anim/spider_config.hpp"
 #include "skitter/anim/spider_controller.hpp"
+#include "skitter/anim/spider_pose_blend.hpp"
 #include "skitter/anim/spider_rig.hpp"
 #include "skitter/anim/spider_systems.hpp"
 #include "skitter/anim/step_arc.hpp"

@@ -1,0 +1,241 @@
+#include "game_app.hpp"
+
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <optional>
+
+#include "contact_sheet.hpp"
+#include "game_session.hpp"
+#include "input_script.hpp"
+#include "skitter/render/device.hpp"
+#include "skitter/render/error.hpp"
+#include "skitter/render/frame_target.hpp"
+#include "skitter/render/image.hpp"
+#include "skitter/render/window.hpp"
+
+namespace skitter::game {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+std::optional<InputScriptPlayer> load_script(const GameOptions& o) {
+  if (!o.script) return std::nullopt;
+  return InputScriptPlayer(load_input_script(*o.script));
+}
+
+// Prints the validation line when asked for and turns problems into exit code 5.
+int finish_validation(const GameOptions& o, const render::ValidationCounter& counter, int status) {
+  if (!o.validate) return status;
+  std::cout << counter.summary() << "\n";
+  if (counter.errors() + counter.warnings() > 0) {
+    for (const std::string& p : counter.problems()) std::cerr << "skitter: " << p << "\n";
+    return status == 0 ? 5 : status;
+  }
+  return status;
+}
+
+struct Timings {
+  double simulate_ms = 0, scene_ms = 0, render_ms = 0, write_ms = 0;
+  int frames = 0;
+};
+
+}  // namespace
+
+std::filesystem::path default_asset_dir() {
+  if (const char* env = std::getenv("SKITTER_ASSETS"); env && *env) return env;
+  return SKITTER_SOURCE_ASSET_DIR;
+}
+
+int run_headless(const GameOptions& o, const std::filesystem::path& asset_dir) {
+  std::optional<InputScriptPlayer> script = load_script(o);
+  render::ValidationCounter validation;
+  std::optional<render::Device> device;
+  try {
+    device.emplace(render::DeviceDesc{o.validate, false, false, {}, &validation});
+  } catch (const render::VulkanUnavailableError& e) {
+    std::cerr << "skitter: " << e.what() << "\n";
+    return 4;
+  }
+  const int frames = o.frames.value_or(kDefaultHeadlessFrames);
+  std::filesystem::create_directories(o.out_dir);
+  Timings timings;
+  {
+    render::Renderer renderer(*device);
+    GameConfig config{o.legs, o.seed, asset_dir, o.demo || !o.script};
+    GameSession session(renderer, config);
+    render::OffscreenTarget target(*device, o.width, o.height);
+    render::Scene scene;
+    render::RgbaImage image;
+    InputState input;
+    input.set_overlay_visible(o.overlay);
+    ContactSheet sheet(320, 4);
+    const int stride = contact_sheet_stride(frames);
+    const double dt = 1.0 / kHeadlessFps;
+    for (int i = 0; i < frames && !input.quit_requested(); ++i) {
+      auto t0 = Clock::now();
+      if (script) {
+        for (const InputEvent& e : script->due(i * dt)) input.apply(e);
+      }
+      session.update(dt, input);
+      timings.simulate_ms += ms_since(t0);
+      t0 = Clock::now();
+      scene.clear();
+      session.fill_scene(scene, static_cast<float>(o.width) / static_cast<float>(o.height),
+                         input.debug_lines_visible());
+      timings.scene_ms += ms_since(t0);
+      t0 = Clock::now();
+      renderer.draw(target, scene);
+      target.read_pixels(image);
+      timings.render_ms += ms_since(t0);
+      t0 = Clock::now();
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%04d.png", i);
+      render::write_png((o.out_dir / name).string(), image);
+      if (i % stride == 0) sheet.add(image);
+      timings.write_ms += ms_since(t0);
+      ++timings.frames;
+    }
+    render::write_png((o.out_dir / "contact_sheet.png").string(), sheet.compose());
+    renderer.wait_idle();
+  }
+  device.reset();
+  const double n = std::max(timings.frames, 1);
+  std::printf("skitter: wrote %d frames and contact_sheet.png to %s\n", timings.frames,
+              o.out_dir.string().c_str());
+  std::printf(
+      "skitter: per frame: simulate %.2f ms, scene+skinning %.2f ms, render+readback %.2f ms, png "
+      "%.2f ms "
+      "(%.1f fps without png)\n",
+      timings.simulate_ms / n, timings.scene_ms / n, timings.render_ms / n, timings.write_ms / n,
+      1000.0 / ((timings.simulate_ms + timings.scene_ms + timings.render_ms) / n));
+  return finish_validation(o, validation, 0);
+}
+
+namespace {
+
+// GLFW callbacks feed this; the window's user pointer points at it.
+struct WindowInput {
+  InputState* state = nullptr;
+  bool dragging = false;
+  double last_x = 0, last_y = 0;
+};
+
+std::optional<Key> key_from_glfw(int key) {
+  switch (key) {
+    case GLFW_KEY_W:
+      return Key::kW;
+    case GLFW_KEY_A:
+      return Key::kA;
+    case GLFW_KEY_S:
+      return Key::kS;
+    case GLFW_KEY_D:
+      return Key::kD;
+    case GLFW_KEY_Q:
+      return Key::kQ;
+    case GLFW_KEY_E:
+      return Key::kE;
+    case GLFW_KEY_LEFT_SHIFT:
+    case GLFW_KEY_RIGHT_SHIFT:
+      return Key::kShift;
+    case GLFW_KEY_F1:
+      return Key::kF1;
+    case GLFW_KEY_F2:
+      return Key::kF2;
+    case GLFW_KEY_ESCAPE:
+      return Key::kEscape;
+    default:
+      return std::nullopt;
+  }
+}
+
+void install_callbacks(GLFWwindow* window, WindowInput* input) {
+  glfwSetWindowUserPointer(window, input);
+  glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int) {
+    auto* in = static_cast<WindowInput*>(glfwGetWindowUserPointer(w));
+    const std::optional<Key> k = key_from_glfw(key);
+    if (!k) return;
+    if (action == GLFW_PRESS) in->state->key_down(*k);
+    if (action == GLFW_RELEASE) in->state->key_up(*k);
+  });
+  glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int) {
+    auto* in = static_cast<WindowInput*>(glfwGetWindowUserPointer(w));
+    if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+    in->dragging = action == GLFW_PRESS;
+    glfwGetCursorPos(w, &in->last_x, &in->last_y);
+  });
+  glfwSetCursorPosCallback(window, [](GLFWwindow* w, double x, double y) {
+    auto* in = static_cast<WindowInput*>(glfwGetWindowUserPointer(w));
+    if (in->dragging)
+      in->state->add_drag(static_cast<float>(x - in->last_x), static_cast<float>(y - in->last_y));
+    in->last_x = x;
+    in->last_y = y;
+  });
+  glfwSetScrollCallback(window, [](GLFWwindow* w, double, double dy) {
+    static_cast<WindowInput*>(glfwGetWindowUserPointer(w))
+        ->state->add_wheel(static_cast<float>(dy));
+  });
+}
+
+}  // namespace
+
+int run_windowed(const GameOptions& o, const std::filesystem::path& asset_dir) {
+  std::optional<InputScriptPlayer> script = load_script(o);
+  render::ValidationCounter validation;
+  std::optional<render::Device> device;
+  std::optional<render::Window> window;
+  try {
+    device.emplace(render::DeviceDesc{o.validate, true, false, {}, &validation});
+    window.emplace(render::WindowDesc{"Skitter", o.width, o.height, true});
+  } catch (const render::VulkanUnavailableError& e) {
+    std::cerr << "skitter: " << e.what() << "\n";
+    return 4;
+  }
+  {
+    render::Renderer renderer(*device);
+    GameSession session(renderer, GameConfig{o.legs, o.seed, asset_dir, o.demo});
+    render::WindowTarget target(*device, *window);
+    render::Scene scene;
+    InputState input;
+    input.set_overlay_visible(o.overlay);
+    WindowInput window_input{&input};
+    install_callbacks(window->native(), &window_input);
+    const auto start = Clock::now();
+    auto last = start;
+    int frames = 0;
+    while (!window->should_close() && !input.quit_requested() &&
+           (!o.frames || frames < *o.frames)) {
+      window->poll_events();
+      const auto now = Clock::now();
+      const double dt = std::min(std::chrono::duration<double>(now - last).count(), 0.25);
+      last = now;
+      if (script) {
+        for (const InputEvent& e : script->due(std::chrono::duration<double>(now - start).count()))
+          input.apply(e);
+      }
+      session.update(dt, input);
+      const glm::uvec2 size = target.extent();
+      if (size.x == 0 || size.y == 0) continue;  // minimised: nothing to draw into
+      scene.clear();
+      session.fill_scene(scene, static_cast<float>(size.x) / static_cast<float>(size.y),
+                         input.debug_lines_visible());
+      renderer.draw(target, scene);
+      ++frames;
+    }
+    renderer.wait_idle();
+    glfwSetWindowUserPointer(window->native(), nullptr);
+  }
+  window.reset();
+  device.reset();
+  return finish_validation(o, validation, 0);
+}
+
+}  // namespace skitter::game

@@ -1,0 +1,21 @@
+#pragma once
+// The two front ends of the game over one GameSession: headless (offscreen frames to PNG files
+// plus a contact sheet, at a fixed 30 frames per simulated second, deterministic) and windowed
+// (GLFW, real time, keyboard and mouse). Both return the process exit code.
+
+#include <string>
+
+#include "game_options.hpp"
+
+namespace skitter::game {
+
+// Exit codes below 128: 0 ok, 2 bad arguments, 3 a file could not be read, 4 no usable Vulkan or
+// display, 5 validation reported warnings or errors, 1 anything else.
+int run_headless(const GameOptions& options, const std::filesystem::path& asset_dir);
+int run_windowed(const GameOptions& options, const std::filesystem::path& asset_dir);
+
+// Where the committed assets are when --assets is not given: SKITTER_ASSETS in the environment,
+// else the source tree's assets/ (compiled in).
+std::filesystem::path default_asset_dir();
+
+}  // namespace skitter::game

@@ -1,0 +1,39 @@
+#pragma once
+// The command line of `skitter`:
+//   skitter [--headless] [--frames N] [--size WxH] [--out-dir DIR] [--demo] [--script FILE]
+//           [--legs N] [--seed K] [--validate] [--overlay] [--assets DIR]
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace skitter::game {
+
+struct OptionsError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct GameOptions {
+  bool headless = false;
+  std::optional<int> frames;  // headless: how many to render; windowed: quit after
+  std::uint32_t width = 1280, height = 720;
+  std::filesystem::path out_dir = "skitter-frames";
+  bool demo = false;
+  std::optional<std::filesystem::path> script;
+  int legs = 4;
+  std::uint64_t seed = 1;
+  bool validate = false;
+  bool overlay = false;  // start with the F1 overlay shown
+  std::optional<std::filesystem::path> asset_dir;
+};
+
+// Throws OptionsError naming the bad argument.
+GameOptions parse_game_options(const std::vector<std::string>& args);
+
+inline constexpr int kDefaultHeadlessFrames = 240;
+inline constexpr double kHeadlessFps = 30.0;
+
+}  // namespace skitter::game

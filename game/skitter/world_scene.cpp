@@ -1,0 +1,159 @@
+#include "world_scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/geometric.hpp>
+
+namespace skitter::game {
+
+namespace {
+
+glm::vec3 mix(const glm::vec3& a, const glm::vec3& b, float t) {
+  return a + (b - a) * t;
+}
+
+glm::vec3 ground_colour(const glm::vec3& p, const glm::vec3& normal) {
+  const glm::vec3 grass_low(0.30f, 0.46f, 0.22f), grass_high(0.52f, 0.58f, 0.30f);
+  const glm::vec3 rock(0.52f, 0.48f, 0.44f);
+  glm::vec3 c = mix(grass_low, grass_high, std::clamp((p.y + 0.4f) / 1.6f, 0.0f, 1.0f));
+  const float steep = std::clamp((0.97f - normal.y) * 6.0f, 0.0f, 1.0f);
+  c = mix(c, rock, steep);
+  const int cx = static_cast<int>(std::floor(p.x)), cz = static_cast<int>(std::floor(p.z));
+  const float checker = ((cx + cz) & 1) ? 1.0f : 0.9f;
+  return c * checker;
+}
+
+}  // namespace
+
+std::vector<WorldChunk> world_chunks(const WorldGeometry& world, int chunk_cells) {
+  const physics::Heightfield& h = world.heightfield;
+  const int cells = h.cells_per_side();
+  const int per_side = std::max(1, (cells + chunk_cells - 1) / chunk_cells);
+  std::vector<WorldChunk> chunks(static_cast<std::size_t>(per_side) * per_side);
+  auto chunk_of = [&](float x, float z) -> WorldChunk& {
+    const float half = 0.5f * h.size();
+    const int cx =
+        std::clamp(static_cast<int>((x + half) / h.cell_size()) / chunk_cells, 0, per_side - 1);
+    const int cz =
+        std::clamp(static_cast<int>((z + half) / h.cell_size()) / chunk_cells, 0, per_side - 1);
+    return chunks[static_cast<std::size_t>(cz) * per_side + cx];
+  };
+  // Terrain: each chunk gets its own copy of its grid vertices (a 1-vertex overlap at the seams).
+  for (int cz = 0; cz < per_side; ++cz) {
+    for (int cx = 0; cx < per_side; ++cx) {
+      WorldChunk& chunk = chunks[static_cast<std::size_t>(cz) * per_side + cx];
+      const int x0 = cx * chunk_cells, z0 = cz * chunk_cells;
+      const int x1 = std::min(cells, x0 + chunk_cells), z1 = std::min(cells, z0 + chunk_cells);
+      const int row = x1 - x0 + 1;
+      chunk.bounds_min = glm::vec3(std::numeric_limits<float>::max());
+      chunk.bounds_max = glm::vec3(-std::numeric_limits<float>::max());
+      for (int iz = z0; iz <= z1; ++iz) {
+        for (int ix = x0; ix <= x1; ++ix) {
+          const glm::vec3 p = h.vertex_position(ix, iz);
+          const glm::vec3 n = h.normal_at(p.x, p.z);
+          chunk.mesh.positions.push_back(p);
+          chunk.mesh.normals.push_back(n);
+          chunk.mesh.colors.push_back(glm::vec4(ground_colour(p, n), 1.0f));
+          chunk.bounds_min = glm::min(chunk.bounds_min, p);
+          chunk.bounds_max = glm::max(chunk.bounds_max, p);
+        }
+      }
+      // The same split as Heightfield::to_mesh, along the (x0, z0)-(x1, z1) diagonal, both halves
+      // counter-clockwise seen from above.
+      for (int iz = 0; iz < z1 - z0; ++iz) {
+        for (int ix = 0; ix < x1 - x0; ++ix) {
+          const auto a = static_cast<std::uint32_t>(iz * row + ix), b = a + 1,
+                     c = static_cast<std::uint32_t>((iz + 1) * row + ix), d = c + 1;
+          chunk.mesh.indices.insert(chunk.mesh.indices.end(), {a, c, d, a, d, b});
+        }
+      }
+    }
+  }
+  // Boxes: three vertices per triangle with the face normal, so edges stay crisp.
+  const physics::TriangleMesh& src = world.mesh;
+  const glm::vec3 crate(0.78f, 0.46f, 0.20f);
+  for (std::size_t t = world.terrain_triangle_count; t < src.triangle_count(); ++t) {
+    const glm::vec3 a = src.positions[src.indices[3 * t]],
+                    b = src.positions[src.indices[3 * t + 1]],
+                    c = src.positions[src.indices[3 * t + 2]];
+    const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
+    const float shade = n.y > 0.5f ? 1.0f : 0.85f;
+    const glm::vec3 centre = (a + b + c) / 3.0f;
+    WorldChunk& chunk = chunk_of(centre.x, centre.z);
+    for (const glm::vec3& p : {a, b, c}) {
+      chunk.mesh.indices.push_back(static_cast<std::uint32_t>(chunk.mesh.positions.size()));
+      chunk.mesh.positions.push_back(p);
+      chunk.mesh.normals.push_back(n);
+      chunk.mesh.colors.push_back(glm::vec4(crate * shade, 1.0f));
+      chunk.bounds_min = glm::min(chunk.bounds_min, p);
+      chunk.bounds_max = glm::max(chunk.bounds_max, p);
+    }
+  }
+  return chunks;
+}
+
+bool box_in_frustum(const glm::mat4& m, const glm::vec3& lo, const glm::vec3& hi) {
+  // Rows of the matrix combine into the six planes (Gribb and Hartmann), for Vulkan's 0..w depth:
+  // left w+x, right w-x, bottom w+y, top w-y, near z, far w-z; a box is out when all eight of its
+  // corners are behind one plane.
+  const glm::vec4 row0(m[0][0], m[1][0], m[2][0], m[3][0]);
+  const glm::vec4 row1(m[0][1], m[1][1], m[2][1], m[3][1]);
+  const glm::vec4 row2(m[0][2], m[1][2], m[2][2], m[3][2]);
+  const glm::vec4 row3(m[0][3], m[1][3], m[2][3], m[3][3]);
+  const glm::vec4 planes[6] = {row3 + row0, row3 - row0, row3 + row1,
+                               row3 - row1, row2,        row3 - row2};
+  for (const glm::vec4& p : planes) {
+    // The corner farthest along the plane normal: if even it is behind, the whole box is.
+    const glm::vec3 far(p.x >= 0 ? hi.x : lo.x, p.y >= 0 ? hi.y : lo.y, p.z >= 0 ? hi.z : lo.z);
+    if (glm::dot(glm::vec3(p), far) + p.w < 0.0f) return false;
+  }
+  return true;
+}
+
+WorldScene::WorldScene(render::Renderer& renderer, const WorldGeometry& world) {
+  for (const WorldChunk& chunk : world_chunks(world, 32)) {
+    if (chunk.mesh.positions.empty()) continue;
+    chunks_.push_back(Chunk{renderer.create_mesh(chunk.mesh), chunk.bounds_min, chunk.bounds_max});
+  }
+  render::MaterialDesc material;
+  material.specular_color = glm::vec3(0.05f);  // matte ground
+  material.shininess = 8.0f;
+  material_ = renderer.create_material(material);
+  const physics::Heightfield& h = world.heightfield;
+  // A warm lamp at the top of the ramp, a cool one by the staircase, one among the boxes; a spot
+  // over the top of the stairs.
+  const glm::vec2 points[3] = {{4.0f, -11.0f}, {-2.5f, 8.0f}, {5.5f, -6.5f}};
+  for (int i = 0; i < 3; ++i) {
+    point_positions_[i] =
+        glm::vec3(points[i].x, h.height_at(points[i].x, points[i].y) + 1.6f, points[i].y);
+  }
+  spot_position_ = glm::vec3(2.5f, h.height_at(2.5f, 13.0f) + 4.0f, 13.0f);
+}
+
+void WorldScene::add_to_scene(render::Scene& scene) const {
+  const glm::vec3 sky(0.62f, 0.72f, 0.84f);
+  scene.clear_color = glm::vec4(sky, 1.0f);
+  scene.ambient = glm::vec3(0.26f, 0.28f, 0.32f);
+  scene.fog = render::Fog{true, sky, 16.0f, 48.0f};
+  scene.add_light(
+      render::DirectionalLight{glm::vec3(-0.35f, -1.0f, -0.25f), glm::vec3(0.9f, 0.86f, 0.78f)});
+  const glm::vec3 colours[3] = {{1.0f, 0.55f, 0.2f}, {0.25f, 0.8f, 1.0f}, {1.0f, 0.3f, 0.8f}};
+  for (int i = 0; i < 3; ++i) {
+    scene.add_light(render::PointLight{point_positions_[i], colours[i],
+                                       render::Attenuation{1.0f, 0.35f, 0.25f}});
+  }
+  scene.add_light(render::SpotLight{spot_position_, glm::vec3(0.0f, -1.0f, 0.0f),
+                                    glm::vec3(1.0f, 0.95f, 0.7f), 10.0f,
+                                    render::Attenuation{1.0f, 0.05f, 0.02f}});
+  const glm::mat4 view_projection = scene.camera.projection * scene.camera.view;
+  chunks_drawn_ = 0;
+  for (const Chunk& chunk : chunks_) {
+    if (!box_in_frustum(view_projection, chunk.bounds_min, chunk.bounds_max)) continue;
+    scene.add_instance(chunk.mesh, material_, glm::mat4(1.0f));
+    ++chunks_drawn_;
+  }
+}
+
+}  // namespace skitter::game

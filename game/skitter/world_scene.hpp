@@ -1,0 +1,55 @@
+#pragma once
+// The game's world as the renderer sees it: the terrain and boxes of WorldGeometry with vertex
+// colours (grass by height, bare rock where steep, a faint 1 m checker so motion reads), and the
+// thesis's four light types: ambient, a sun, three point lights and a spot light, plus fog.
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+
+#include "skitter/render/renderer.hpp"
+#include "skitter/render/scene.hpp"
+#include "world_geometry.hpp"
+
+namespace skitter::game {
+
+// The terrain and boxes with colours per vertex, cut into square chunks of `chunk_cells` cells so
+// a frame draws only the chunks in view (boxes get their own vertices, so their faces stay
+// flat-shaded; each box goes with the chunk under its centre).
+struct WorldChunk {
+  render::MeshData mesh;
+  glm::vec3 bounds_min{0.0f}, bounds_max{0.0f};
+};
+std::vector<WorldChunk> world_chunks(const WorldGeometry& world, int chunk_cells);
+
+// Whether an axis-aligned box is at least partly inside the view frustum of view_projection
+// (Vulkan clip space: -w <= x, y <= w, 0 <= z <= w). Conservative: may keep a box that is just
+// outside near a corner, never drops one that is inside.
+bool box_in_frustum(const glm::mat4& view_projection, const glm::vec3& bounds_min,
+                    const glm::vec3& bounds_max);
+
+class WorldScene {
+ public:
+  WorldScene(render::Renderer& renderer, const WorldGeometry& world);
+
+  // Lights, fog, sky colour and the chunks the scene's camera sees (the camera must be set); the
+  // caller adds creatures.
+  void add_to_scene(render::Scene& scene) const;
+  // Chunks drawn by the last add_to_scene, out of chunk_count().
+  std::size_t chunks_drawn() const { return chunks_drawn_; }
+  std::size_t chunk_count() const { return chunks_.size(); }
+
+ private:
+  struct Chunk {
+    render::MeshHandle mesh;
+    glm::vec3 bounds_min, bounds_max;
+  };
+  std::vector<Chunk> chunks_;
+  mutable std::size_t chunks_drawn_ = 0;
+  render::MaterialHandle material_;
+  glm::vec3 spot_position_{0.0f};
+  glm::vec3 point_positions_[3]{};
+};
+
+}  // namespace skitter::game
