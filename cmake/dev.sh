@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # One entry point for a fresh Debian 12 machine: installs the apt packages Skitter needs,
 # configures and builds, then runs the requested job.
-#   cmake/dev.sh run    build, then run the main job (a skitter-sim walk)
+#   cmake/dev.sh run    build, then run the main job: the game (headless demo without a display)
 #   cmake/dev.sh test   build, then run every test with ctest, then the glTF loader fuzzer (60 s)
 #   cmake/dev.sh build  install packages, configure and build only
 #   cmake/dev.sh fuzz   build the glTF loader fuzzer with clang (separate build dir) and run it
@@ -81,10 +81,9 @@ case "${1:-}" in
     install_packages
     configure_and_build
     shift
-    if [ $# -eq 0 ]; then
-      set -- walk --legs 4 --terrain hills --path square --seconds 20 --hz 50 --seed 1 --json
-    fi
-    "$build/bin/skitter-sim" "$@"
+    # The game: in a window when there is a display, else the demo rendered headless to
+    # ./skitter-frames (it says so). Arguments after `run` go to the game.
+    "$build/bin/skitter" "$@"
     ;;
   fuzz)
     install_packages

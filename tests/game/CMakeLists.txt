@@ -1,7 +1,19 @@
 skitter_add_test(skitter_game_tests
   SOURCES
     autopilot_test.cpp
+    contact_sheet_test.cpp
     follow_camera_test.cpp
+    game_options_test.cpp
     input_script_test.cpp
     input_state_test.cpp
-  DEPENDS skitter_game_lib)
+    world_scene_test.cpp
+  DEPENDS skitter_game_render)
+
+# The game binary run as a user would.
+skitter_add_test(skitter_game_cli_tests SOURCES skitter_game_test.cpp DEPENDS skitter::render)
+target_include_directories(skitter_game_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
+target_compile_definitions(skitter_game_cli_tests PRIVATE
+  SKITTER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+  SKITTER_RENDER_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/image_out"
+  SKITTER_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/game/skitter/scripts")
+add_dependencies(skitter_game_cli_tests skitter)

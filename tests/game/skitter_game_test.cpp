@@ -1,0 +1,163 @@
+// The game run as a user would: headless demo frames (visible spider that moves, identical across
+// runs, validation clean, a few frames against goldens), the contact sheet, a scripted windowed run
+// under Xvfb, and bad input.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "image_compare.hpp"
+#include "process_runner.hpp"
+#include "skitter/render/image.hpp"
+
+namespace {
+
+using skitter::render::read_png;
+using skitter::render::RgbaImage;
+using skitter::testing::ProcessResult;
+using skitter::testing::run_command;
+using skitter::testing::run_tool;
+using skitter::testing::temp_path;
+
+constexpr int kFrames = 24;
+
+std::string frame(const std::string& dir, int i) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%04d.png", i);
+  return (std::filesystem::path(dir) / name).string();
+}
+
+// Pixels that are neither sky blue nor grass green: the spider's dark metal and grey legs have
+// low saturation, which neither the sky nor the ground has.
+int spider_like_pixels(const RgbaImage& image) {
+  int n = 0;
+  for (std::uint32_t y = 0; y < image.height; ++y) {
+    for (std::uint32_t x = 0; x < image.width; ++x) {
+      const auto p = image.at(x, y);
+      const int hi = std::max({p.r, p.g, p.b}), lo = std::min({p.r, p.g, p.b});
+      if (hi < 140 && hi - lo < 24) ++n;
+    }
+  }
+  return n;
+}
+
+class HeadlessDemo : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_a_ = new std::string(temp_path("demo_a"));
+    dir_b_ = new std::string(temp_path("demo_b"));
+    const std::string args =
+        " --headless --frames " + std::to_string(kFrames) + " --size 192x108 --validate --out-dir ";
+    *run_a_ = run_tool("skitter", args + "'" + *dir_a_ + "'");
+    *run_b_ = run_tool("skitter", args + "'" + *dir_b_ + "'");
+  }
+  static void TearDownTestSuite() {
+    std::filesystem::remove_all(*dir_a_);
+    std::filesystem::remove_all(*dir_b_);
+  }
+  static inline std::string* dir_a_ = nullptr;
+  static inline std::string* dir_b_ = nullptr;
+  static inline ProcessResult* run_a_ = new ProcessResult;
+  static inline ProcessResult* run_b_ = new ProcessResult;
+};
+
+TEST_F(HeadlessDemo, RunsCleanUnderValidation) {
+  ASSERT_EQ(run_a_->exit_code, 0) << run_a_->err;
+  EXPECT_NE(run_a_->out.find("validation: 0 errors, 0 warnings\n"), std::string::npos)
+      << run_a_->out;
+  EXPECT_NE(run_a_->out.find("wrote 24 frames"), std::string::npos) << run_a_->out;
+}
+
+TEST_F(HeadlessDemo, SpiderIsVisibleAndMoves) {
+  ASSERT_EQ(run_a_->exit_code, 0) << run_a_->err;
+  const RgbaImage first = read_png(frame(*dir_a_, 0));
+  const RgbaImage last = read_png(frame(*dir_a_, kFrames - 1));
+  EXPECT_GT(spider_like_pixels(first), 150) << "the spider covers a visible patch of the frame";
+  EXPECT_GT(spider_like_pixels(last), 150);
+  // The spider walks: frames differ, most of all in the middle where the spider is.
+  int changed_middle = 0, changed_total = 0;
+  for (std::uint32_t y = 0; y < first.height; ++y) {
+    for (std::uint32_t x = 0; x < first.width; ++x) {
+      if (first.at(x, y) == last.at(x, y)) continue;
+      ++changed_total;
+      if (x > first.width / 3 && x < 2 * first.width / 3 && y > first.height / 4 &&
+          y < 3 * first.height / 4) {
+        ++changed_middle;
+      }
+    }
+  }
+  EXPECT_GT(changed_middle, 100);
+  EXPECT_GT(changed_total, changed_middle);
+}
+
+TEST_F(HeadlessDemo, SameArgumentsGiveIdenticalFrames) {
+  ASSERT_EQ(run_a_->exit_code, 0) << run_a_->err;
+  ASSERT_EQ(run_b_->exit_code, 0) << run_b_->err;
+  for (int i = 0; i < kFrames; ++i) {
+    EXPECT_EQ(read_png(frame(*dir_a_, i)).pixels, read_png(frame(*dir_b_, i)).pixels)
+        << "frame " << i;
+  }
+}
+
+TEST_F(HeadlessDemo, FramesMatchTheirGoldens) {
+  ASSERT_EQ(run_a_->exit_code, 0) << run_a_->err;
+  // lavapipe's name, as the device reports it: goldens are per driver.
+  for (const int i : {0, 12, 23}) {
+    EXPECT_TRUE(skitter::render::testing::matches_golden(read_png(frame(*dir_a_, i)), "llvmpipe",
+                                                         "demo_frame_" + std::to_string(i)));
+  }
+}
+
+TEST_F(HeadlessDemo, WritesAContactSheetOfEveryKthFrame) {
+  ASSERT_EQ(run_a_->exit_code, 0) << run_a_->err;
+  const RgbaImage sheet = read_png((std::filesystem::path(*dir_a_) / "contact_sheet.png").string());
+  // 24 frames, every 2nd: 12 thumbnails of 192x108, four to a row, 2 px gaps.
+  EXPECT_EQ(sheet.width, 4 * 192 + 5 * 2u);
+  EXPECT_EQ(sheet.height, 3 * 108 + 4 * 2u);
+}
+
+TEST(SkitterGame, ScriptedWindowRunUnderXvfbIsValidationClean) {
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "xvfb-run is not installed";
+  const ProcessResult r =
+      run_command("xvfb-run -a -s '-screen 0 1024x768x24' '" + std::string(SKITTER_BIN_DIR) +
+                  "/skitter' --frames 120 --size 320x180 --validate --script '" +
+                  std::string(SKITTER_SCRIPT_DIR) + "/tour.script'");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("validation: 0 errors, 0 warnings"), std::string::npos) << r.out << r.err;
+}
+
+TEST(SkitterGame, BadInputIsOneClearLineAndAnExitCodeBelow128) {
+  const std::string bad_script = temp_path("bad.script");
+  std::ofstream(bad_script) << "0 down W\n1 jump\n";
+  const std::string out = " --out-dir '" + temp_path("bad_out") + "'";
+  struct Case {
+    std::string args;
+    int code;
+    const char* says;
+  };
+  const Case cases[] = {
+      {"--legs 5", 2, "--legs"},
+      {"--headless --frames 0", 2, "--frames"},
+      {"--headless --frames 1 --script '" + bad_script + "'" + out, 3,
+       "bad.script:2: unknown event 'jump'"},
+      {"--headless --frames 1 --script /nonexistent.script" + out, 3, "/nonexistent.script"},
+      {"--headless --frames 1 --assets /nonexistent" + out, 1, "spider_4legs.glb"},
+  };
+  for (const Case& c : cases) {
+    const ProcessResult r = run_tool("skitter", c.args);
+    EXPECT_EQ(r.exit_code, c.code) << c.args << ": " << r.err;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << c.args << ": " << r.err;
+  }
+  // Without a display, flags that ask for a window are refused with one line.
+  const ProcessResult r = run_command("env -u DISPLAY -u WAYLAND_DISPLAY '" +
+                                      std::string(SKITTER_BIN_DIR) + "/skitter' --frames 3");
+  EXPECT_EQ(r.exit_code, 4) << r.err;
+  EXPECT_NE(r.err.find("no display"), std::string::npos) << r.err;
+  std::filesystem::remove(bad_script);
+}
+
+}  // namespace
