@@ -2,10 +2,10 @@
 #extension GL_GOOGLE_include_directive : require
 #include "include/frame.glsl"
 
-layout(std430, set = 0, binding = 2) readonly buffer JointMatrices {
-  mat4 joint_matrices[];
+layout(std430, set = 0, binding = 2) readonly buffer JointRows {
+  vec4 joint_rows[];  // three rows per joint matrix
 };
-mat4 joint_matrix_at(uint index) { return joint_matrices[index]; }
+vec4 joint_row_at(uint index) { return joint_rows[index]; }
 #include "include/skinning.glsl"
 
 layout(location = 0) in vec3 in_position;

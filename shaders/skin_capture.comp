@@ -5,8 +5,8 @@
 // CPU reference.
 layout(local_size_x = 64) in;
 
-layout(std430, set = 0, binding = 0) readonly buffer JointMatrices { mat4 joint_matrices[]; };
-mat4 joint_matrix_at(uint index) { return joint_matrices[index]; }
+layout(std430, set = 0, binding = 0) readonly buffer JointRows { vec4 joint_rows[]; };
+vec4 joint_row_at(uint index) { return joint_rows[index]; }
 #include "include/skinning.glsl"
 
 layout(std430, set = 0, binding = 1) readonly buffer Positions { float positions[]; };

@@ -5,3 +5,8 @@ add_executable(skitter-bench
   spider_step_bench.cpp)
 target_link_libraries(skitter-bench PRIVATE benchmark::benchmark_main skitter::anim skitter::physics)
 skitter_set_warnings(skitter-bench)
+
+# The renderer's benchmark is its own executable so skitter-bench needs no Vulkan.
+add_executable(skitter-render-bench render_bench.cpp)
+target_link_libraries(skitter-render-bench PRIVATE benchmark::benchmark_main skitter::render skitter::physics)
+skitter_set_warnings(skitter-render-bench)

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "image_compare.hpp"
@@ -164,6 +166,24 @@ TEST_F(RenderTest, RejectsUnknownHandles) {
   MaterialDesc bad_texture;
   bad_texture.base_color_texture = TextureHandle{42};
   EXPECT_THROW(renderer->create_material(bad_texture), std::invalid_argument);
+}
+
+TEST_F(RenderTest, RejectsInvalidSceneSettings) {
+  Scene scene;
+  scene.fog = Fog{true, glm::vec3(0.5f), 10.0f, 10.0f};
+  EXPECT_THROW(renderer->draw(*target, scene), std::invalid_argument);
+  scene.fog = Fog{true, glm::vec3(0.5f), 1.0f, std::numeric_limits<float>::infinity()};
+  EXPECT_THROW(renderer->draw(*target, scene), std::invalid_argument);
+  scene.fog = Fog{};
+  scene.ambient = glm::vec3(-0.1f, 0, 0);
+  EXPECT_THROW(renderer->draw(*target, scene), std::invalid_argument);
+  scene.ambient = glm::vec3(std::numeric_limits<float>::quiet_NaN());
+  EXPECT_THROW(renderer->draw(*target, scene), std::invalid_argument);
+  scene.ambient = glm::vec3(0.1f);
+  scene.clear_color.g = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_THROW(renderer->draw(*target, scene), std::invalid_argument);
+  scene.clear_color = {0, 0, 0, 1};
+  EXPECT_TRUE(renderer->draw(*target, scene));
 }
 
 TEST_F(RenderTest, RejectsInvalidResources) {

@@ -21,7 +21,9 @@ TEST(Scene, StoresNormalisedLightsAndInstances) {
   EXPECT_EQ(scene.lights()[0].direction, glm::vec3(0, -1, 0));
   EXPECT_NEAR(scene.lights()[1].direction.x, 0.6f, 1e-6f);
   EXPECT_NEAR(scene.lights()[1].direction.z, 0.8f, 1e-6f);
-  const glm::mat4 joints[3] = {glm::mat4(1.0f), glm::mat4(2.0f), glm::mat4(3.0f)};
+  glm::mat4 joints[3] = {glm::mat4(1.0f), glm::mat4(1.0f), glm::mat4(1.0f)};
+  joints[1][3] = glm::vec4(1, 2, 3, 1);
+  joints[2][3] = glm::vec4(4, 5, 6, 1);
   scene.add_instance(kMesh, kMaterial, glm::mat4(1.0f));
   scene.add_skinned_instance(kMesh, kMaterial, glm::mat4(1.0f), joints);
   scene.add_skinned_instance(kMesh, kMaterial, glm::mat4(1.0f), std::span(joints).first(2));
@@ -30,7 +32,9 @@ TEST(Scene, StoresNormalisedLightsAndInstances) {
   EXPECT_EQ(scene.instances()[1].joint_offset, 0u);
   EXPECT_EQ(scene.instances()[2].joint_offset, 3u);
   EXPECT_EQ(scene.instances()[2].joint_count, 2u);
-  EXPECT_EQ(scene.joint_matrices().size(), 5u);
+  ASSERT_EQ(scene.joint_matrices().size(), 5u);
+  EXPECT_EQ(scene.joint_matrices()[2], joints[2]);
+  EXPECT_EQ(scene.joint_matrices()[4], joints[1]);
   scene.add_line({0, 0, 0}, {1, 0, 0}, {1, 1, 0});
   EXPECT_EQ(scene.line_vertices().size(), 2u);
   scene.clear();
@@ -59,6 +63,16 @@ TEST(Scene, RejectsInvalidLights) {
   EXPECT_TRUE(scene.lights().empty());
 }
 
+TEST(Scene, AffineMeansLastRowZeroZeroZeroOne) {
+  EXPECT_TRUE(is_affine(glm::mat4(1.0f)));
+  glm::mat4 m(2.0f);
+  m[3] = glm::vec4(5, 6, 7, 1);  // scale and translation: affine
+  EXPECT_TRUE(is_affine(m));
+  m[0][3] = 0.01f;
+  EXPECT_FALSE(is_affine(m));
+  EXPECT_FALSE(is_affine(glm::mat4(2.0f)));  // w scaled by 2
+}
+
 TEST(Scene, RejectsMoreThanMaxLights) {
   Scene scene;
   for (std::size_t i = 0; i < Scene::kMaxLights; ++i) scene.add_light(PointLight{});
@@ -78,6 +92,11 @@ TEST(Scene, RejectsInvalidInstancesAndLines) {
   EXPECT_THROW(scene.add_skinned_instance(kMesh, kMaterial, bad, joints), std::invalid_argument);
   const glm::mat4 bad_joints[1] = {bad};
   EXPECT_THROW(scene.add_skinned_instance(kMesh, kMaterial, glm::mat4(1.0f), bad_joints),
+               std::invalid_argument);
+  glm::mat4 projective(1.0f);
+  projective[2][3] = -1.0f;  // a perspective-like last row
+  const glm::mat4 projective_joints[1] = {projective};
+  EXPECT_THROW(scene.add_skinned_instance(kMesh, kMaterial, glm::mat4(1.0f), projective_joints),
                std::invalid_argument);
   EXPECT_THROW(scene.add_line({kNan, 0, 0}, {1, 0, 0}, {1, 1, 1}), std::invalid_argument);
   EXPECT_THROW(scene.add_line({0, 0, 0}, {1, 0, 0}, {-1, 1, 1}), std::invalid_argument);

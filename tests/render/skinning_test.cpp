@@ -105,6 +105,9 @@ TEST_F(SkinningTest, RejectsBadCaptureInput) {
   EXPECT_THROW(renderer->capture_skinning(quad, joints), std::invalid_argument);
   EXPECT_THROW(renderer->capture_skinning(beam, std::span(joints).first(1)), std::invalid_argument);
   EXPECT_THROW(renderer->capture_skinning(MeshHandle{}, joints), std::invalid_argument);
+  auto projective = joints;
+  projective[1][0][3] = 0.5f;
+  EXPECT_THROW(renderer->capture_skinning(beam, projective), std::invalid_argument);
 }
 
 TEST_F(SkinningTest, DrawRejectsTooFewJointsAndStaticMeshes) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
 
@@ -62,6 +63,8 @@ TEST(WindowTarget, DrawsThroughResizeAndMinimise) {
     window.iconify();
     for (int i = 0; i < 10; ++i) window.poll_events();
     const bool minimised = window.framebuffer_size() == glm::uvec2(0, 0);
+    std::printf("window test: the server %s the window\n",
+                minimised ? "minimised" : "did not minimise");
     EXPECT_EQ(frames(3), minimised ? 0 : 3);
     window.restore();
     for (int i = 0; i < 10; ++i) window.poll_events();

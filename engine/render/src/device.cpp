@@ -3,6 +3,8 @@
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
@@ -287,6 +289,13 @@ Device::Device(const DeviceDesc& desc) : impl_(std::make_unique<Impl>()) {
     if (!std::isalnum(static_cast<unsigned char>(ch))) break;
     d.info.driver_slug += char(std::tolower(static_cast<unsigned char>(ch)));
   }
+
+#ifdef __GLIBC__
+  if (desc.tune_malloc_for_cpu_device && d.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU) {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  }
+#endif
 
   const float priority = 1.0f;
   VkDeviceQueueCreateInfo queue_info{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};

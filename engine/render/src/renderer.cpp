@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -69,6 +70,17 @@ constexpr VkDeviceSize kStorageAlignment = 256;  // >= minStorageBufferOffsetAli
 VkDeviceSize align_up(VkDeviceSize value, VkDeviceSize alignment) {
   return (value + alignment - 1) / alignment * alignment;
 }
+
+// The joint buffer layout of shaders/include/skinning.glsl: the top three rows of each (affine)
+// joint matrix, 12 floats.
+void write_joint_rows(std::span<const glm::mat4> joints, void* mapped) {
+  auto* out = static_cast<glm::vec4*>(mapped);
+  for (const glm::mat4& m : joints) {
+    for (int row = 0; row < 3; ++row)
+      *out++ = glm::vec4(m[0][row], m[1][row], m[2][row], m[3][row]);
+  }
+}
+constexpr VkDeviceSize kJointRowBytes = 3 * sizeof(glm::vec4);
 
 // Inverse transpose of the upper 3x3, through the cofactor matrix times sign(det): the direction
 // of the inverse transpose (the shader normalises) without dividing by a zero determinant.
@@ -465,6 +477,20 @@ bool Renderer::draw(FrameTarget& target, const Scene& scene) {
   Impl& r = *impl_;
   const auto instances = scene.instances();
   // Validate before touching any GPU state, so a bad scene leaves the renderer usable.
+  const Fog& fog = scene.fog;
+  if (fog.enabled && !(std::isfinite(fog.start) && std::isfinite(fog.end) && fog.start < fog.end &&
+                       std::isfinite(fog.color.r + fog.color.g + fog.color.b))) {
+    throw std::invalid_argument("Renderer::draw: fog needs finite start < end and a finite colour");
+  }
+  const glm::vec3 ambient = scene.ambient;
+  if (!std::isfinite(ambient.r + ambient.g + ambient.b) || ambient.r < 0 || ambient.g < 0 ||
+      ambient.b < 0) {
+    throw std::invalid_argument("Renderer::draw: ambient must be finite and non-negative");
+  }
+  const glm::vec4 clear = scene.clear_color;
+  if (!std::isfinite(clear.r + clear.g + clear.b + clear.a)) {
+    throw std::invalid_argument("Renderer::draw: clear colour must be finite");
+  }
   for (const Scene::Instance& instance : instances) {
     if (instance.mesh.index >= r.meshes.size()) {
       throw std::invalid_argument("Renderer::draw: unknown mesh handle " +
@@ -502,7 +528,7 @@ bool Renderer::draw(FrameTarget& target, const Scene& scene) {
       frame.instances, std::max<std::size_t>(1, instances.size()) * sizeof(detail::GpuInstance),
       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
   rebind |=
-      r.ensure_capacity(frame.joints, std::max<std::size_t>(1, joints.size()) * sizeof(glm::mat4),
+      r.ensure_capacity(frame.joints, std::max<std::size_t>(1, joints.size()) * kJointRowBytes,
                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
   if (rebind) r.write_frame_set(frame);
   r.ensure_capacity(frame.lines, std::max<std::size_t>(1, lines.size()) * sizeof(Scene::LineVertex),
@@ -524,7 +550,7 @@ bool Renderer::draw(FrameTarget& target, const Scene& scene) {
         glm::vec4(l.color, 0.0f),
         glm::vec4(l.attenuation.constant, l.attenuation.linear, l.attenuation.quadratic, 0.0f)};
   }
-  if (!joints.empty()) std::memcpy(frame.joints.mapped, joints.data(), joints.size_bytes());
+  write_joint_rows(joints, frame.joints.mapped);
   if (!lines.empty()) std::memcpy(frame.lines.mapped, lines.data(), lines.size_bytes());
 
   // Instances sorted by (pipeline variant, mesh, material): each run of equal (mesh, material) is
@@ -686,11 +712,15 @@ SkinningCapture Renderer::capture_skinning(MeshHandle handle,
     throw std::invalid_argument("capture_skinning: mesh uses " + std::to_string(mesh.joint_count) +
                                 " joints, got " + std::to_string(joint_matrices.size()));
   }
+  for (const glm::mat4& joint : joint_matrices) {
+    if (!is_affine(joint))
+      throw std::invalid_argument("capture_skinning: a joint matrix is not affine");
+  }
   const VkDeviceSize output_size = VkDeviceSize(mesh.vertex_count) * 2 * sizeof(glm::vec4);
-  GpuBuffer joints =
-      GpuBuffer::create(r.d, joint_matrices.size_bytes(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+  GpuBuffer joints = GpuBuffer::create(r.d, joint_matrices.size() * kJointRowBytes,
+                                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
   GpuBuffer output = GpuBuffer::create(r.d, output_size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
-  std::memcpy(joints.mapped, joint_matrices.data(), joint_matrices.size_bytes());
+  write_joint_rows(joint_matrices, joints.mapped);
   VkDescriptorPool pool = VK_NULL_HANDLE;
   SkinningCapture capture;
   try {

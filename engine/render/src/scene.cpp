@@ -53,6 +53,12 @@ void check_handles(MeshHandle mesh, MaterialHandle material) {
 
 }  // namespace
 
+bool is_affine(const glm::mat4& m) {
+  constexpr float kTolerance = 1e-4f;
+  return std::abs(m[0][3]) <= kTolerance && std::abs(m[1][3]) <= kTolerance &&
+         std::abs(m[2][3]) <= kTolerance && std::abs(m[3][3] - 1.0f) <= kTolerance;
+}
+
 void Scene::clear() {
   lights_.clear();
   instances_.clear();
@@ -115,6 +121,10 @@ void Scene::add_skinned_instance(MeshHandle mesh, MaterialHandle material, const
   for (const glm::mat4& joint : joint_matrices) {
     if (!finite(joint)) {
       throw std::invalid_argument("Scene::add_skinned_instance: a joint matrix is not finite");
+    }
+    if (!is_affine(joint)) {
+      throw std::invalid_argument(
+          "Scene::add_skinned_instance: a joint matrix is not affine (last row must be 0 0 0 1)");
     }
   }
   const auto offset = std::uint32_t(joints_.size());

@@ -22,6 +22,11 @@ struct DeviceDesc {
   bool force_staging_uploads = false;
   // When not empty, only devices whose name contains this string are considered.
   std::string device_name_filter{};
+  // On a CPU device (lavapipe) with glibc: raise malloc's trim and mmap thresholds for the whole
+  // process. The driver mallocs and frees tens of MB of vertex data every frame; with glibc's
+  // defaults those pages go back to the OS and are faulted in again each frame, which made 8
+  // skinned meshes 4x slower here. The cost: freed memory stays in the process.
+  bool tune_malloc_for_cpu_device = true;
   // Where validation messages are counted. Must outlive the Device so that messages sent while it
   // shuts down (leak reports) are seen. Null: the Device keeps its own counter.
   ValidationCounter* validation_counter = nullptr;

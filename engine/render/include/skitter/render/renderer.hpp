@@ -37,6 +37,7 @@ struct SkinningCapture {
   std::vector<glm::vec4> normals;
 };
 
+// The Renderer and every FrameTarget must be destroyed before their Device.
 class Renderer {
  public:
   static constexpr std::uint32_t kFramesInFlight = 2;
@@ -54,7 +55,8 @@ class Renderer {
 
   // Draws the scene into the target and submits it (does not wait). Returns false when the frame
   // was skipped (minimised window). Throws std::invalid_argument for a scene naming unknown
-  // handles, a skinned instance of a static mesh, or too few joint matrices for the mesh.
+  // handles, a skinned instance of a static mesh, too few joint matrices for the mesh, fog with
+  // start >= end, or a non-finite or negative ambient / non-finite clear colour.
   bool draw(FrameTarget& target, const Scene& scene);
   // Waits until every submitted frame is finished.
   void wait_idle();

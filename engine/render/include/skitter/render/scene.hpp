@@ -17,6 +17,9 @@
 
 namespace skitter::render {
 
+// Last row (0, 0, 0, 1) within 1e-4: what skinned joint matrices must be.
+bool is_affine(const glm::mat4& m);
+
 class Scene {
  public:
   static constexpr std::size_t kMaxLights = 16;  // the fragment shader's light array
@@ -61,7 +64,8 @@ class Scene {
   // Throws std::invalid_argument for a non-finite model matrix or an invalid handle.
   void add_instance(MeshHandle mesh, MaterialHandle material, const glm::mat4& model);
   // The joint matrices (global(joint) * inverse bind matrix, in the mesh's model space) are copied.
-  // Also throws for an empty joint span.
+  // They must be affine (last row 0 0 0 1 within 1e-4): the GPU keeps only their top three rows.
+  // Also throws for an empty joint span or a non-affine joint matrix.
   void add_skinned_instance(MeshHandle mesh, MaterialHandle material, const glm::mat4& model,
                             std::span<const glm::mat4> joint_matrices);
   // A debug line (IK target, step target, ray), depth tested, one pixel wide.
