@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "image_compare.hpp"
@@ -41,6 +43,36 @@ TEST_F(TextureTest, TrilinearMinificationAveragesToGrey) {
   for (std::uint32_t y = 0; y < 32; ++y) {
     for (std::uint32_t x = 0; x < 32; ++x) {
       ASSERT_NEAR(int(image.at(x, y).r), 127.5, 3.0) << "pixel " << x << ", " << y;
+    }
+  }
+}
+
+TEST_F(TextureTest, CpuMipChainAlsoAveragesToGrey) {
+  // The fallback for formats without linear blits: box-filtered levels uploaded one by one.
+  make(32, 32, DeviceDesc{.force_cpu_mip_generation = true});
+  const RgbaImage image = render_checkerboard(TextureFilter::kTrilinear);
+  for (std::uint32_t y = 0; y < 32; ++y) {
+    for (std::uint32_t x = 0; x < 32; ++x) {
+      ASSERT_NEAR(int(image.at(x, y).r), 127.5, 3.0) << "pixel " << x << ", " << y;
+    }
+  }
+}
+
+TEST_F(TextureTest, BilinearMinificationReadsTheBaseLevelOnly) {
+  // Bilinear, no mips: the pixel centre is at texel coordinate u = 8.5x + 4.25, i.e. 8.5x + 3.75
+  // from the texel centres, so it blends 2x2 neighbouring texels with weights 0.25 / 0.75 in
+  // each direction: 0.375 or 0.625 white (95.6 or 159.4), never the mip average 127.5.
+  const RgbaImage image = render_checkerboard(TextureFilter::kBilinear);
+  auto texel = [](int tx, int ty) { return ((tx + ty) % 2) ? 1.0 : 0.0; };
+  for (std::uint32_t y = 0; y < 32; ++y) {
+    for (std::uint32_t x = 0; x < 32; ++x) {
+      const double u = (x + 0.5) / 32 * 256 * kRepeat - 0.5,
+                   v = (y + 0.5) / 32 * 256 * kRepeat - 0.5;
+      const int k = int(std::floor(u)), l = int(std::floor(v));
+      const double fx = u - k, fy = v - l;
+      const double expected = (1 - fx) * (1 - fy) * texel(k, l) + fx * (1 - fy) * texel(k + 1, l) +
+                              (1 - fx) * fy * texel(k, l + 1) + fx * fy * texel(k + 1, l + 1);
+      ASSERT_NEAR(image.at(x, y).r, expected * 255, 3.0) << "pixel " << x << ", " << y;
     }
   }
 }

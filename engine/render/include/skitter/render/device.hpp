@@ -20,6 +20,9 @@ struct DeviceDesc {
   // Upload meshes through a staging buffer even when device memory is host visible (lavapipe's
   // only memory type is), so the staging path a discrete GPU takes gets exercised too.
   bool force_staging_uploads = false;
+  // Build texture mip chains on the CPU (box filter) instead of with linear blits, as is done
+  // anyway where the format cannot be blitted linearly; lets tests cover that path on lavapipe.
+  bool force_cpu_mip_generation = false;
   // When not empty, only devices whose name contains this string are considered.
   std::string device_name_filter{};
   // On a CPU device (lavapipe) with glibc: raise malloc's trim and mmap thresholds for the whole
