@@ -20,8 +20,16 @@ struct DeviceDesc {
   // Upload meshes through a staging buffer even when device memory is host visible (lavapipe's
   // only memory type is), so the staging path a discrete GPU takes gets exercised too.
   bool force_staging_uploads = false;
+  // Build texture mip chains on the CPU (box filter) instead of with linear blits, as is done
+  // anyway where the format cannot be blitted linearly; lets tests cover that path on lavapipe.
+  bool force_cpu_mip_generation = false;
   // When not empty, only devices whose name contains this string are considered.
   std::string device_name_filter{};
+  // On a CPU device (lavapipe) with glibc: raise malloc's trim and mmap thresholds for the whole
+  // process. The driver mallocs and frees tens of MB of vertex data every frame; with glibc's
+  // defaults those pages go back to the OS and are faulted in again each frame, which made 8
+  // skinned meshes 4x slower here. The cost: freed memory stays in the process.
+  bool tune_malloc_for_cpu_device = true;
   // Where validation messages are counted. Must outlive the Device so that messages sent while it
   // shuts down (leak reports) are seen. Null: the Device keeps its own counter.
   ValidationCounter* validation_counter = nullptr;
