@@ -60,7 +60,7 @@ int run_headless(const GameOptions& o, const std::filesystem::path& asset_dir) {
   render::ValidationCounter validation;
   std::optional<render::Device> device;
   try {
-    device.emplace(render::DeviceDesc{o.validate, false, false, {}, &validation});
+    device.emplace(render::DeviceDesc{.validation = o.validate, .validation_counter = &validation});
   } catch (const render::VulkanUnavailableError& e) {
     std::cerr << "skitter: " << e.what() << "\n";
     return 4;
@@ -193,7 +193,8 @@ int run_windowed(const GameOptions& o, const std::filesystem::path& asset_dir) {
   std::optional<render::Device> device;
   std::optional<render::Window> window;
   try {
-    device.emplace(render::DeviceDesc{o.validate, true, false, {}, &validation});
+    device.emplace(render::DeviceDesc{
+        .validation = o.validate, .window_support = true, .validation_counter = &validation});
     window.emplace(render::WindowDesc{"Skitter", o.width, o.height, true});
   } catch (const render::VulkanUnavailableError& e) {
     std::cerr << "skitter: " << e.what() << "\n";

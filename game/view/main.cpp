@@ -143,7 +143,7 @@ int run(const Options& o) {
   render::ValidationCounter validation;
   std::optional<render::Device> device;
   try {
-    device.emplace(render::DeviceDesc{o.validate, false, false, {}, &validation});
+    device.emplace(render::DeviceDesc{.validation = o.validate, .validation_counter = &validation});
   } catch (const render::VulkanUnavailableError& e) {
     std::cerr << "skitter-view: " << e.what() << "\n";
     return 4;
