@@ -130,6 +130,22 @@ TEST(SkitterGame, ScriptedWindowRunUnderXvfbIsValidationClean) {
   EXPECT_NE(r.out.find("validation: 0 errors, 0 warnings"), std::string::npos) << r.out << r.err;
 }
 
+// The README's run command on a machine without a screen: no flags, no display.
+TEST(SkitterGame, WithoutADisplayOrFlagsItRendersTheDemoHeadlessAndSaysWhere) {
+  const std::string dir = temp_path("no_display");
+  std::filesystem::create_directories(dir);
+  const ProcessResult r = run_command("cd '" + dir + "' && env -u DISPLAY -u WAYLAND_DISPLAY '" +
+                                      std::string(SKITTER_BIN_DIR) + "/skitter'");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const std::string frames = (std::filesystem::path(dir) / "skitter-frames").string();
+  EXPECT_NE(r.out.find("no display"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(frames), std::string::npos) << "prints where the frames are: " << r.out;
+  EXPECT_TRUE(std::filesystem::exists(frame(frames, 239)));
+  EXPECT_FALSE(std::filesystem::exists(frame(frames, 240)));
+  EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(frames) / "contact_sheet.png"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(SkitterGame, BadInputIsOneClearLineAndAnExitCodeBelow128) {
   const std::string bad_script = temp_path("bad.script");
   std::ofstream(bad_script) << "0 down W\n1 jump\n";
