@@ -3,28 +3,10 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include "allocation_counter.hpp"
 
 #include "skitter/anim/spider_systems.hpp"
 #include "skitter/physics/terrain.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
 
 namespace skitter::anim {
 namespace {
@@ -42,21 +24,21 @@ TEST(SpiderNoAllocation, FixedStepsThroughTheScheduleAllocateNothing) {
         SpiderInput{1.0f, 0.0f, 0.2f * static_cast<float>(i % 3), i % 2 == 0});
   }
   for (int i = 0; i < 100; ++i) schedule.run(registry, 1.0 / 60.0);  // warm up
-  const long before = g_allocations.load();
+  const long before = skitter::testing::allocation_count();
   for (int i = 0; i < 1000; ++i) {
     // Varying the step size too: the dynamics recompute their coefficients without allocating.
     schedule.run(registry, i % 2 ? 1.0 / 60.0 : 1.0 / 144.0);
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(skitter::testing::allocation_count() - before, 0);
 }
 
 TEST(SpiderNoAllocation, CounterSeesAllocations) {
   // Guards the test above against a counter that never counts.
-  const long before = g_allocations.load();
+  const long before = skitter::testing::allocation_count();
   // Through a volatile pointer, so the compiler cannot elide the new/delete pair.
   int* volatile p = new int(3);
   delete p;
-  EXPECT_EQ(g_allocations.load() - before, 1);
+  EXPECT_EQ(skitter::testing::allocation_count() - before, 1);
 }
 
 }  // namespace

@@ -9,7 +9,7 @@
 #include <memory>
 
 #include "../../engine/render/src/device_impl.hpp"
-#include "process_runner.hpp"
+#include "process_runner.hpp"  // tests/support
 #include "skitter/render/device.hpp"
 #include "skitter/render/error.hpp"
 
@@ -78,7 +78,7 @@ TEST(Device, NoMatchingDeviceIsOneClearError) {
 
 TEST(Device, NoDriverIsOneClearErrorAndNonZeroExit) {
   // A separate process, so the loader sees the environment before any instance exists.
-  const auto result = testing::run_command(
+  const auto result = skitter::testing::run_command(
       "VK_DRIVER_FILES=/nonexistent VK_ICD_FILENAMES=/nonexistent '" SKITTER_BIN_DIR
       "/skitter-render-probe'");
   EXPECT_EQ(result.exit_code, 1) << result.out << result.err;
@@ -89,7 +89,8 @@ TEST(Device, NoDriverIsOneClearErrorAndNonZeroExit) {
 }
 
 TEST(Device, ProbeSucceedsWithTheNormalDriver) {
-  const auto result = testing::run_command("'" SKITTER_BIN_DIR "/skitter-render-probe' --validate");
+  const auto result =
+      skitter::testing::run_command("'" SKITTER_BIN_DIR "/skitter-render-probe' --validate");
   EXPECT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.out.find("device: "), std::string::npos) << result.out;
   EXPECT_NE(result.out.find("validation: 0 errors, 0 warnings"), std::string::npos) << result.out;

@@ -5,9 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include "allocation_counter.hpp"
+
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -16,22 +15,6 @@
 #include "skitter/render/frame_target.hpp"
 #include "skitter/render/renderer.hpp"
 #include "test_meshes.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
 
 namespace skitter::render {
 namespace {
@@ -66,19 +49,19 @@ TEST(RenderNoAllocation, WarmedUpFramesAllocateNothing) {
       target.read_pixels(pixels);
     };
     for (int n = 0; n < 5; ++n) frame(n);  // warm up: pipelines, buffer capacities
-    const long before = g_allocations.load();
+    const long before = skitter::testing::allocation_count();
     for (int n = 0; n < 20; ++n) frame(n);
-    EXPECT_EQ(g_allocations.load() - before, 0);
+    EXPECT_EQ(skitter::testing::allocation_count() - before, 0);
   }
   EXPECT_EQ(counter.errors(), 0u);
   EXPECT_EQ(counter.warnings(), 0u);
 }
 
 TEST(RenderNoAllocation, CounterSeesAllocations) {
-  const long before = g_allocations.load();
+  const long before = skitter::testing::allocation_count();
   int* volatile p = new int(3);
   delete p;
-  EXPECT_EQ(g_allocations.load() - before, 1);
+  EXPECT_EQ(skitter::testing::allocation_count() - before, 1);
 }
 
 }  // namespace

@@ -1,0 +1,28 @@
+#pragma once
+// Counts C++ heap allocations, for the tests that promise a warmed-up loop allocates nothing.
+// Including this header replaces the global operator new and delete, so include it in exactly one
+// source file of a test executable of its own.
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+namespace skitter::testing {
+inline std::atomic<long> g_allocations{0};
+// Allocations made so far by this process through operator new.
+inline long allocation_count() {
+  return g_allocations.load(std::memory_order_relaxed);
+}
+}  // namespace skitter::testing
+
+void* operator new(std::size_t size) {
+  skitter::testing::g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
