@@ -17,6 +17,7 @@ packages=(
   libglm-dev libgtest-dev libgmock-dev libbenchmark-dev libembree-dev
   libtinygltf-dev libstb-dev nlohmann-json3-dev clang nodejs
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools libglfw3-dev xvfb xauth
+  libimgui-dev
 )
 
 # The Khronos glTF-Validator (npm, pinned) that the spider asset test runs with node; it lives in

@@ -1,6 +1,44 @@
 find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
 find_package(glfw3 REQUIRED)
 
+# Dear ImGui for the overlay layer (imgui_layer.hpp). Debian's libimgui-dev 1.86 ships the core
+# library, and its GLFW and Vulkan backends only as example sources in its documentation folder:
+# they are compiled from there (never copied into this repository).
+set(SKITTER_IMGUI_BACKEND_DIR /usr/share/doc/libimgui-dev/examples/backends CACHE PATH
+    "Folder with Dear ImGui's imgui_impl_glfw.cpp and imgui_impl_vulkan.cpp")
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(SKITTER_IMGUI_PC QUIET imgui)
+endif()
+find_path(SKITTER_IMGUI_INCLUDE_DIR imgui.h HINTS ${SKITTER_IMGUI_PC_INCLUDE_DIRS}
+          PATH_SUFFIXES imgui)
+find_path(SKITTER_IMGUI_BACKEND_INCLUDE_DIR imgui_impl_vulkan.h
+          HINTS ${SKITTER_IMGUI_INCLUDE_DIR}/backends PATH_SUFFIXES imgui/backends)
+find_library(SKITTER_IMGUI_LIBRARY imgui HINTS ${SKITTER_IMGUI_PC_LIBRARY_DIRS})
+find_file(SKITTER_IMGUI_IMPL_GLFW imgui_impl_glfw.cpp PATHS ${SKITTER_IMGUI_BACKEND_DIR}
+          NO_DEFAULT_PATH)
+find_file(SKITTER_IMGUI_IMPL_VULKAN imgui_impl_vulkan.cpp PATHS ${SKITTER_IMGUI_BACKEND_DIR}
+          NO_DEFAULT_PATH)
+set(skitter_imgui_missing "")
+if(NOT SKITTER_IMGUI_PC_FOUND)
+  list(APPEND skitter_imgui_missing "pkg-config module 'imgui'")
+endif()
+foreach(var SKITTER_IMGUI_INCLUDE_DIR SKITTER_IMGUI_BACKEND_INCLUDE_DIR SKITTER_IMGUI_LIBRARY
+            SKITTER_IMGUI_IMPL_GLFW SKITTER_IMGUI_IMPL_VULKAN)
+  if(NOT ${var})
+    list(APPEND skitter_imgui_missing ${var})
+  endif()
+endforeach()
+if(skitter_imgui_missing)
+  list(JOIN skitter_imgui_missing ", " skitter_imgui_missing)
+  message(FATAL_ERROR
+    "Dear ImGui is required for the game's F1 overlay but was not found: missing "
+    "${skitter_imgui_missing}. Install the Debian package libimgui-dev (it provides libimgui.a, "
+    "/usr/include/imgui, the pkg-config file imgui.pc and the GLFW/Vulkan backend sources in "
+    "${SKITTER_IMGUI_BACKEND_DIR}), or point SKITTER_IMGUI_BACKEND_DIR at a folder with "
+    "imgui_impl_glfw.cpp and imgui_impl_vulkan.cpp.")
+endif()
+
 # GLSL in shaders/ -> SPIR-V words in a C header in the build tree (never committed), embedded in
 # the library. The depfile makes edits to #included files rebuild the shaders that use them.
 set(SKITTER_SHADER_DIR ${PROJECT_SOURCE_DIR}/shaders)
@@ -35,6 +73,7 @@ skitter_add_module(render
     src/gpu_buffer.cpp
     src/gpu_image.cpp
     src/image.cpp
+    src/imgui_layer.cpp
     src/mesh_data.cpp
     src/pipeline_builder.cpp
     src/renderer.cpp
@@ -43,6 +82,8 @@ skitter_add_module(render
     src/vk_check.cpp
     src/window.cpp
     ${skitter_shader_headers}
+    ${SKITTER_IMGUI_IMPL_GLFW}
+    ${SKITTER_IMGUI_IMPL_VULKAN}
   HEADERS
     include/skitter/render.hpp
     include/skitter/render/camera.hpp
@@ -51,6 +92,7 @@ skitter_add_module(render
     include/skitter/render/frame_target.hpp
     include/skitter/render/handle.hpp
     include/skitter/render/image.hpp
+    include/skitter/render/imgui_layer.hpp
     include/skitter/render/lighting.hpp
     include/skitter/render/mesh_data.hpp
     include/skitter/render/renderer.hpp
@@ -64,3 +106,9 @@ target_link_libraries(skitter_render PRIVATE Vulkan::Vulkan glfw ${SKITTER_STB_L
 target_include_directories(skitter_render PRIVATE ${SKITTER_STB_INCLUDE_DIR})
 # Vulkan structs are written `VkFooInfo info{VK_STRUCTURE_TYPE_FOO_INFO};`, zeroing the rest.
 target_compile_options(skitter_render PRIVATE -Wno-missing-field-initializers)
+# Dear ImGui: its backends are third-party code, compiled without our warnings.
+set_source_files_properties(${SKITTER_IMGUI_IMPL_GLFW} ${SKITTER_IMGUI_IMPL_VULKAN}
+                            PROPERTIES COMPILE_OPTIONS "-w")
+target_include_directories(skitter_render PRIVATE ${SKITTER_IMGUI_INCLUDE_DIR}
+                                                  ${SKITTER_IMGUI_BACKEND_INCLUDE_DIR})
+target_link_libraries(skitter_render PRIVATE ${SKITTER_IMGUI_LIBRARY})

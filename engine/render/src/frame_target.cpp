@@ -205,7 +205,7 @@ class WindowImpl final : public detail::TargetImpl {
     }
   }
 
-  std::uint32_t generation() const { return generation_; }
+  std::uint32_t generation() const override { return generation_; }
 
  private:
   void choose_format() {

@@ -37,6 +37,8 @@ class TargetImpl {
   virtual bool acquire(std::uint32_t frame_slot, AcquiredImage& out) = 0;
   // After the frame's commands are submitted.
   virtual void present(const AcquiredImage& image) = 0;
+  // Changes whenever the target's images are rebuilt (a window's swapchain); 0 for fixed ones.
+  virtual std::uint32_t generation() const { return 0; }
 };
 
 }  // namespace skitter::render::detail

@@ -18,6 +18,7 @@
 #include "gpu_buffer.hpp"
 #include "gpu_image.hpp"
 #include "gpu_layout.hpp"
+#include "imgui_layer_impl.hpp"
 #include "pipeline_builder.hpp"
 #include "shader_library.hpp"
 #include "skitter/render/device.hpp"
@@ -473,10 +474,18 @@ MaterialHandle Renderer::create_material(const MaterialDesc& material) {
   return MaterialHandle{std::uint32_t(r.materials.size() - 1)};
 }
 
-bool Renderer::draw(FrameTarget& target, const Scene& scene) {
+Device::Impl& device_of(Renderer& renderer) { return renderer.impl().d; }
+
+bool Renderer::draw(FrameTarget& target, const Scene& scene) { return draw(target, scene, nullptr); }
+
+bool Renderer::draw(FrameTarget& target, const Scene& scene, ImGuiLayer* overlay) {
   Impl& r = *impl_;
   const auto instances = scene.instances();
   // Validate before touching any GPU state, so a bad scene leaves the renderer usable.
+  if (overlay && overlay->impl().color_format != target.impl().color_format()) {
+    throw std::invalid_argument(
+        "Renderer::draw: the overlay was made for a target of another colour format");
+  }
   const Fog& fog = scene.fog;
   if (fog.enabled && !(std::isfinite(fog.start) && std::isfinite(fog.end) && fog.start < fog.end &&
                        std::isfinite(fog.color.r + fog.color.g + fog.color.b))) {
@@ -671,6 +680,7 @@ bool Renderer::draw(FrameTarget& target, const Scene& scene) {
     stats_.lines = std::uint32_t(lines.size() / 2);
   }
   r.d.cmd_end_rendering(cmd);
+  if (overlay) overlay->impl().record(cmd, image, t);
   detail::transition(cmd, image.color, VK_IMAGE_ASPECT_COLOR_BIT,
                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, t.final_layout(),
                      VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,

@@ -11,6 +11,7 @@
 #include "skitter/render/frame_target.hpp"
 #include "skitter/render/handle.hpp"
 #include "skitter/render/image.hpp"
+#include "skitter/render/imgui_layer.hpp"
 #include "skitter/render/lighting.hpp"
 #include "skitter/render/mesh_data.hpp"
 #include "skitter/render/renderer.hpp"

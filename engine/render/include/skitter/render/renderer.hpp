@@ -21,6 +21,7 @@
 namespace skitter::render {
 
 class Device;
+class ImGuiLayer;
 
 struct FrameStats {
   bool drawn = false;  // false: the target had nothing to draw into (minimised), frame skipped
@@ -58,6 +59,10 @@ class Renderer {
   // handles, a skinned instance of a static mesh, too few joint matrices for the mesh, fog with
   // start >= end, or a non-finite or negative ambient / non-finite clear colour.
   bool draw(FrameTarget& target, const Scene& scene);
+  // Same, then the overlay's ImGui draw data (ImGui::Render() of this frame) over the scene; a
+  // null overlay draws none. Throws std::invalid_argument when the overlay was made for a target
+  // of another colour format.
+  bool draw(FrameTarget& target, const Scene& scene, ImGuiLayer* overlay);
   // Waits until every submitted frame is finished.
   void wait_idle();
 
@@ -68,6 +73,7 @@ class Renderer {
   SkinningCapture capture_skinning(MeshHandle mesh, std::span<const glm::mat4> joint_matrices);
 
   struct Impl;
+  Impl& impl() { return *impl_; }
 
  private:
   std::unique_ptr<Impl> impl_;
