@@ -17,9 +17,11 @@ add_library(skitter_game_render STATIC
   contact_sheet.cpp
   game_app.cpp
   game_session.cpp
+  overlay.cpp
   world_scene.cpp)
 target_link_libraries(skitter_game_render PUBLIC skitter_game_lib skitter_model_view PRIVATE glfw)
 target_compile_definitions(skitter_game_render PRIVATE SKITTER_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+target_include_directories(skitter_game_render PRIVATE ${SKITTER_IMGUI_INCLUDE_DIR})
 skitter_set_warnings(skitter_game_render)
 
 add_executable(skitter main.cpp)

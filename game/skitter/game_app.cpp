@@ -1,6 +1,7 @@
 #include "game_app.hpp"
 
 #include <GLFW/glfw3.h>
+#include <imgui.h>
 
 #include <chrono>
 #include <cstdio>
@@ -11,10 +12,12 @@
 #include "contact_sheet.hpp"
 #include "game_session.hpp"
 #include "input_script.hpp"
+#include "overlay.hpp"
 #include "skitter/render/device.hpp"
 #include "skitter/render/error.hpp"
 #include "skitter/render/frame_target.hpp"
 #include "skitter/render/image.hpp"
+#include "skitter/render/imgui_layer.hpp"
 #include "skitter/render/window.hpp"
 
 namespace skitter::game {
@@ -41,6 +44,18 @@ int finish_validation(const GameOptions& o, const render::ValidationCounter& cou
     return status == 0 ? 5 : status;
   }
   return status;
+}
+
+// Builds the overlay's widgets for this frame (before fill_scene: a leg count change respawns).
+void build_overlay(render::ImGuiLayer& layer, glm::uvec2 size, Overlay& overlay,
+                   GameSession& session, const InputState& input, const OverlayStats& stats,
+                   float delta_seconds) {
+  overlay.sample(session);
+  if (!input.overlay_visible()) return;
+  layer.new_frame(size, delta_seconds);
+  ImGui::NewFrame();
+  overlay.build(session, stats);
+  ImGui::Render();
 }
 
 struct Timings {
@@ -77,6 +92,8 @@ int run_headless(const GameOptions& o, const std::filesystem::path& asset_dir) {
     render::RgbaImage image;
     InputState input;
     input.set_overlay_visible(o.overlay);
+    render::ImGuiLayer layer(renderer, target);
+    Overlay overlay;
     ContactSheet sheet(320, 4);
     const int stride = contact_sheet_stride(frames);
     const double dt = 1.0 / kHeadlessFps;
@@ -85,15 +102,17 @@ int run_headless(const GameOptions& o, const std::filesystem::path& asset_dir) {
       if (script) {
         for (const InputEvent& e : script->due(i * dt)) input.apply(e);
       }
-      session.update(dt, input);
+      const int steps = session.update(dt, input);
       timings.simulate_ms += ms_since(t0);
       t0 = Clock::now();
+      build_overlay(layer, target.extent(), overlay, session, input,
+                    OverlayStats{1000.0 * dt, steps, 0.0, false}, static_cast<float>(dt));
       scene.clear();
       session.fill_scene(scene, static_cast<float>(o.width) / static_cast<float>(o.height),
                          input.debug_lines_visible());
       timings.scene_ms += ms_since(t0);
       t0 = Clock::now();
-      renderer.draw(target, scene);
+      renderer.draw(target, scene, input.overlay_visible() ? &layer : nullptr);
       target.read_pixels(image);
       timings.render_ms += ms_since(t0);
       t0 = Clock::now();
@@ -125,6 +144,7 @@ namespace {
 // GLFW callbacks feed this; the window's user pointer points at it.
 struct WindowInput {
   InputState* state = nullptr;
+  render::ImGuiLayer* imgui = nullptr;  // gets every event first
   bool dragging = false;
   double last_x = 0, last_y = 0;
 };
@@ -159,29 +179,46 @@ std::optional<Key> key_from_glfw(int key) {
 
 void install_callbacks(GLFWwindow* window, WindowInput* input) {
   glfwSetWindowUserPointer(window, input);
-  glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int) {
+  glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int scancode, int action, int mods) {
     auto* in = static_cast<WindowInput*>(glfwGetWindowUserPointer(w));
+    if (!in) return;
+    in->imgui->forward_key(key, scancode, action, mods);
     const std::optional<Key> k = key_from_glfw(key);
     if (!k) return;
-    if (action == GLFW_PRESS) in->state->key_down(*k);
+    // Typing into a widget is not steering; releases always pass so no key stays held, and F1
+    // and Esc always work.
+    const bool imgui_owns = in->state->overlay_visible() && in->imgui->wants_keyboard() &&
+                            *k != Key::kF1 && *k != Key::kEscape;
+    if (action == GLFW_PRESS && !imgui_owns) in->state->key_down(*k);
     if (action == GLFW_RELEASE) in->state->key_up(*k);
   });
-  glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int) {
+  glfwSetCharCallback(window, [](GLFWwindow* w, unsigned int codepoint) {
     auto* in = static_cast<WindowInput*>(glfwGetWindowUserPointer(w));
+    if (in) in->imgui->forward_char(codepoint);
+  });
+  glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int mods) {
+    auto* in = static_cast<WindowInput*>(glfwGetWindowUserPointer(w));
+    if (!in) return;
+    in->imgui->forward_mouse_button(button, action, mods);
     if (button != GLFW_MOUSE_BUTTON_LEFT) return;
+    // A press on the overlay drags its slider, not the camera; a release always ends a drag.
+    if (action == GLFW_PRESS && in->state->overlay_visible() && in->imgui->wants_mouse()) return;
     in->dragging = action == GLFW_PRESS;
     glfwGetCursorPos(w, &in->last_x, &in->last_y);
   });
   glfwSetCursorPosCallback(window, [](GLFWwindow* w, double x, double y) {
     auto* in = static_cast<WindowInput*>(glfwGetWindowUserPointer(w));
-    if (in->dragging)
+    if (in && in->dragging)
       in->state->add_drag(static_cast<float>(x - in->last_x), static_cast<float>(y - in->last_y));
     in->last_x = x;
     in->last_y = y;
   });
-  glfwSetScrollCallback(window, [](GLFWwindow* w, double, double dy) {
-    static_cast<WindowInput*>(glfwGetWindowUserPointer(w))
-        ->state->add_wheel(static_cast<float>(dy));
+  glfwSetScrollCallback(window, [](GLFWwindow* w, double dx, double dy) {
+    auto* in = static_cast<WindowInput*>(glfwGetWindowUserPointer(w));
+    if (!in) return;
+    in->imgui->forward_scroll(dx, dy);
+    if (in->state->overlay_visible() && in->imgui->wants_mouse()) return;
+    in->state->add_wheel(static_cast<float>(dy));
   });
 }
 
@@ -207,7 +244,9 @@ int run_windowed(const GameOptions& o, const std::filesystem::path& asset_dir) {
     render::Scene scene;
     InputState input;
     input.set_overlay_visible(o.overlay);
-    WindowInput window_input{&input};
+    render::ImGuiLayer layer(renderer, target, &*window);
+    Overlay overlay;
+    WindowInput window_input{&input, &layer};
     install_callbacks(window->native(), &window_input);
     const auto start = Clock::now();
     auto last = start;
@@ -222,13 +261,17 @@ int run_windowed(const GameOptions& o, const std::filesystem::path& asset_dir) {
         for (const InputEvent& e : script->due(std::chrono::duration<double>(now - start).count()))
           input.apply(e);
       }
-      session.update(dt, input);
+      const auto update_start = Clock::now();
+      const int steps = session.update(dt, input);
+      const double update_ms = ms_since(update_start);
       const glm::uvec2 size = target.extent();
       if (size.x == 0 || size.y == 0) continue;  // minimised: nothing to draw into
+      build_overlay(layer, size, overlay, session, input,
+                    OverlayStats{1000.0 * dt, steps, update_ms, true}, static_cast<float>(dt));
       scene.clear();
       session.fill_scene(scene, static_cast<float>(size.x) / static_cast<float>(size.y),
                          input.debug_lines_visible());
-      renderer.draw(target, scene);
+      renderer.draw(target, scene, input.overlay_visible() ? &layer : nullptr);
       ++frames;
     }
     renderer.wait_idle();

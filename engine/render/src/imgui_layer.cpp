@@ -19,7 +19,9 @@ namespace skitter::render {
 namespace {
 
 // ImGui's backend reports Vulkan results through a plain function pointer.
-void check_imgui_result(VkResult result) { detail::check(result, "ImGui Vulkan backend"); }
+void check_imgui_result(VkResult result) {
+  detail::check(result, "ImGui Vulkan backend");
+}
 
 // Loads the frame's colour and keeps it; the image is in COLOR_ATTACHMENT_OPTIMAL before and
 // after, which is where the scene's dynamic rendering leaves it and where the renderer's final
@@ -186,8 +188,8 @@ void ImGuiLayer::new_frame(glm::uvec2 display_size, float delta_seconds) {
     ImGuiIO& io = ImGui::GetIO();
     io.DisplaySize = ImVec2(static_cast<float>(display_size.x), static_cast<float>(display_size.y));
     io.DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
-    io.DeltaTime = std::isfinite(delta_seconds) && delta_seconds > 0.0f ? delta_seconds
-                                                                        : 1.0f / 30.0f;
+    io.DeltaTime =
+        std::isfinite(delta_seconds) && delta_seconds > 0.0f ? delta_seconds : 1.0f / 30.0f;
   }
 }
 

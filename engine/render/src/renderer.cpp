@@ -474,9 +474,13 @@ MaterialHandle Renderer::create_material(const MaterialDesc& material) {
   return MaterialHandle{std::uint32_t(r.materials.size() - 1)};
 }
 
-Device::Impl& device_of(Renderer& renderer) { return renderer.impl().d; }
+Device::Impl& device_of(Renderer& renderer) {
+  return renderer.impl().d;
+}
 
-bool Renderer::draw(FrameTarget& target, const Scene& scene) { return draw(target, scene, nullptr); }
+bool Renderer::draw(FrameTarget& target, const Scene& scene) {
+  return draw(target, scene, nullptr);
+}
 
 bool Renderer::draw(FrameTarget& target, const Scene& scene, ImGuiLayer* overlay) {
   Impl& r = *impl_;
