@@ -52,6 +52,14 @@ void build_overlay(render::ImGuiLayer& layer, glm::uvec2 size, Overlay& overlay,
                    float delta_seconds) {
   overlay.sample(session);
   if (!input.overlay_visible()) return;
+  if (!overlay.built_once()) {
+    // ImGui lays a new window out on its first frame and draws it from the second: lay it out
+    // once without drawing, so the first frame shown has the panel.
+    layer.new_frame(size, delta_seconds);
+    ImGui::NewFrame();
+    overlay.build(session, stats);
+    ImGui::EndFrame();
+  }
   layer.new_frame(size, delta_seconds);
   ImGui::NewFrame();
   overlay.build(session, stats);

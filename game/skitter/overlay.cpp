@@ -56,8 +56,9 @@ void Overlay::sample(const GameSession& session) {
 
 void Overlay::build(GameSession& session, const OverlayStats& stats) {
   using R = TuningRanges;
+  built_once_ = true;
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(360, 0), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(360, 0), ImGuiCond_FirstUseEver);  // height: fit
   ImGui::SetNextWindowBgAlpha(0.85f);
   if (!ImGui::Begin("Skitter (F1)", nullptr, ImGuiWindowFlags_NoSavedSettings)) {
     ImGui::End();

@@ -71,11 +71,13 @@ class Overlay {
   void build(GameSession& session, const OverlayStats& stats);
 
   int plot_axis() const { return axis_; }  // 0: world X, 2: world Z
+  bool built_once() const { return built_once_; }
 
  private:
   PlotHistory history_;
   int axis_ = 0;
   int history_axis_ = 0;  // the axis history_ was recorded along
+  bool built_once_ = false;
 };
 
 }  // namespace skitter::game

@@ -6,6 +6,7 @@ skitter_add_test(skitter_game_tests
     game_options_test.cpp
     input_script_test.cpp
     input_state_test.cpp
+    overlay_test.cpp
     world_scene_test.cpp
   DEPENDS skitter_game_render)
 

@@ -130,6 +130,97 @@ TEST(SkitterGame, ScriptedWindowRunUnderXvfbIsValidationClean) {
   EXPECT_NE(r.out.find("validation: 0 errors, 0 warnings"), std::string::npos) << r.out << r.err;
 }
 
+// --overlay: the F1 panel drawn into headless frames. The panel sits at the top left (ImGui
+// window at (10, 10), 360 px wide, as tall as its widgets), so at 640x360 the columns right of
+// x = 380 show only the scene and must match a run without the overlay exactly, while the panel's
+// area differs in most pixels.
+//
+//   0          10        370 380                 640
+//   +--------------------------------------------+ 0
+//   |  +---------------+  |                      |
+//   |  | sliders, plot |  |  identical to the    |
+//   |  | and timings   |  |  run without overlay |
+//   |  +---------------+  |                      |
+//   +--------------------------------------------+ 360
+class HeadlessOverlay : public ::testing::Test {
+ protected:
+  static constexpr int kOverlayFrames = 10;
+  static void SetUpTestSuite() {
+    dir_a_ = new std::string(temp_path("overlay_a"));
+    dir_b_ = new std::string(temp_path("overlay_b"));
+    dir_plain_ = new std::string(temp_path("overlay_plain"));
+    const std::string args = " --headless --frames " + std::to_string(kOverlayFrames) +
+                             " --size 640x360 --validate --out-dir ";
+    *run_a_ = run_tool("skitter", args + "'" + *dir_a_ + "' --overlay");
+    *run_b_ = run_tool("skitter", args + "'" + *dir_b_ + "' --overlay");
+    *run_plain_ = run_tool("skitter", args + "'" + *dir_plain_ + "'");
+  }
+  static void TearDownTestSuite() {
+    std::filesystem::remove_all(*dir_a_);
+    std::filesystem::remove_all(*dir_b_);
+    std::filesystem::remove_all(*dir_plain_);
+  }
+  static inline std::string* dir_a_ = nullptr;
+  static inline std::string* dir_b_ = nullptr;
+  static inline std::string* dir_plain_ = nullptr;
+  static inline ProcessResult* run_a_ = new ProcessResult;
+  static inline ProcessResult* run_b_ = new ProcessResult;
+  static inline ProcessResult* run_plain_ = new ProcessResult;
+};
+
+TEST_F(HeadlessOverlay, RunsCleanUnderValidation) {
+  ASSERT_EQ(run_a_->exit_code, 0) << run_a_->err;
+  EXPECT_NE(run_a_->out.find("validation: 0 errors, 0 warnings\n"), std::string::npos)
+      << run_a_->out;
+}
+
+TEST_F(HeadlessOverlay, SameArgumentsGiveIdenticalFrames) {
+  ASSERT_EQ(run_a_->exit_code, 0) << run_a_->err;
+  ASSERT_EQ(run_b_->exit_code, 0) << run_b_->err;
+  for (int i : {0, kOverlayFrames / 2, kOverlayFrames - 1}) {
+    const RgbaImage a = read_png(frame(*dir_a_, i));
+    const RgbaImage b = read_png(frame(*dir_b_, i));
+    EXPECT_EQ(a.pixels, b.pixels) << "frame " << i;
+  }
+}
+
+TEST_F(HeadlessOverlay, ChangesOnlyThePanelsArea) {
+  ASSERT_EQ(run_a_->exit_code, 0) << run_a_->err;
+  ASSERT_EQ(run_plain_->exit_code, 0) << run_plain_->err;
+  for (int i : {0, kOverlayFrames - 1}) {
+    const RgbaImage with = read_png(frame(*dir_a_, i));
+    const RgbaImage without = read_png(frame(*dir_plain_, i));
+    ASSERT_EQ(with.width, 640u);
+    ASSERT_EQ(with.height, 360u);
+    int outside_differs = 0, inside_differs = 0, inside = 0;
+    for (std::uint32_t y = 0; y < with.height; ++y) {
+      for (std::uint32_t x = 0; x < with.width; ++x) {
+        const auto p = with.at(x, y), q = without.at(x, y);
+        const bool differs = p.r != q.r || p.g != q.g || p.b != q.b;
+        if (x >= 380) outside_differs += differs ? 1 : 0;
+        if (x >= 20 && x < 360 && y >= 20 && y < 200) {
+          ++inside;
+          inside_differs += differs ? 1 : 0;
+        }
+      }
+    }
+    EXPECT_EQ(outside_differs, 0) << "frame " << i;
+    // The panel's translucent background covers its whole area (widgets on top of it).
+    EXPECT_GT(inside_differs, inside * 9 / 10) << "frame " << i;
+  }
+}
+
+TEST(SkitterGame, ScriptedWindowRunWithOverlayIsValidationClean) {
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "xvfb-run is not installed";
+  const ProcessResult r =
+      run_command("xvfb-run -a -s '-screen 0 1024x768x24' '" + std::string(SKITTER_BIN_DIR) +
+                  "/skitter' --frames 60 --size 640x360 --validate --overlay --script '" +
+                  std::string(SKITTER_SCRIPT_DIR) + "/tour.script'");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("validation: 0 errors, 0 warnings"), std::string::npos) << r.out << r.err;
+}
+
 TEST(SkitterGame, BadInputIsOneClearLineAndAnExitCodeBelow128) {
   const std::string bad_script = temp_path("bad.script");
   std::ofstream(bad_script) << "0 down W\n1 jump\n";
