@@ -111,4 +111,5 @@ set_source_files_properties(${SKITTER_IMGUI_IMPL_GLFW} ${SKITTER_IMGUI_IMPL_VULK
                             PROPERTIES COMPILE_OPTIONS "-w")
 target_include_directories(skitter_render PRIVATE ${SKITTER_IMGUI_INCLUDE_DIR}
                                                   ${SKITTER_IMGUI_BACKEND_INCLUDE_DIR})
-target_link_libraries(skitter_render PRIVATE ${SKITTER_IMGUI_LIBRARY})
+# libimgui.a uses stb_truetype and stb_rect_pack from libstb: stb comes after it.
+target_link_libraries(skitter_render PRIVATE ${SKITTER_IMGUI_LIBRARY} ${SKITTER_STB_LIBRARY})

@@ -139,7 +139,7 @@ void Overlay::build(GameSession& session, const OverlayStats& stats) {
                 stats.fixed_steps > 0 ? stats.update_ms / stats.fixed_steps : 0.0);
   } else {
     ImGui::Text("frame %.2f ms simulated, fixed steps %d", stats.frame_ms, stats.fixed_steps);
-    ImGui::TextUnformatted("headless: wall-clock times hidden (deterministic frames)");
+    ImGui::TextUnformatted("(headless: no wall-clock times)");
   }
   ImGui::End();
 }

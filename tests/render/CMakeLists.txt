@@ -42,3 +42,6 @@ else()
   add_test(NAME WindowTarget.DrawsThroughResizeAndMinimise COMMAND skitter_render_window_tests)
 endif()
 set_tests_properties(WindowTarget.DrawsThroughResizeAndMinimise PROPERTIES TIMEOUT 120)
+
+skitter_add_test(skitter_render_imgui_tests SOURCES imgui_layer_test.cpp DEPENDS skitter::render)
+target_include_directories(skitter_render_imgui_tests PRIVATE ${SKITTER_IMGUI_INCLUDE_DIR})
