@@ -36,7 +36,7 @@ class ImGuiLayerTest : public RenderTest {
 //
 // Pixel (x, y) covers [x, x+1) x [y, y+1): pixels 16..47 by 16..39 are inside.
 void draw_rect(ImGuiLayer& layer, ImU32 colour) {
-  layer.new_frame(glm::uvec2(RenderTest::kSize), 1.0f / 30.0f);
+  layer.new_frame(glm::uvec2(128), 1.0f / 30.0f);  // RenderTest::kSize
   ImGui::NewFrame();
   ImGui::GetForegroundDrawList()->AddRectFilled(ImVec2(16, 16), ImVec2(48, 40), colour);
   ImGui::Render();
