@@ -23,10 +23,14 @@ set(skitter_imgui_missing "")
 if(NOT SKITTER_IMGUI_PC_FOUND)
   list(APPEND skitter_imgui_missing "pkg-config module 'imgui'")
 endif()
-foreach(var SKITTER_IMGUI_INCLUDE_DIR SKITTER_IMGUI_BACKEND_INCLUDE_DIR SKITTER_IMGUI_LIBRARY
-            SKITTER_IMGUI_IMPL_GLFW SKITTER_IMGUI_IMPL_VULKAN)
+foreach(pair "SKITTER_IMGUI_INCLUDE_DIR=imgui.h" "SKITTER_IMGUI_BACKEND_INCLUDE_DIR=imgui_impl_vulkan.h"
+             "SKITTER_IMGUI_LIBRARY=libimgui" "SKITTER_IMGUI_IMPL_GLFW=imgui_impl_glfw.cpp"
+             "SKITTER_IMGUI_IMPL_VULKAN=imgui_impl_vulkan.cpp")
+  string(REPLACE "=" ";" pair "${pair}")
+  list(GET pair 0 var)
+  list(GET pair 1 what)
   if(NOT ${var})
-    list(APPEND skitter_imgui_missing ${var})
+    list(APPEND skitter_imgui_missing "${what} (${var})")
   endif()
 endforeach()
 if(skitter_imgui_missing)

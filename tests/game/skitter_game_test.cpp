@@ -210,6 +210,38 @@ TEST_F(HeadlessOverlay, ChangesOnlyThePanelsArea) {
   }
 }
 
+// F1 from a script, headless: the panel is in exactly the frames between the two taps. Compared
+// with the same script without the taps, frames before 0.3 s and from 1.0 s on are identical
+// (showing the panel changes nothing in the simulation), frames in between differ.
+TEST(SkitterGame, ScriptedF1TogglesThePanelInHeadlessFrames) {
+  const std::string with_f1 = temp_path("f1.script"), without_f1 = temp_path("no_f1.script");
+  std::ofstream(with_f1) << "0.0 down W\n0.3 tap F1\n1.0 tap F1\n";
+  std::ofstream(without_f1) << "0.0 down W\n";
+  const std::string dir_f1 = temp_path("f1_frames"), dir_plain = temp_path("no_f1_frames");
+  const std::string args = " --headless --frames 40 --size 640x360 --validate --script ";
+  const ProcessResult a =
+      run_tool("skitter", args + "'" + with_f1 + "' --out-dir '" + dir_f1 + "'");
+  const ProcessResult b =
+      run_tool("skitter", args + "'" + without_f1 + "' --out-dir '" + dir_plain + "'");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_NE(a.out.find("validation: 0 errors, 0 warnings"), std::string::npos) << a.out;
+  // Frame i is at i / 30 s: the tap at 0.3 s shows the panel from frame 9, the one at 1.0 s
+  // hides it from frame 30.
+  for (int i : {0, 8, 9, 20, 29, 30, 39}) {
+    const bool shown = i >= 9 && i < 30;
+    const RgbaImage with = read_png(frame(dir_f1, i));
+    const RgbaImage without = read_png(frame(dir_plain, i));
+    if (shown) {
+      EXPECT_NE(with.pixels, without.pixels) << "frame " << i << " should show the panel";
+    } else {
+      EXPECT_EQ(with.pixels, without.pixels) << "frame " << i << " should not show the panel";
+    }
+  }
+  std::filesystem::remove_all(dir_f1);
+  std::filesystem::remove_all(dir_plain);
+}
+
 TEST(SkitterGame, ScriptedWindowRunWithOverlayIsValidationClean) {
   if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
     GTEST_SKIP() << "xvfb-run is not installed";
