@@ -225,6 +225,24 @@ void precheck_shape(const nlohmann::json& doc, const Context& ctx) {
   }
 }
 
+// The size of the data a buffer's or image's uri names (a data URI or a file beside the model),
+// failing at `where`/uri when it is not a string, malformed, missing or over the size limit.
+std::size_t checked_uri_size(const nlohmann::json& uri_json, const std::string& where,
+                             const char* kind, const Context& ctx) {
+  if (!uri_json.is_string()) ctx.fail(where + "/uri", "uri is not a string");
+  const auto& uri = uri_json.get_ref<const std::string&>();
+  std::size_t size = 0;
+  std::string reason;
+  if (is_data_uri(uri)) {
+    if (!data_uri_size(uri, size, reason)) ctx.fail(where + "/uri", reason);
+  } else if (!external_file_size(resolve_uri(ctx, uri), size, reason)) {
+    ctx.fail(where + "/uri", std::string("missing ") + kind + ": " + reason);
+  } else if (size > ctx.limits.max_file_bytes) {
+    ctx.fail(where + "/uri", std::string(kind) + " file is larger than the limit");
+  }
+  return size;
+}
+
 void precheck_uris(const nlohmann::json& doc, const Container& c, const Context& ctx) {
   if (auto it = doc.find("buffers"); it != doc.end() && it->is_array()) {
     for (std::size_t i = 0; i < it->size(); ++i) {
@@ -245,17 +263,7 @@ void precheck_uris(const nlohmann::json& doc, const Container& c, const Context&
                                               std::to_string(c.bin_size) + " bytes)");
         continue;
       }
-      if (!uri_it->is_string()) ctx.fail(where + "/uri", "uri is not a string");
-      const auto& uri = uri_it->get_ref<const std::string&>();
-      std::size_t size = 0;
-      std::string reason;
-      if (is_data_uri(uri)) {
-        if (!data_uri_size(uri, size, reason)) ctx.fail(where + "/uri", reason);
-      } else if (!external_file_size(resolve_uri(ctx, uri), size, reason)) {
-        ctx.fail(where + "/uri", "missing buffer: " + reason);
-      } else if (size > ctx.limits.max_file_bytes) {
-        ctx.fail(where + "/uri", "buffer file is larger than the limit");
-      }
+      const std::size_t size = checked_uri_size(*uri_it, where, "buffer", ctx);
       if (size != byte_length)
         ctx.fail(where + "/byteLength", "byteLength " + std::to_string(byte_length) +
                                             " differs from the data size " + std::to_string(size));
@@ -268,17 +276,7 @@ void precheck_uris(const nlohmann::json& doc, const Container& c, const Context&
       if (!image.is_object()) ctx.fail(where, "image is not a JSON object");
       const auto uri_it = image.find("uri");
       if (uri_it == image.end()) continue;  // bufferView images are checked after parsing
-      if (!uri_it->is_string()) ctx.fail(where + "/uri", "uri is not a string");
-      const auto& uri = uri_it->get_ref<const std::string&>();
-      std::size_t size = 0;
-      std::string reason;
-      if (is_data_uri(uri)) {
-        if (!data_uri_size(uri, size, reason)) ctx.fail(where + "/uri", reason);
-      } else if (!external_file_size(resolve_uri(ctx, uri), size, reason)) {
-        ctx.fail(where + "/uri", "missing image: " + reason);
-      } else if (size > ctx.limits.max_file_bytes) {
-        ctx.fail(where + "/uri", "image file is larger than the limit");
-      }
+      checked_uri_size(*uri_it, where, "image", ctx);
     }
   }
 }
