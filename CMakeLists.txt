@@ -14,6 +14,16 @@ string(COMPARE EQUAL "${CMAKE_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}" SKITTER_IS_TO
 option(SKITTER_BUILD_TOOLS "Build skitter-sim and the game" ${SKITTER_IS_TOP_LEVEL})
 option(SKITTER_BUILD_TESTS "Build the tests" ${SKITTER_IS_TOP_LEVEL})
 option(SKITTER_BUILD_BENCHMARKS "Build skitter-bench (needs Google Benchmark and Embree)" ${SKITTER_IS_TOP_LEVEL})
+# The modules with third-party dependencies can be left out, e.g. a walking-simulation-only
+# project that adds Skitter with add_subdirectory on a machine without Vulkan.
+option(SKITTER_BUILD_ASSETS "Build skitter::assets (needs tinygltf and stb)" ON)
+option(SKITTER_BUILD_RENDER "Build skitter::render (needs Vulkan, glslang, GLFW, Dear ImGui, stb)" ON)
+# The game, skitter-view and their tests need both.
+if(SKITTER_BUILD_ASSETS AND SKITTER_BUILD_RENDER)
+  set(SKITTER_HAVE_GRAPHICS ON)
+else()
+  set(SKITTER_HAVE_GRAPHICS OFF)
+endif()
 
 if(SKITTER_IS_TOP_LEVEL)
   set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
@@ -28,8 +38,10 @@ find_package(glm REQUIRED)
 # stb, Debian's shared build (libstb.so, headers in /usr/include/stb): PNG/JPEG decoding and PNG
 # writing for the assets, the spider generator, the renderer's image output and tests. Linked by
 # path, so the installed package of a static module that uses it needs nothing to find it.
-find_path(SKITTER_STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
-find_library(SKITTER_STB_LIBRARY stb REQUIRED)
+if(SKITTER_BUILD_ASSETS OR SKITTER_BUILD_RENDER)
+  find_path(SKITTER_STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
+  find_library(SKITTER_STB_LIBRARY stb REQUIRED)
+endif()
 
 add_subdirectory(engine)
 # After every module: skitter::engine, <skitter/version.hpp>, install rules and export().

@@ -12,6 +12,9 @@ target_link_libraries(skitter_game_lib PUBLIC skitter::anim skitter::physics ski
 skitter_set_warnings(skitter_game_lib)
 
 # The rendering side of the game, and the game itself.
+if(NOT SKITTER_HAVE_GRAPHICS)
+  return()
+endif()
 find_package(glfw3 REQUIRED)
 add_library(skitter_game_render STATIC
   contact_sheet.cpp

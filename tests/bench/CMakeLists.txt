@@ -10,6 +10,8 @@ target_link_libraries(skitter-bench PRIVATE benchmark::benchmark_main skitter::a
 skitter_set_warnings(skitter-bench)
 
 # The renderer's benchmark is its own executable so skitter-bench needs no Vulkan.
-add_executable(skitter-render-bench render_bench.cpp)
-target_link_libraries(skitter-render-bench PRIVATE benchmark::benchmark_main skitter::render skitter::physics)
-skitter_set_warnings(skitter-render-bench)
+if(SKITTER_BUILD_RENDER)
+  add_executable(skitter-render-bench render_bench.cpp)
+  target_link_libraries(skitter-render-bench PRIVATE benchmark::benchmark_main skitter::render skitter::physics)
+  skitter_set_warnings(skitter-render-bench)
+endif()

@@ -1,11 +1,18 @@
 skitter_add_test(skitter_game_tests
   SOURCES
     autopilot_test.cpp
-    contact_sheet_test.cpp
     follow_camera_test.cpp
     game_options_test.cpp
     input_script_test.cpp
     input_state_test.cpp
+  DEPENDS skitter_game_lib)
+
+if(NOT SKITTER_HAVE_GRAPHICS)
+  return()
+endif()
+skitter_add_test(skitter_game_render_tests
+  SOURCES
+    contact_sheet_test.cpp
     overlay_test.cpp
     world_scene_test.cpp
   DEPENDS skitter_game_render)

@@ -78,11 +78,15 @@ add_test(NAME skitter.package.consumer_add_subdirectory
 
 # find_package(skitter) itself: components, the default of every loadable module, and a module
 # whose dependency is missing (a fake one added to a copy of the build tree's package files).
+# (Its expectations name every module, so it runs only in a full build.)
+if(SKITTER_HAVE_GRAPHICS)
 add_test(NAME skitter.package.find_modules
   COMMAND ${CMAKE_COMMAND} ${consumer_arguments}
           -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/find_modules
           -DWORK_DIR=${consumer_work}/find-modules
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_find_modules.cmake)
+set_tests_properties(skitter.package.find_modules PROPERTIES LABELS package TIMEOUT 300)
+endif()
 
 # README.md shows exactly the consumer's files.
 add_test(NAME skitter.package.readme_example
@@ -91,5 +95,5 @@ add_test(NAME skitter.package.readme_example
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_readme.cmake)
 
 set_tests_properties(skitter.package.consumer_build_tree skitter.package.consumer_install
-  skitter.package.consumer_add_subdirectory skitter.package.find_modules
+  skitter.package.consumer_add_subdirectory
   PROPERTIES LABELS package TIMEOUT 300)
