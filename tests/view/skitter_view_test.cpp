@@ -91,8 +91,9 @@ TEST(SkitterView, BadInputGivesOneLineAndAnExitCodeBelow128) {
       {model("Fox.glb") + " --time nan", 2, "--time"},
       {model("Fox.glb") + " --frames 2", 2, "--out-dir"},
       {model("Fox.glb") + " --bogus", 2, "--bogus"},
-      {"/nonexistent/model.glb", 3, "model.glb"},
-      {"'" + bad_file + "'", 3, "/accessors/0"},
+      // With --out in the temp folder, so a wrongly accepted file leaves nothing in the cwd.
+      {"/nonexistent/model.glb --out '" + temp_path("none.png") + "'", 3, "model.glb"},
+      {"'" + bad_file + "' --out '" + temp_path("broken.png") + "'", 3, "/accessors/0"},
   };
   for (const Case& c : cases) {
     const ProcessResult r = run_tool("skitter-view", c.args);
