@@ -54,7 +54,7 @@ anim::Spider& GameSession::spider_mut() {
   return registry_.get<anim::Spider>(spider_entity_);
 }
 const anim::Spider& GameSession::spider() const {
-  return const_cast<core::Registry&>(registry_).get<anim::Spider>(spider_entity_);
+  return registry_.get<anim::Spider>(spider_entity_);
 }
 
 glm::vec3 GameSession::target_position() const {

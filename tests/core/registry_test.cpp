@@ -130,3 +130,19 @@ TEST(Registry, CreateDuringIterationIsAllowed) {
 
 }  // namespace
 }  // namespace skitter::core
+
+namespace skitter::core {
+namespace {
+
+TEST(Registry, ConstAccessFindsTheSameComponent) {
+  Registry registry;
+  const Entity e = registry.create();
+  registry.emplace<Health>(e, 7);
+  const Registry& view = registry;
+  EXPECT_EQ(view.get<Health>(e).value, 7);
+  EXPECT_EQ(view.try_get<Tag>(e), nullptr);
+  EXPECT_THROW(view.get<Tag>(e), std::out_of_range);
+}
+
+}  // namespace
+}  // namespace skitter::core

@@ -68,11 +68,21 @@ class Registry {
     auto* s = find_storage<Component>();
     return s != nullptr ? s->try_get(entity) : nullptr;
   }
+  template <typename Component>
+  const Component* try_get(Entity entity) const {
+    const auto* s = find_storage<Component>();
+    return s != nullptr ? s->try_get(entity) : nullptr;
+  }
 
   /// Throws std::out_of_range when the entity lacks the component (or is stale).
   template <typename Component>
   Component& get(Entity entity) {
     if (Component* c = try_get<Component>(entity)) return *c;
+    throw std::out_of_range("skitter::core::Registry::get: entity has no such component");
+  }
+  template <typename Component>
+  const Component& get(Entity entity) const {
+    if (const Component* c = try_get<Component>(entity)) return *c;
     throw std::out_of_range("skitter::core::Registry::get: entity has no such component");
   }
 
