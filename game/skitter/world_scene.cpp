@@ -118,8 +118,9 @@ WorldScene::WorldScene(render::Renderer& renderer, const WorldGeometry& world) {
     chunks_.push_back(Chunk{renderer.create_mesh(chunk.mesh), chunk.bounds_min, chunk.bounds_max});
   }
   render::MaterialDesc material;
-  material.specular_color = glm::vec3(0.05f);  // matte ground
-  material.shininess = 8.0f;
+  // Matte ground: no specular term at all, which the renderer compiles out (a 5% highlight was
+  // invisible on grass and cost a tenth of the frame on a CPU device).
+  material.specular_color = glm::vec3(0.0f);
   material_ = renderer.create_material(material);
   const physics::Heightfield& h = world.heightfield;
   // A warm lamp at the top of the ramp, a cool one by the staircase, one among the boxes; a spot

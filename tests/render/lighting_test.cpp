@@ -50,6 +50,29 @@ glm::vec3 world_at_pixel(int i, int j) {
   return ::testing::AssertionSuccess();
 }
 
+// The diffuse light C_i * max(N.L_i, 0) that reaches the plane point q (N = +Y), by the thesis's
+// formulas.
+glm::vec3 light_at(const DirectionalLight& light, glm::vec3 /*q*/) {
+  return light.color * std::max(-glm::normalize(light.direction).y, 0.0f);
+}
+
+glm::vec3 light_at(const PointLight& light, glm::vec3 q) {
+  const float d = glm::length(light.position - q);
+  const float n_dot_l = std::max(light.position.y - q.y, 0.0f) / d;  // L = (P - Q)/d
+  const Attenuation& k = light.attenuation;
+  return light.color * n_dot_l / (k.constant + k.linear * d + k.quadratic * d * d);
+}
+
+glm::vec3 light_at(const SpotLight& light, glm::vec3 q) {
+  const float d = glm::length(light.position - q);
+  const glm::vec3 l = (light.position - q) / d;
+  const float spot =
+      std::pow(std::max(glm::dot(-glm::normalize(light.direction), l), 0.0f), light.exponent);
+  const Attenuation& k = light.attenuation;
+  return spot * light.color * std::max(l.y, 0.0f) /
+         (k.constant + k.linear * d + k.quadratic * d * d);
+}
+
 class LightingTest : public RenderTest {
  protected:
   static constexpr glm::vec3 kDiffuse{0.8f, 0.6f, 0.4f};
@@ -99,17 +122,12 @@ TEST_F(LightingTest, DirectionalLightFromBelowAddsNothing) {
 }
 
 TEST_F(LightingTest, PointLightAttenuatesWithDistance) {
-  const glm::vec3 light_position{0.3f, 0.8f, -0.2f};
-  const glm::vec3 c0{1.0f, 0.9f, 0.8f};
-  const Attenuation att{1.0f, 0.5f, 0.25f};
-  scene.add_light(PointLight{light_position, c0, att});
+  const PointLight light{{0.3f, 0.8f, -0.2f}, {1.0f, 0.9f, 0.8f}, {1.0f, 0.5f, 0.25f}};
+  scene.add_light(light);
   const RgbaImage image = render(scene);
   for (auto [i, j] : {std::pair{0, 0}, {64, 64}, {83, 51}, {127, 127}, {10, 100}, {120, 5}}) {
     const glm::vec3 q = world_at_pixel(i, j);
-    const float d = glm::length(light_position - q);
-    const float n_dot_l = light_position.y / d;  // N = +Y, L = (P - Q)/d
-    const glm::vec3 c = c0 / (att.constant + att.linear * d + att.quadratic * d * d);
-    ASSERT_TRUE(pixel_near(image, i, j, kDiffuse * kAmbient + kDiffuse * c * n_dot_l));
+    ASSERT_TRUE(pixel_near(image, i, j, kDiffuse * kAmbient + kDiffuse * light_at(light, q)));
   }
   // The brightest pixel is the one under the light: (0.3, -0.2) -> i = 83.2, j = 51.2.
   EXPECT_GT(image.at(83, 51).r, image.at(10, 100).r);
@@ -118,23 +136,46 @@ TEST_F(LightingTest, PointLightAttenuatesWithDistance) {
 TEST_F(LightingTest, SpotLightUsesExponentAndCutsOffPast90Degrees) {
   // A spot at (0, 0.5, 0) aimed along +X (tilted slightly down): everything with x < 0 is more
   // than 90 degrees off the axis and gets ambient only.
-  const glm::vec3 position{0.0f, 0.5f, 0.0f};
-  const glm::vec3 axis = glm::normalize(glm::vec3(1.0f, -0.5f, 0.0f));
-  const float p = 3.0f;
-  const glm::vec3 c0{1.0f, 1.0f, 1.0f};
-  const Attenuation att{1.0f, 0.2f, 0.0f};
-  scene.add_light(SpotLight{position, axis, c0, p, att});
+  const SpotLight light{
+      {0.0f, 0.5f, 0.0f}, {1.0f, -0.5f, 0.0f}, glm::vec3(1.0f), 3.0f, {1.0f, 0.2f, 0.0f}};
+  scene.add_light(light);
   const RgbaImage image = render(scene);
   for (auto [i, j] : {std::pair{70, 64}, {100, 64}, {127, 40}, {90, 110}}) {
     const glm::vec3 q = world_at_pixel(i, j);
-    const float d = glm::length(position - q);
-    const glm::vec3 l = (position - q) / d;
-    const float spot = std::pow(std::max(glm::dot(-axis, l), 0.0f), p);
-    const glm::vec3 c = spot * c0 / (att.constant + att.linear * d);
-    ASSERT_TRUE(pixel_near(image, i, j, kDiffuse * kAmbient + kDiffuse * c * l.y));
+    ASSERT_TRUE(pixel_near(image, i, j, kDiffuse * kAmbient + kDiffuse * light_at(light, q)));
   }
   for (auto [i, j] : {std::pair{0, 64}, {30, 10}, {60, 120}}) {
     ASSERT_TRUE(pixel_near(image, i, j, kDiffuse * kAmbient));
+  }
+}
+
+TEST_F(LightingTest, MixedLightsAddUpAndEachConfigurationRendersRight) {
+  // The renderer specialises the shader per light configuration (types and slots); frames with
+  // different configurations from one renderer must each match the sum of their lights.
+  const DirectionalLight sun{{-0.5f, -1.0f, 0.2f}, {0.3f, 0.25f, 0.2f}};
+  const PointLight lamp{{-0.4f, 0.6f, 0.3f}, {0.6f, 0.5f, 0.4f}, {1.0f, 0.5f, 0.5f}};
+  const SpotLight spot{
+      {0.5f, 0.7f, -0.5f}, {0.0f, -1.0f, 0.2f}, {0.5f, 0.6f, 0.7f}, 4.0f, {1.0f, 0.1f, 0.0f}};
+  const std::pair<int, int> pixels[] = {{10, 10}, {40, 90}, {64, 64}, {100, 30}, {120, 120}};
+
+  scene.add_light(spot);
+  scene.add_light(sun);
+  scene.add_light(lamp);
+  scene.add_light(spot);  // the same light twice counts twice
+  const RgbaImage all = render(scene);
+  for (auto [i, j] : pixels) {
+    const glm::vec3 q = world_at_pixel(i, j);
+    const glm::vec3 sum = light_at(sun, q) + light_at(lamp, q) + 2.0f * light_at(spot, q);
+    ASSERT_TRUE(pixel_near(all, i, j, kDiffuse * kAmbient + kDiffuse * sum));
+  }
+
+  scene.clear();
+  scene.add_instance(quad, matte, glm::mat4(1.0f));
+  scene.add_light(lamp);
+  const RgbaImage lamp_only = render(scene);
+  for (auto [i, j] : pixels) {
+    const glm::vec3 q = world_at_pixel(i, j);
+    ASSERT_TRUE(pixel_near(lamp_only, i, j, kDiffuse * kAmbient + kDiffuse * light_at(lamp, q)));
   }
 }
 

@@ -28,6 +28,14 @@ VkPipeline PipelineBuilder::build(VkDevice device) const {
   stages[1] = stages[0];
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
   stages[1].module = fragment;
+  std::vector<VkSpecializationMapEntry> entries(fragment_constants.size());
+  for (std::uint32_t i = 0; i < entries.size(); ++i) {
+    entries[i] = {i, std::uint32_t(i * sizeof(std::uint32_t)), sizeof(std::uint32_t)};
+  }
+  VkSpecializationInfo specialization{std::uint32_t(entries.size()), entries.data(),
+                                      fragment_constants.size() * sizeof(std::uint32_t),
+                                      fragment_constants.data()};
+  if (!entries.empty()) stages[1].pSpecializationInfo = &specialization;
 
   VkPipelineVertexInputStateCreateInfo vertex_input{
       VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};

@@ -22,6 +22,8 @@ struct PipelineBuilder {
   VkFormat color_format = VK_FORMAT_UNDEFINED;
   VkFormat depth_format = VK_FORMAT_UNDEFINED;
   VkPipelineLayout layout = VK_NULL_HANDLE;
+  // Specialisation constants of the fragment stage: constant_id i takes fragment_constants[i].
+  std::vector<std::uint32_t> fragment_constants;
 
   // Adds a binding of one attribute (de-interleaved vertex buffers).
   void add_attribute(std::uint32_t location, VkFormat format, std::uint32_t stride);

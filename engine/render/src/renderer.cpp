@@ -47,7 +47,16 @@ struct GpuMaterial {
   detail::MaterialConstants constants;
   VkDescriptorSet set = VK_NULL_HANDLE;
   bool double_sided = false;
+  bool textured = false;  // false: the white texture is bound and the shader skips the fetch
+  bool specular = false;  // false: a zero specular colour, the shader leaves the term out
 };
+
+// Pipeline variants, a bit set: one mesh pipeline per combination, plus the line pipeline.
+constexpr int kVariantDoubleSided = 1;
+constexpr int kVariantSkinned = 2;
+constexpr int kVariantTextured = 4;
+constexpr int kVariantSpecular = 8;
+constexpr int kVariantLines = 16;
 
 struct FrameResources {
   VkCommandBuffer cmd = VK_NULL_HANDLE;
@@ -62,7 +71,8 @@ struct FrameResources {
 struct PipelineKey {
   VkFormat color;
   VkFormat depth;
-  int variant;  // 0..3: skinned * 2 + double_sided; 4: lines
+  int variant;                // kVariant* bits
+  std::uint32_t light_types;  // the mesh fragment shader's kLightTypes (0 for lines)
   VkPipeline pipeline;
 };
 
@@ -309,15 +319,19 @@ struct Renderer::Impl {
     return true;
   }
 
-  VkPipeline pipeline_for(VkFormat color, VkFormat depth, int variant) {
+  VkPipeline pipeline_for(VkFormat color, VkFormat depth, int variant, std::uint32_t light_types) {
+    if (variant == kVariantLines) light_types = 0;
     for (const PipelineKey& p : pipelines) {
-      if (p.color == color && p.depth == depth && p.variant == variant) return p.pipeline;
+      if (p.color == color && p.depth == depth && p.variant == variant &&
+          p.light_types == light_types) {
+        return p.pipeline;
+      }
     }
     detail::PipelineBuilder builder;
     builder.color_format = color;
     builder.depth_format = depth;
     builder.layout = pipeline_layout;
-    if (variant == 4) {
+    if (variant == kVariantLines) {
       builder.vertex = modules[3];
       builder.fragment = modules[4];
       builder.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
@@ -328,10 +342,12 @@ struct Renderer::Impl {
       builder.attributes.push_back({0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0});
       builder.attributes.push_back({1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 16});
     } else {
-      const bool skinned = variant >= 2;
+      const bool skinned = (variant & kVariantSkinned) != 0;
       builder.vertex = modules[skinned ? 1 : 0];
       builder.fragment = modules[2];
-      builder.cull = (variant & 1) ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
+      builder.fragment_constants = {light_types, (variant & kVariantTextured) ? 1u : 0u,
+                                    (variant & kVariantSpecular) ? 1u : 0u};
+      builder.cull = (variant & kVariantDoubleSided) ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
       builder.add_attribute(0, VK_FORMAT_R32G32B32_SFLOAT, 12);
       builder.add_attribute(1, VK_FORMAT_R32G32B32_SFLOAT, 12);
       builder.add_attribute(2, VK_FORMAT_R32G32_SFLOAT, 8);
@@ -342,7 +358,7 @@ struct Renderer::Impl {
       }
     }
     const VkPipeline pipeline = builder.build(d.device);
-    pipelines.push_back({color, depth, variant, pipeline});
+    pipelines.push_back({color, depth, variant, light_types, pipeline});
     return pipeline;
   }
 
@@ -460,6 +476,8 @@ MaterialHandle Renderer::create_material(const MaterialDesc& material) {
   gpu.constants.base_color_factor = material.base_color_factor;
   gpu.constants.specular = glm::vec4(material.specular_color, material.shininess);
   gpu.double_sided = material.double_sided;
+  gpu.textured = material.base_color_texture.valid();
+  gpu.specular = material.specular_color != glm::vec3(0.0f);
   gpu.set = r.allocate_material_set();
   VkDescriptorImageInfo image{r.samplers[int(material.filter)], r.textures[texture.index].view,
                               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
@@ -556,8 +574,10 @@ bool Renderer::draw(FrameTarget& target, const Scene& scene, ImGuiLayer* overlay
   uniforms->fog_range = glm::vec4(scene.fog.start, scene.fog.end, 0.0f, 0.0f);
   const auto lights = scene.lights();
   uniforms->light_count = glm::ivec4(int(lights.size()), 0, 0, 0);
+  std::uint32_t light_types = 0;  // shaders/mesh.frag's kLightTypes: 2 bits per slot, type + 1
   for (std::size_t i = 0; i < lights.size(); ++i) {
     const Scene::Light& l = lights[i];
+    light_types |= (std::uint32_t(l.type) + 1u) << (2 * i);
     uniforms->lights[i] = {
         glm::vec4(l.position, float(int(l.type))), glm::vec4(l.direction, l.exponent),
         glm::vec4(l.color, 0.0f),
@@ -569,8 +589,10 @@ bool Renderer::draw(FrameTarget& target, const Scene& scene, ImGuiLayer* overlay
   // Instances sorted by (pipeline variant, mesh, material): each run of equal (mesh, material) is
   // one instanced draw. std::sort works in place, and `order` keeps its capacity.
   auto variant_of = [&](const Scene::Instance& instance) {
-    return (instance.joint_count > 0 ? 2 : 0) +
-           (r.materials[instance.material.index].double_sided ? 1 : 0);
+    const GpuMaterial& material = r.materials[instance.material.index];
+    return (instance.joint_count > 0 ? kVariantSkinned : 0) |
+           (material.double_sided ? kVariantDoubleSided : 0) |
+           (material.textured ? kVariantTextured : 0) | (material.specular ? kVariantSpecular : 0);
   };
   r.order.resize(instances.size());
   for (std::uint32_t i = 0; i < r.order.size(); ++i) r.order[i] = i;
@@ -652,7 +674,7 @@ bool Renderer::draw(FrameTarget& target, const Scene& scene, ImGuiLayer* overlay
     const int variant = variant_of(first);
     if (variant != bound_variant) {
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                        r.pipeline_for(color_format, depth_format, variant));
+                        r.pipeline_for(color_format, depth_format, variant, light_types));
       bound_variant = variant;
     }
     const GpuMesh& mesh = r.meshes[first.mesh.index];
@@ -665,7 +687,7 @@ bool Renderer::draw(FrameTarget& target, const Scene& scene, ImGuiLayer* overlay
                                  mesh.buffer.buffer, mesh.buffer.buffer, mesh.buffer.buffer};
     const VkDeviceSize offsets[6] = {mesh.positions, mesh.normals, mesh.uvs,
                                      mesh.colors,    mesh.joints,  mesh.weights};
-    vkCmdBindVertexBuffers(cmd, 0, variant >= 2 ? 6 : 4, buffers, offsets);
+    vkCmdBindVertexBuffers(cmd, 0, (variant & kVariantSkinned) ? 6 : 4, buffers, offsets);
     vkCmdBindIndexBuffer(cmd, mesh.buffer.buffer, mesh.indices, VK_INDEX_TYPE_UINT32);
     const auto count = std::uint32_t(end - k);
     vkCmdDrawIndexed(cmd, mesh.index_count, count, 0, 0, std::uint32_t(k));
@@ -676,7 +698,7 @@ bool Renderer::draw(FrameTarget& target, const Scene& scene, ImGuiLayer* overlay
   }
   if (!lines.empty()) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                      r.pipeline_for(color_format, depth_format, 4));
+                      r.pipeline_for(color_format, depth_format, kVariantLines, 0));
     const VkDeviceSize zero = 0;
     vkCmdBindVertexBuffers(cmd, 0, 1, &frame.lines.buffer, &zero);
     vkCmdDraw(cmd, std::uint32_t(lines.size()), 1, 0, 0);

@@ -52,7 +52,7 @@ struct MaterialDesc {
   TextureHandle base_color_texture{};  // invalid: plain white
   TextureFilter filter = TextureFilter::kTrilinear;
   bool double_sided = false;       // no back-face culling; back faces lit with the flipped normal
-  glm::vec3 specular_color{0.2f};  // Blinn-Phong Ks; zero turns the specular term off
+  glm::vec3 specular_color{0.2f};  // Blinn-Phong Ks; zero leaves the specular term out
   float shininess = 32.0f;         // Blinn-Phong exponent, > 0
 
   // Throws std::invalid_argument for non-finite or negative factors or shininess <= 0.

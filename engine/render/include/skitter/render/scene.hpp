@@ -56,7 +56,9 @@ class Scene {
 
   // Each throws std::invalid_argument for non-finite values, a zero direction, a negative colour,
   // an attenuation with a negative or all-zero coefficient, a negative exponent, or more than
-  // kMaxLights lights.
+  // kMaxLights lights. The renderer specialises its shader to the sequence of light types (a
+  // pipeline per sequence, built the first time the sequence is drawn), so keep that sequence
+  // stable from frame to frame; positions, colours and the rest may change freely.
   void add_light(const DirectionalLight& light);
   void add_light(const PointLight& light);
   void add_light(const SpotLight& light);
