@@ -75,7 +75,10 @@ struct Timings {
 
 std::filesystem::path default_asset_dir() {
   if (const char* env = std::getenv("SKITTER_ASSETS"); env && *env) return env;
-  return SKITTER_SOURCE_ASSET_DIR;
+  std::error_code error;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
+  // Without /proc the path stays relative to the working directory; a missing file then names it.
+  return (error ? std::filesystem::path() : exe.parent_path()) / SKITTER_ASSET_DIR_FROM_EXE;
 }
 
 int run_headless(const GameOptions& o, const std::filesystem::path& asset_dir) {

@@ -14,8 +14,9 @@ namespace skitter::game {
 int run_headless(const GameOptions& options, const std::filesystem::path& asset_dir);
 int run_windowed(const GameOptions& options, const std::filesystem::path& asset_dir);
 
-// Where the committed assets are when --assets is not given: SKITTER_ASSETS in the environment,
-// else the source tree's assets/ (compiled in).
+// Where the spider glbs are when --assets is not given: SKITTER_ASSETS in the environment, else
+// ../share/skitter/assets beside the executable (an install's layout; the build tree has a copy
+// there too).
 std::filesystem::path default_asset_dir();
 
 }  // namespace skitter::game

@@ -42,7 +42,7 @@ void GameSession::spawn(int legs, const glm::vec3& position, float yaw) {
   try {
     spider_model_ = std::make_unique<assets::Model>(assets::load_gltf(path));
   } catch (const assets::LoadError& e) {
-    throw std::runtime_error(std::string("spider asset: ") + e.what());
+    throw AssetError(std::string("spider asset: ") + e.what());
   }
   spider_view_ = std::make_unique<view::ModelView>(*renderer_, *spider_model_);
   rig_ = std::make_unique<anim::SpiderRig>(config);

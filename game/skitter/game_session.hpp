@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 #include "autopilot.hpp"
 #include "follow_camera.hpp"
@@ -40,9 +41,15 @@ struct Tuning {
   int legs = 4;
 };
 
+// The spider asset could not be loaded; the message names the file and the reason.
+class AssetError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class GameSession {
  public:
-  // Throws std::runtime_error naming the file when the spider asset cannot be loaded.
+  // Throws AssetError when the spider asset cannot be loaded.
   GameSession(render::Renderer& renderer, const GameConfig& config);
   ~GameSession();
 

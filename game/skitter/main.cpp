@@ -11,6 +11,7 @@
 
 #include "game_app.hpp"
 #include "game_options.hpp"
+#include "game_session.hpp"
 #include "input_script.hpp"
 
 namespace {
@@ -53,6 +54,9 @@ int main(int argc, char** argv) {
     }
     return options.headless ? run_headless(options, assets) : run_windowed(options, assets);
   } catch (const ScriptError& e) {
+    std::cerr << "skitter: " << e.what() << "\n";
+    return 3;
+  } catch (const AssetError& e) {
     std::cerr << "skitter: " << e.what() << "\n";
     return 3;
   } catch (const std::exception& e) {

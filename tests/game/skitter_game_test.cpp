@@ -284,7 +284,7 @@ TEST(SkitterGame, BadInputIsOneClearLineAndAnExitCodeBelow128) {
       {"--headless --frames 1 --script '" + bad_script + "'" + out, 3,
        "bad.script:2: unknown event 'jump'"},
       {"--headless --frames 1 --script /nonexistent.script" + out, 3, "/nonexistent.script"},
-      {"--headless --frames 1 --assets /nonexistent" + out, 1, "spider_4legs.glb"},
+      {"--headless --frames 1 --assets /nonexistent" + out, 3, "/nonexistent/spider_4legs.glb"},
   };
   for (const Case& c : cases) {
     const ProcessResult r = run_tool("skitter", c.args);

@@ -88,6 +88,15 @@ add_test(NAME skitter.package.find_modules
 set_tests_properties(skitter.package.find_modules PROPERTIES LABELS package TIMEOUT 300)
 endif()
 
+# The installed tools run from the install prefix, the game with the assets the install put there.
+if(SKITTER_BUILD_TOOLS AND SKITTER_HAVE_GRAPHICS)
+  add_test(NAME skitter.package.installed_tools
+    COMMAND ${CMAKE_COMMAND} -DSKITTER_BUILD_DIR=${PROJECT_BINARY_DIR} -DBUILD_TYPE=$<CONFIG>
+            -DWORK_DIR=${consumer_work}/installed-tools
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_installed_tools.cmake)
+  set_tests_properties(skitter.package.installed_tools PROPERTIES LABELS package TIMEOUT 300)
+endif()
+
 # README.md shows exactly the consumer's files.
 add_test(NAME skitter.package.readme_example
   COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md

@@ -12,15 +12,7 @@
 
 cmake_minimum_required(VERSION 3.25)
 
-function(run)
-  execute_process(COMMAND ${ARGN} WORKING_DIRECTORY "${WORK_DIR}"
-    RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE output)
-  if(NOT result EQUAL 0)
-    string(REPLACE ";" " " command "${ARGN}")
-    message(FATAL_ERROR "failed (${result}): ${command}\n${output}")
-  endif()
-  set(run_output "${output}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/script_helpers.cmake)
 
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
@@ -37,11 +29,7 @@ if(MODE STREQUAL "build-tree")
   list(APPEND configure_arguments "-Dskitter_DIR=${SKITTER_BUILD_DIR}/lib/cmake/skitter")
 elseif(MODE STREQUAL "install")
   set(stage "${WORK_DIR}/stage")
-  set(install_arguments "")
-  if(BUILD_TYPE)
-    set(install_arguments --config "${BUILD_TYPE}")
-  endif()
-  run("${CMAKE_COMMAND}" --install "${SKITTER_BUILD_DIR}" --prefix "${stage}" ${install_arguments})
+  install_build("${stage}")
 
   # The layout the issue asks for.
   set(package_dir "${stage}/lib/cmake/skitter")
