@@ -16,7 +16,8 @@ packages=(
   cmake ninja-build g++ pkg-config
   libglm-dev libgtest-dev libgmock-dev libbenchmark-dev libembree-dev
   libtinygltf-dev libstb-dev nlohmann-json3-dev clang nodejs
-  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools libglfw3-dev xvfb xauth
+  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools libglfw3-dev
+  xvfb xauth openbox
   libimgui-dev
 )
 

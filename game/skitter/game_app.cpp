@@ -276,7 +276,10 @@ int run_windowed(const GameOptions& o, const std::filesystem::path& asset_dir) {
       const int steps = session.update(dt, input);
       const double update_ms = ms_since(update_start);
       const glm::uvec2 size = target.extent();
-      if (size.x == 0 || size.y == 0) continue;  // minimised: nothing to draw into
+      if (size.x == 0 || size.y == 0) {  // minimised: nothing to draw into, so idle, not spin
+        window->wait_events(0.05);
+        continue;
+      }
       build_overlay(layer, size, overlay, session, input,
                     OverlayStats{1000.0 * dt, steps, update_ms, true}, static_cast<float>(dt));
       scene.clear();

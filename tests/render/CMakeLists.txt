@@ -28,13 +28,20 @@ target_link_libraries(skitter-render-probe PRIVATE skitter::render)
 skitter_set_warnings(skitter-render-probe)
 add_dependencies(skitter_render_tests skitter-render-probe)
 
-# The window test needs an X display: under xvfb-run when it is installed (CI), else it runs as
-# is and skips without DISPLAY.
+# The window test needs an X display: under xvfb-run when it is installed (CI), with openbox
+# managing the window when that is installed too (CI: then minimising must really happen), else it
+# runs as is and skips without DISPLAY.
 add_executable(skitter_render_window_tests window_test.cpp)
 target_link_libraries(skitter_render_window_tests PRIVATE skitter::render GTest::gtest_main)
 skitter_set_warnings(skitter_render_window_tests)
 find_program(SKITTER_XVFB_RUN xvfb-run)
-if(SKITTER_XVFB_RUN)
+find_program(SKITTER_OPENBOX openbox)
+if(SKITTER_XVFB_RUN AND SKITTER_OPENBOX)
+  add_test(NAME WindowTarget.DrawsThroughResizeAndMinimise
+           COMMAND ${SKITTER_XVFB_RUN} -a -s "-screen 0 1024x768x24"
+                   sh ${PROJECT_SOURCE_DIR}/tests/support/with_window_manager.sh ${SKITTER_OPENBOX}
+                   $<TARGET_FILE:skitter_render_window_tests>)
+elseif(SKITTER_XVFB_RUN)
   add_test(NAME WindowTarget.DrawsThroughResizeAndMinimise
            COMMAND ${SKITTER_XVFB_RUN} -a -s "-screen 0 1024x768x24"
                    $<TARGET_FILE:skitter_render_window_tests>)

@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <thread>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -58,11 +60,18 @@ TEST(WindowTarget, DrawsThroughResizeAndMinimise) {
     EXPECT_EQ(frames(5), 5);
     EXPECT_GE(target.swapchain_generation(), 2u) << "the swapchain is rebuilt for the new size";
 
-    // Minimised: frames are skipped while the framebuffer is zero-sized (whether Xvfb without a
-    // window manager iconifies at all is up to the server), then drawing resumes.
+    // Minimised: frames are skipped while the window is iconified (framebuffer_size() is (0, 0)),
+    // then drawing resumes. Iconifying needs a window manager: under one
+    // (tests/support/with_window_manager.sh) it must happen; a bare Xvfb ignores the request.
     window.iconify();
-    for (int i = 0; i < 10; ++i) window.poll_events();
+    for (int i = 0; i < 100 && window.framebuffer_size() != glm::uvec2(0, 0); ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      window.poll_events();
+    }
     const bool minimised = window.framebuffer_size() == glm::uvec2(0, 0);
+    if (std::getenv("SKITTER_TEST_WINDOW_MANAGER")) {
+      EXPECT_TRUE(minimised) << "a window manager runs, yet the window was not iconified";
+    }
     std::printf("window test: the server %s the window\n",
                 minimised ? "minimised" : "did not minimise");
     EXPECT_EQ(frames(3), minimised ? 0 : 3);

@@ -64,8 +64,14 @@ bool Window::should_close() const {
 void Window::poll_events() {
   glfwPollEvents();
 }
+void Window::wait_events(double timeout_seconds) {
+  glfwWaitEventsTimeout(timeout_seconds);
+}
 
 glm::uvec2 Window::framebuffer_size() const {
+  // On X11 an iconified window keeps its size; report (0, 0) as other platforms do, so that every
+  // platform skips frames while minimised.
+  if (glfwGetWindowAttrib(window_, GLFW_ICONIFIED)) return {0, 0};
   int width = 0, height = 0;
   glfwGetFramebufferSize(window_, &width, &height);
   return {std::uint32_t(width > 0 ? width : 0), std::uint32_t(height > 0 ? height : 0)};

@@ -27,6 +27,9 @@ class Window {
 
   bool should_close() const;
   void poll_events();
+  // Like poll_events, but sleeps until an event arrives or `timeout_seconds` pass: for idling
+  // while minimised instead of spinning.
+  void wait_events(double timeout_seconds);
   // Pixels; (0, 0) while minimised.
   glm::uvec2 framebuffer_size() const;
   void set_size(std::uint32_t width, std::uint32_t height);
