@@ -35,17 +35,24 @@ GameSession::GameSession(render::Renderer& renderer, const GameConfig& config)
 GameSession::~GameSession() = default;
 
 void GameSession::spawn(int legs, const glm::vec3& position, float yaw) {
-  if (!spider_entity_.is_null()) registry_.destroy(spider_entity_);
+  // Everything that can throw comes before the old spider is replaced.
   const anim::SpiderConfig config = anim::default_spider_config(legs);
-  spider_entity_ = anim::spawn_spider(registry_, config, collider_, position, yaw);
-  const std::filesystem::path path = spider_asset_path(config_.asset_dir, legs);
-  try {
-    spider_model_ = std::make_unique<assets::Model>(assets::load_gltf(path));
-  } catch (const assets::LoadError& e) {
-    throw AssetError(std::string("spider asset: ") + e.what());
+  SpiderAsset& asset = spider_assets_[legs];
+  if (!asset.view) {
+    try {
+      asset.model = std::make_unique<assets::Model>(
+          assets::load_gltf(spider_asset_path(config_.asset_dir, legs)));
+    } catch (const assets::LoadError& e) {
+      spider_assets_.erase(legs);
+      throw AssetError(std::string("spider asset: ") + e.what());
+    }
+    asset.view = std::make_unique<view::ModelView>(*renderer_, *asset.model);
   }
-  spider_view_ = std::make_unique<view::ModelView>(*renderer_, *spider_model_);
-  rig_ = std::make_unique<anim::SpiderRig>(config);
+  auto rig = std::make_unique<anim::SpiderRig>(config);
+  if (!spider_entity_.is_null()) registry_.destroy(spider_entity_);
+  spider_entity_ = anim::spawn_spider(registry_, config, collider_, position, yaw);
+  spider_view_ = asset.view.get();
+  rig_ = std::move(rig);
   config_.legs = legs;
   previous_pose_ = shown_pose_ = spider().pose();
 }

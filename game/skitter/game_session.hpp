@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -81,8 +82,15 @@ class GameSession {
   core::SystemSchedule schedule_;
   core::FixedStepClock clock_;
   core::Entity spider_entity_{};
-  std::unique_ptr<assets::Model> spider_model_;
-  std::unique_ptr<view::ModelView> spider_view_;
+  // Each leg count's glb, loaded and uploaded the first time it is spawned and kept: the renderer
+  // frees nothing before it is destroyed, so switching back and forth in the overlay must not
+  // upload the spider again.
+  struct SpiderAsset {
+    std::unique_ptr<assets::Model> model;
+    std::unique_ptr<view::ModelView> view;
+  };
+  std::map<int, SpiderAsset> spider_assets_;
+  view::ModelView* spider_view_ = nullptr;  // the current leg count's, in spider_assets_
   std::unique_ptr<anim::SpiderRig> rig_;
   std::optional<Autopilot> autopilot_;
   FollowCamera camera_;

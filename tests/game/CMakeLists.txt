@@ -13,9 +13,13 @@ endif()
 skitter_add_test(skitter_game_render_tests
   SOURCES
     contact_sheet_test.cpp
+    game_session_test.cpp
     overlay_test.cpp
     world_scene_test.cpp
   DEPENDS skitter_game_render)
+target_include_directories(skitter_game_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
+target_compile_definitions(skitter_game_render_tests PRIVATE
+  SKITTER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 
 # The game binary run as a user would.
 skitter_add_test(skitter_game_cli_tests SOURCES skitter_game_test.cpp DEPENDS skitter::render)

@@ -733,6 +733,10 @@ bool Renderer::draw(FrameTarget& target, const Scene& scene, ImGuiLayer* overlay
   return true;
 }
 
+ResourceCounts Renderer::resource_counts() const {
+  return {impl_->meshes.size(), impl_->textures.size(), impl_->materials.size()};
+}
+
 void Renderer::wait_idle() {
   SKITTER_VK_CHECK(vkDeviceWaitIdle(impl_->d.device));
 }

@@ -31,6 +31,14 @@ struct FrameStats {
   std::uint32_t lines = 0;
 };
 
+// What a renderer holds on the device: everything it created lives until the renderer does.
+struct ResourceCounts {
+  std::size_t meshes = 0;
+  std::size_t textures = 0;  // including the plain white one every renderer makes
+  std::size_t materials = 0;
+  bool operator==(const ResourceCounts&) const = default;
+};
+
 // The skinning function of the vertex shader applied to a mesh: model-space positions (w = 1) and
 // normals (not normalised, w = 0), one each per vertex.
 struct SkinningCapture {
@@ -67,6 +75,7 @@ class Renderer {
   void wait_idle();
 
   const FrameStats& last_frame_stats() const { return stats_; }
+  ResourceCounts resource_counts() const;
 
   // Runs the vertex shader's skinning function (shaders/include/skinning.glsl) on the uploaded
   // mesh in a compute pass and reads the result back. For tests; allocates.
