@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "skitter/anim/spider_pose_blend.hpp"
 #include "skitter/assets/gltf_loader.hpp"
