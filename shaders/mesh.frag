@@ -38,7 +38,7 @@ void add_light(int slot, vec3 N, vec3 V, inout vec3 light_sum, inout vec3 specul
   if (type == kLightDirectional) {
     L = -light.direction_exponent.xyz;
   } else {
-    vec3 to_light = light.position_type.xyz - in_world_position;
+    vec3 to_light = light.position.xyz - in_world_position;
     float d = length(to_light);
     L = to_light / max(d, 1e-12);
     vec3 k = light.attenuation.xyz;

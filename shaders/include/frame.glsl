@@ -7,8 +7,7 @@ const int kLightSpot = 2;
 const int kMaxLights = 16;
 
 struct Light {
-  vec4 position_type;       // xyz: position (point, spot); w: kLight* type (for captures: the
-                            // fragment shader takes the types from its kLightTypes constant)
+  vec4 position;            // xyz: position (point, spot); the type is in mesh.frag's kLightTypes
   vec4 direction_exponent;  // xyz: direction the light travels (directional, spot); w: spot exponent p
   vec4 color;               // rgb: C0
   vec4 attenuation;         // x: kc, y: kl, z: kq
@@ -21,8 +20,7 @@ layout(std140, set = 0, binding = 0) uniform FrameUniforms {
   vec4 ambient;          // rgb: A
   vec4 fog_color;        // rgb; a: 1 when fog is on
   vec4 fog_range;        // x: start distance, y: end distance
-  ivec4 light_count;     // x (for captures, as the type above)
-  Light lights[kMaxLights];
+  Light lights[kMaxLights];  // how many and of which types: mesh.frag's kLightTypes
 } frame;
 
 struct Instance {

@@ -13,7 +13,7 @@ namespace skitter::render::detail {
 constexpr int kMaxLights = 16;
 
 struct GpuLight {
-  glm::vec4 position_type;
+  glm::vec4 position;
   glm::vec4 direction_exponent;
   glm::vec4 color;
   glm::vec4 attenuation;
@@ -27,13 +27,11 @@ struct FrameUniforms {
   glm::vec4 ambient;
   glm::vec4 fog_color;
   glm::vec4 fog_range;
-  glm::ivec4 light_count;
-  GpuLight lights[kMaxLights];
+  GpuLight lights[kMaxLights];  // how many and of which types: the shader's kLightTypes
 };
 static_assert(offsetof(FrameUniforms, camera_position) == 128);
-static_assert(offsetof(FrameUniforms, light_count) == 192);
-static_assert(offsetof(FrameUniforms, lights) == 208);
-static_assert(sizeof(FrameUniforms) == 208 + 64 * kMaxLights);
+static_assert(offsetof(FrameUniforms, lights) == 192);
+static_assert(sizeof(FrameUniforms) == 192 + 64 * kMaxLights);
 
 struct GpuInstance {
   glm::mat4 model;

@@ -320,7 +320,6 @@ struct Renderer::Impl {
   }
 
   VkPipeline pipeline_for(VkFormat color, VkFormat depth, int variant, std::uint32_t light_types) {
-    if (variant == kVariantLines) light_types = 0;
     for (const PipelineKey& p : pipelines) {
       if (p.color == color && p.depth == depth && p.variant == variant &&
           p.light_types == light_types) {
@@ -573,14 +572,12 @@ bool Renderer::draw(FrameTarget& target, const Scene& scene, ImGuiLayer* overlay
   uniforms->fog_color = glm::vec4(scene.fog.color, scene.fog.enabled ? 1.0f : 0.0f);
   uniforms->fog_range = glm::vec4(scene.fog.start, scene.fog.end, 0.0f, 0.0f);
   const auto lights = scene.lights();
-  uniforms->light_count = glm::ivec4(int(lights.size()), 0, 0, 0);
   std::uint32_t light_types = 0;  // shaders/mesh.frag's kLightTypes: 2 bits per slot, type + 1
   for (std::size_t i = 0; i < lights.size(); ++i) {
     const Scene::Light& l = lights[i];
     light_types |= (std::uint32_t(l.type) + 1u) << (2 * i);
     uniforms->lights[i] = {
-        glm::vec4(l.position, float(int(l.type))), glm::vec4(l.direction, l.exponent),
-        glm::vec4(l.color, 0.0f),
+        glm::vec4(l.position, 0.0f), glm::vec4(l.direction, l.exponent), glm::vec4(l.color, 0.0f),
         glm::vec4(l.attenuation.constant, l.attenuation.linear, l.attenuation.quadratic, 0.0f)};
   }
   write_joint_rows(joints, frame.joints.mapped);
