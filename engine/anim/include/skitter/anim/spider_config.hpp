@@ -1,11 +1,14 @@
 #pragma once
 /// @file
-/// Everything that shapes one spider: body size, the legs' layout and segment lengths, how legs
-/// step, and the three dynamics (planar position, height, orientation) that make the body lag,
-/// overshoot and settle. Defaults describe a spider about 1 m across that walks at 0.8 m/s.
+/// Everything that shapes one creature: body size, the legs' layout and bone lengths, how legs
+/// step, how the gait coordinates them, and the three dynamics (planar position, height,
+/// orientation) that make the body lag, overshoot and settle. Defaults describe a spider about 1 m
+/// across that walks at 0.8 m/s. Creature files (creature_file.hpp) hold the same fields.
 
 #include <array>
 #include <cstddef>
+#include <span>
+#include <stdexcept>
 #include <string>
 
 #include <glm/vec3.hpp>
@@ -14,18 +17,39 @@
 
 namespace skitter::anim {
 
-inline constexpr int kMaxLegs = 8;
+inline constexpr int kMinLegs = 2;
+inline constexpr int kMaxLegs = 16;
+inline constexpr int kMinLegBones = 2;
+inline constexpr int kMaxLegBones = 5;
 
-/// Body frame: +Y up, +Z forward, +X to the spider's left (right-handed, glTF's convention).
-/// Legs come in left/right pairs from front to back: leg i is pair i / 2, side i % 2 (0 left, 1
-/// right).
+/// Body frame: +Y up, +Z forward, +X to the creature's left (right-handed, glTF's convention).
+/// Legs may be laid out in any order and any arrangement around the body: the gait takes each
+/// leg's neighbours from the angular order of the hips (gait.hpp). The built-in spiders list them
+/// in left/right pairs from front to back (leg i is pair i / 2, side i % 2, 0 left).
+///
+/// A leg is a chain of bone_count bones from the hip to the foot tip. With `coxa` (3 or more
+/// bones) the first bone only turns about the body's up axis to face the foot, as a spider's coxa
+/// does; the bones after it are solved by analytic two-bone IK when there are two of them and by
+/// FABRIK when there are more (leg_chain.hpp).
 struct LegLayout {
-  glm::vec3 hip_local{0.0f};   ///< where the leg joins the body, body space
+  glm::vec3 hip_local{0.0f};   ///< where the leg joins the body, body space, metres
   glm::vec3 home_local{0.0f};  ///< the rest foothold, body space (y is the ground at rest height)
-  float coxa_length = 0.08f;   ///< hip yaw segment
-  float femur_length = 0.30f;  ///< upper leg
-  float tibia_length = 0.38f;  ///< lower leg
-  float reach() const { return coxa_length + femur_length + tibia_length; }
+  int bone_count = 3;          ///< in [kMinLegBones, kMaxLegBones]
+  /// Hip to tip, metres; only the first bone_count are used. Default: coxa, femur, tibia.
+  std::array<float, kMaxLegBones> bone_lengths{0.08f, 0.30f, 0.38f, 0.0f, 0.0f};
+  /// Body-space direction the knees bend towards; zero means up and outward (a spider's arch).
+  glm::vec3 knee_direction{0.0f};
+  bool coxa = true;  ///< the first bone is a coxa (ignored with 2 bones)
+
+  std::span<const float> bones() const {
+    return {bone_lengths.data(), static_cast<std::size_t>(bone_count)};
+  }
+  bool has_coxa() const { return coxa && bone_count >= 3; }
+  float reach() const {
+    float sum = 0.0f;
+    for (const float length : bones()) sum += length;
+    return sum;
+  }
 };
 
 /// How legs step: thresholds, swing height and timing, landing lead, foothold casts.
@@ -40,12 +64,6 @@ struct StepSettings {
   /// at lead_max_fraction * threshold so a fast body cannot throw the foot out of reach.
   float lead_seconds = 0.25f;
   float lead_max_fraction = 0.6f;
-  /// When the body is still, a foot farther than this from its home point takes a rest step.
-  float rest_tolerance = 0.03f;
-  float rest_speed = 0.05f;  ///< m/s under which the body counts as stopped
-  /// When a leg lifts, planted legs of its diagonal group join it once they are this fraction of
-  /// the threshold off their targets, so a group swings together.
-  float group_join_fraction = 0.4f;
   /// A planted foot also steps when the leg is stretched beyond this fraction of its reach.
   float overreach_fraction = 0.96f;
   /// Ray casts for footholds start this far above the home point and reach this far below it.
@@ -53,9 +71,22 @@ struct StepSettings {
   float cast_down = 0.9f;
 };
 
-/// Everything that shapes one spider; default_spider_config() gives a working one.
+/// How the gait coordinates the legs (the rules themselves are in gait.hpp).
+struct GaitSettings {
+  /// At most this share of the legs is in the air at once, in (0, 0.5]; at least one leg may lift.
+  float max_airborne_fraction = 0.5f;
+  /// When a leg lifts, planted legs of its group join it once they are this fraction of the step
+  /// threshold off their targets, so a group swings together.
+  float group_join_fraction = 0.4f;
+  /// When the body is still, a foot farther than this (m) from its home point takes a rest step.
+  float rest_tolerance = 0.03f;
+  float rest_speed = 0.05f;          ///< m/s under which the body counts as stopped...
+  float rest_angular_speed = 0.10f;  ///< ...and rad/s under which it counts as not turning
+};
+
+/// Everything that shapes one creature; default_spider_config() gives a working one.
 struct SpiderConfig {
-  int leg_count = 4;
+  int leg_count = 4;  ///< in [kMinLegs, kMaxLegs]
   std::array<LegLayout, kMaxLegs> legs{};
   float body_radius = 0.22f;
   float rest_height = 0.26f;  ///< body centre above the plane of the feet, along its normal
@@ -66,16 +97,31 @@ struct SpiderConfig {
   DynamicsParams orientation_dynamics{1.2f, 0.8f, 0.0f};
 
   StepSettings step{};
+  GaitSettings gait{};
 
   float walk_speed = 0.8f;  ///< m/s of the target under full input
   float run_speed = 1.6f;   ///< with the run modifier (Shift in the game)
   float turn_speed = 1.6f;  ///< rad/s of the target's yaw under full input
 
-  /// Throws std::invalid_argument naming the first field that is out of range.
+  /// Throws ConfigError for the first field that is out of range, naming it by its creature-file
+  /// key path (creature_file.hpp), e.g. "/legs/3/bones/1/length".
   void validate() const;
 };
 
-/// The default spider with 4, 6 or 8 legs (throws std::invalid_argument for other counts).
+/// An invalid SpiderConfig: which field (as a creature-file key path) and why.
+class ConfigError : public std::invalid_argument {
+ public:
+  ConfigError(std::string key_path, std::string reason);
+  const std::string& key_path() const { return key_path_; }
+  const std::string& reason() const { return reason_; }
+
+ private:
+  std::string key_path_;
+  std::string reason_;
+};
+
+/// The built-in spider with 4, 6 or 8 legs in left/right pairs (throws std::invalid_argument for
+/// other counts).
 SpiderConfig default_spider_config(int leg_count = 4);
 
 }  // namespace skitter::anim
