@@ -5,6 +5,11 @@ include(GNUInstallDirs)
 # Warnings are errors only in the top-level build: a consumer's newer compiler must not break it.
 function(skitter_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  # GCC 12 at -O3 reports -Wrestrict on `"literal" + std::string` inside libstdc++ (GCC bug
+  # 105329, fixed in 13): a false positive that would break the -Werror build.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
   if(SKITTER_IS_TOP_LEVEL AND SKITTER_WARNINGS_AS_ERRORS)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -1,5 +1,9 @@
+find_package(nlohmann_json 3 REQUIRED)
+
 skitter_add_module(anim
   SOURCES
+    src/creature.cpp
+    src/creature_file.cpp
     src/dynamics_batch.cpp
     src/dynamics_coefficients.cpp
     src/dynamics_params.cpp
@@ -7,6 +11,7 @@ skitter_add_module(anim
     src/gait.cpp
     src/landing_prediction.cpp
     src/leg_chain.cpp
+    src/locomotion_systems.cpp
     src/plane_fit.cpp
     src/rotation_dynamics.cpp
     src/second_order_dynamics.cpp
@@ -16,11 +21,13 @@ skitter_add_module(anim
     src/spider_controller.cpp
     src/spider_pose_blend.cpp
     src/spider_rig.cpp
-    src/spider_systems.cpp
     src/step_arc.cpp
     src/two_bone_ik.cpp
   HEADERS
     include/skitter/anim.hpp
+    include/skitter/anim/creature.hpp
+    include/skitter/anim/creature_components.hpp
+    include/skitter/anim/creature_file.hpp
     include/skitter/anim/dynamics_batch.hpp
     include/skitter/anim/dynamics_coefficients.hpp
     include/skitter/anim/dynamics_params.hpp
@@ -29,6 +36,7 @@ skitter_add_module(anim
     include/skitter/anim/landing_prediction.hpp
     include/skitter/anim/leg_chain.hpp
     include/skitter/anim/leg_fix.hpp
+    include/skitter/anim/locomotion_systems.hpp
     include/skitter/anim/plane_fit.hpp
     include/skitter/anim/rotation_dynamics.hpp
     include/skitter/anim/second_order_dynamics.hpp
@@ -38,8 +46,8 @@ skitter_add_module(anim
     include/skitter/anim/spider_controller.hpp
     include/skitter/anim/spider_pose_blend.hpp
     include/skitter/anim/spider_rig.hpp
-    include/skitter/anim/spider_systems.hpp
     include/skitter/anim/step_arc.hpp
     include/skitter/anim/two_bone_ik.hpp
   PACKAGES glm
-  DEPENDS skitter::core skitter::physics glm::glm)
+  DEPENDS skitter::core skitter::physics glm::glm
+  PRIVATE_DEPENDS $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

@@ -1,6 +1,8 @@
 # The walk course, metrics and CLI plumbing as a library, so tests can exercise them directly.
 add_library(skitter_sim_lib STATIC
   cli_args.cpp
+  creature_args.cpp
+  crowd_command.cpp
   response_command.cpp
   svg_plot.cpp
   walk_command.cpp

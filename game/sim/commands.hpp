@@ -10,5 +10,6 @@ namespace skitter::sim {
 
 int run_response(const std::vector<std::string>& args, std::ostream& out);
 int run_walk(const std::vector<std::string>& args, std::ostream& out);
+int run_crowd(const std::vector<std::string>& args, std::ostream& out);
 
 }  // namespace skitter::sim

@@ -12,6 +12,8 @@
 #include "autopilot.hpp"
 #include "cli_args.hpp"
 #include "commands.hpp"
+#include "creature_args.hpp"
+#include "json_number.hpp"
 #include "skitter/anim/spider.hpp"
 #include "skitter/core/state_hash.hpp"
 #include "skitter/physics/mesh_collider.hpp"
@@ -34,13 +36,6 @@ float heading_delta(float from, float to) {
   return d - kPi;
 }
 
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  std::ostringstream s;
-  s << std::setprecision(9) << v;
-  return s.str();
-}
-
 void write_trace_header(std::ostream& trace, int legs) {
   trace << "t,target_x,target_z,body_x,body_y,body_z,airborne";
   for (int i = 0; i < legs; ++i) {
@@ -56,7 +51,7 @@ void write_trace_row(std::ostream& trace, double t, const anim::Spider& spider) 
         << body.z << "," << spider.airborne_count();
   for (int i = 0; i < spider.config().leg_count; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const glm::vec3 f = spider.pose().legs[k].foot;
+    const glm::vec3 f = spider.pose().legs[k].foot();
     trace << "," << f.x << "," << f.y << "," << f.z << "," << (spider.legs()[k].airborne() ? 0 : 1);
   }
   trace << "\n";
@@ -65,9 +60,10 @@ void write_trace_row(std::ostream& trace, double t, const anim::Spider& spider) 
 }  // namespace
 
 int run_walk(const std::vector<std::string>& args, std::ostream& out) {
-  const CliArgs cli(args, {"legs", "terrain", "path", "seconds", "hz", "seed", "trace"}, {"json"});
-  const long long legs = cli.integer("legs", 4);
-  if (legs != 4 && legs != 6 && legs != 8) throw CliError("--legs must be 4, 6 or 8");
+  const CliArgs cli(args, {"legs", "creature", "terrain", "path", "seconds", "hz", "seed", "trace"},
+                    {"json"});
+  const anim::CreatureHandle creature = creature_from_args(cli);
+  const int legs = creature->config.leg_count;
   const std::string terrain_name = cli.text("terrain", "flat");
   if (terrain_name != "flat" && terrain_name != "hills" && terrain_name != "steps" &&
       terrain_name != "world") {
@@ -94,7 +90,7 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
       terrain_name == "world"
           ? game::build_world_geometry(useed).mesh
           : physics::Heightfield(physics::terrain_desc_from_name(terrain_name, useed)).to_mesh());
-  const anim::SpiderConfig config = anim::default_spider_config(static_cast<int>(legs));
+  const anim::SpiderConfig& config = creature->config;
   // The demo course is steered by the game's autopilot, through the same input a player gives.
   std::optional<game::Autopilot> autopilot;
   std::vector<glm::vec2> demo_points{game::demo_start()};
@@ -107,7 +103,7 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   const PathSample start = shape == PathShape::kDemo
                                ? PathSample{game::demo_start(), game::demo_start_yaw()}
                                : path.sample(0.0f);
-  anim::Spider spider(config, ground, glm::vec3(start.position.x, 0.0f, start.position.y),
+  anim::Spider spider(creature, ground, glm::vec3(start.position.x, 0.0f, start.position.y),
                       start.heading);
   WalkMetricsRecorder recorder(spider, ground);
 
@@ -117,7 +113,7 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   float yaw = start.heading;
   float last_heading = start.heading;
   if (trace.is_open()) {
-    write_trace_header(trace, static_cast<int>(legs));
+    write_trace_header(trace, legs);
     write_trace_row(trace, 0.0, spider);
   }
   for (std::uint64_t i = 1; i <= total_steps; ++i) {

@@ -13,7 +13,7 @@ WalkMetricsRecorder::WalkMetricsRecorder(const anim::Spider& spider,
   for (int i = 0; i < spider.config().leg_count; ++i) {
     const auto k = static_cast<std::size_t>(i);
     was_planted_[k] = !spider.legs()[k].airborne();
-    touchdown_tip_[k] = spider.pose().legs[k].foot;
+    touchdown_tip_[k] = spider.pose().legs[k].foot();
   }
 }
 
@@ -29,7 +29,7 @@ void WalkMetricsRecorder::record(const anim::Spider& spider, float path_error) {
   int airborne = 0;
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const glm::vec3 tip = pose.legs[k].foot;
+    const glm::vec3 tip = pose.legs[k].foot();
     if (legs[k].airborne()) {
       ++airborne;
       was_planted_[k] = false;
@@ -51,7 +51,7 @@ void WalkMetricsRecorder::record(const anim::Spider& spider, float path_error) {
   bool overlap = false;
   for (int i = 0; i < n && !overlap; ++i) {
     if (!legs[static_cast<std::size_t>(i)].airborne()) continue;
-    for (const int j : spider.gait().neighbours(i)) {
+    for (const int j : spider.gait().neighbours_of(i)) {
       if (legs[static_cast<std::size_t>(j)].airborne()) overlap = true;
     }
   }

@@ -7,6 +7,7 @@ skitter_add_test(skitter_anim_tests
     gait_test.cpp
     landing_prediction_test.cpp
     leg_chain_test.cpp
+    locomotion_systems_test.cpp
     plane_fit_test.cpp
     rotation_dynamics_test.cpp
     second_order_dynamics_test.cpp
@@ -15,7 +16,6 @@ skitter_add_test(skitter_anim_tests
     spider_controller_test.cpp
     spider_pose_blend_test.cpp
     spider_rig_test.cpp
-    spider_systems_test.cpp
     spider_test.cpp
     step_arc_test.cpp
     two_bone_ik_test.cpp

@@ -13,9 +13,9 @@ namespace {
 LegLayout TestLeg() {
   LegLayout leg;
   leg.hip_local = glm::vec3(0.2f, 0, 0);
-  leg.coxa_length = 0.1f;
-  leg.femur_length = 0.3f;
-  leg.tibia_length = 0.4f;
+  leg.bone_lengths[0] = 0.1f;
+  leg.bone_lengths[1] = 0.3f;
+  leg.bone_lengths[2] = 0.4f;
   return leg;
 }
 
@@ -27,10 +27,10 @@ TEST(LegChain, ReachesAFootInReachWithSegmentLengthsKept) {
   ASSERT_TRUE(job.Run());
   const LegChainPose& p = job.output;
   EXPECT_TRUE(p.reachable);
-  EXPECT_NEAR(glm::length(p.foot - job.foot_target), 0.0f, 1e-5f);
-  EXPECT_NEAR(glm::length(p.coxa_end - p.hip), 0.1f, 1e-6f);
-  EXPECT_NEAR(glm::length(p.knee - p.coxa_end), 0.3f, 1e-5f);
-  EXPECT_NEAR(glm::length(p.foot - p.knee), 0.4f, 1e-5f);
+  EXPECT_NEAR(glm::length(p.joints[3] - job.foot_target), 0.0f, 1e-5f);
+  EXPECT_NEAR(glm::length(p.joints[1] - p.joints[0]), 0.1f, 1e-6f);
+  EXPECT_NEAR(glm::length(p.joints[2] - p.joints[1]), 0.3f, 1e-5f);
+  EXPECT_NEAR(glm::length(p.joints[3] - p.joints[2]), 0.4f, 1e-5f);
 }
 
 //   side view along the coxa:      knee
@@ -45,13 +45,13 @@ TEST(LegChain, CoxaFacesTheFootAndKneeArchesAboveTheChord) {
   ASSERT_TRUE(job.Run());
   const LegChainPose& p = job.output;
   // The coxa lies in the body's horizontal plane, pointing at the foot's projection.
-  EXPECT_NEAR(p.coxa_end.y, 0.0f, 1e-6f);
-  EXPECT_NEAR(p.coxa_end.x, 0.2f, 1e-6f);
-  EXPECT_NEAR(p.coxa_end.z, 0.1f, 1e-6f);
+  EXPECT_NEAR(p.joints[1].y, 0.0f, 1e-6f);
+  EXPECT_NEAR(p.joints[1].x, 0.2f, 1e-6f);
+  EXPECT_NEAR(p.joints[1].z, 0.1f, 1e-6f);
   // The knee is above the straight line from the coxa end to the foot.
-  const float t = (p.knee.z - p.coxa_end.z) / (p.foot.z - p.coxa_end.z);
-  const float chord_y = p.coxa_end.y + t * (p.foot.y - p.coxa_end.y);
-  EXPECT_GT(p.knee.y, chord_y + 0.05f);
+  const float t = (p.joints[2].z - p.joints[1].z) / (p.joints[3].z - p.joints[1].z);
+  const float chord_y = p.joints[1].y + t * (p.joints[3].y - p.joints[1].y);
+  EXPECT_GT(p.joints[2].y, chord_y + 0.05f);
 }
 
 TEST(LegChain, FollowsTheBodyOrientation) {
@@ -62,8 +62,8 @@ TEST(LegChain, FollowsTheBodyOrientation) {
   job.body_orientation = glm::quat(0, 0, 0, 1);
   job.foot_target = glm::vec3(-0.6f, 0.25f, 0.0f);
   ASSERT_TRUE(job.Run());
-  EXPECT_NEAR(job.output.hip.x, -0.2f, 1e-6f);
-  EXPECT_NEAR(glm::length(job.output.foot - job.foot_target), 0.0f, 1e-5f);
+  EXPECT_NEAR(job.output.joints[0].x, -0.2f, 1e-6f);
+  EXPECT_NEAR(glm::length(job.output.joints[3] - job.foot_target), 0.0f, 1e-5f);
 }
 
 TEST(LegChain, OutOfReachIsFlaggedAndFallsShortAlongTheLine) {
@@ -73,8 +73,8 @@ TEST(LegChain, OutOfReachIsFlaggedAndFallsShortAlongTheLine) {
   job.foot_target = glm::vec3(3.0f, 0, 0);
   ASSERT_TRUE(job.Run());
   EXPECT_FALSE(job.output.reachable);
-  EXPECT_LT(job.output.foot.x, 0.2f + 0.1f + 0.7f + 1e-5f);
-  EXPECT_NEAR(job.output.foot.y, 0.0f, 1e-5f);
+  EXPECT_LT(job.output.joints[3].x, 0.2f + 0.1f + 0.7f + 1e-5f);
+  EXPECT_NEAR(job.output.joints[3].y, 0.0f, 1e-5f);
 }
 
 TEST(LegChain, InvalidInputIsRejected) {

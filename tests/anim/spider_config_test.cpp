@@ -57,13 +57,34 @@ TEST(SpiderConfig, RejectsBadValuesNamingTheField) {
     }
   };
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  expect_bad([&](SpiderConfig& c) { c.step.threshold = nan; }, "threshold");
-  expect_bad([](SpiderConfig& c) { c.step.threshold = -1; }, "threshold");
-  expect_bad([](SpiderConfig& c) { c.step.min_duration = 1.0f; }, "min_duration");
-  expect_bad([](SpiderConfig& c) { c.rest_height = 0.0f; }, "rest_height");
-  expect_bad([](SpiderConfig& c) { c.legs[1].tibia_length = 0.0f; }, "legs[1]");
-  expect_bad([](SpiderConfig& c) { c.legs[2].home_local = glm::vec3(5, 0, 0); }, "reach");
-  expect_bad([](SpiderConfig& c) { c.position_dynamics.frequency_hz = 0.0f; }, "frequency");
+  // Each message names the field by its creature-file key path and shows the bad value.
+  expect_bad([&](SpiderConfig& c) { c.step.threshold = nan; }, "/step/threshold: must be > 0");
+  expect_bad([](SpiderConfig& c) { c.step.threshold = -1; },
+             "/step/threshold: must be > 0 (got -1)");
+  expect_bad([](SpiderConfig& c) { c.step.min_duration = 1.0f; }, "/step/min_duration");
+  expect_bad([](SpiderConfig& c) { c.rest_height = 0.0f; }, "/body/rest_height");
+  expect_bad([](SpiderConfig& c) { c.legs[1].bone_lengths[2] = -0.2f; },
+             "/legs/1/bones/2/length: must be > 0 (got -0.2)");
+  expect_bad([](SpiderConfig& c) { c.legs[1].bone_count = 6; }, "/legs/1/bones: must hold 2 to 5");
+  expect_bad([](SpiderConfig& c) { c.legs[2].home_local = glm::vec3(5, 0, 0); }, "/legs/2/home");
+  expect_bad([&](SpiderConfig& c) { c.legs[0].knee_direction.y = nan; }, "/legs/0/knee/1");
+  expect_bad([](SpiderConfig& c) { c.position_dynamics.frequency_hz = 0.0f; },
+             "/dynamics/position/frequency_hz");
+  expect_bad([](SpiderConfig& c) { c.gait.max_airborne_fraction = 0.7f; },
+             "/gait/max_airborne_fraction");
+  expect_bad([](SpiderConfig& c) { c.gait.rest_tolerance = 0.5f; }, "/gait/rest_tolerance");
+  expect_bad([](SpiderConfig& c) { c.leg_count = 1; }, "/legs: must hold 2 to 16 legs (got 1)");
+  expect_bad([](SpiderConfig& c) { c.leg_count = 17; }, "/legs");
+  // The error carries the path and the reason apart, for creature files.
+  SpiderConfig c = default_spider_config(4);
+  c.walk_speed = 0.0f;
+  try {
+    c.validate();
+    ADD_FAILURE() << "accepted walk_speed 0";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key_path(), "/speeds/walk");
+    EXPECT_EQ(e.reason(), "must be > 0 (got 0)");
+  }
 }
 
 }  // namespace

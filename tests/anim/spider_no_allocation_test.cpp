@@ -5,23 +5,26 @@
 
 #include "allocation_counter.hpp"
 
-#include "skitter/anim/spider_systems.hpp"
+#include "skitter/anim/locomotion_systems.hpp"
 #include "skitter/physics/terrain.hpp"
 
 namespace skitter::anim {
 namespace {
 
-TEST(SpiderNoAllocation, FixedStepsThroughTheScheduleAllocateNothing) {
+TEST(SpiderNoAllocation, FixedStepsThroughTheScheduleOnTwoThreadsAllocateNothing) {
   const physics::MeshCollider ground(
       physics::Heightfield(physics::TerrainDesc::mixed(5)).to_mesh());
   core::Registry registry;
+  core::WorkerPool pool(2);
+  LocomotionContext context{&ground, &pool, {}};
   core::SystemSchedule schedule;
-  add_spider_systems(schedule);
+  add_locomotion_systems(schedule, context);
   for (int i = 0; i < 8; ++i) {
-    const core::Entity e = spawn_spider(registry, default_spider_config(4 + 2 * (i % 3)), ground,
-                                        glm::vec3(i - 4.0f, 0, 0), 0.3f * i);
-    registry.get<Spider>(e).set_input(
-        SpiderInput{1.0f, 0.0f, 0.2f * static_cast<float>(i % 3), i % 2 == 0});
+    const core::Entity e =
+        spawn_creature(registry, make_creature(default_spider_config(4 + 2 * (i % 3))), ground,
+                       glm::vec3(i - 4.0f, 0, 0), 0.3f * i);
+    registry.get<CreatureControl>(e).input =
+        SpiderInput{1.0f, 0.0f, 0.2f * static_cast<float>(i % 3), i % 2 == 0};
   }
   for (int i = 0; i < 100; ++i) schedule.run(registry, 1.0 / 60.0);  // warm up
   const long before = skitter::testing::allocation_count();

@@ -43,13 +43,13 @@ glm::vec3 Translation(const glm::mat4& m) {
 glm::vec3 LegPoint(const LegChainPose& leg, int k) {
   switch (k) {
     case 0:
-      return leg.hip;
+      return leg.joints[0];
     case 1:
-      return leg.coxa_end;
+      return leg.joints[1];
     case 2:
-      return leg.knee;
+      return leg.joints[2];
     default:
-      return leg.foot;
+      return leg.joints[3];
   }
 }
 
@@ -90,8 +90,8 @@ TEST(SpiderRig, RestPoseStandsOnTheHomePoints) {
   ExpectVecNear(pose.body_position, glm::vec3(0.0f), 0.0f, "body");
   for (int i = 0; i < 6; ++i) {
     const LegLayout& leg = config.legs[static_cast<std::size_t>(i)];
-    ExpectVecNear(pose.legs[i].hip, leg.hip_local, 1e-6f, "hip");
-    ExpectVecNear(pose.legs[i].foot, leg.home_local, 1e-4f, "foot on home point");
+    ExpectVecNear(pose.legs[i].joints[0], leg.hip_local, 1e-6f, "hip");
+    ExpectVecNear(pose.legs[i].joints[3], leg.home_local, 1e-4f, "foot on home point");
   }
 }
 
@@ -135,10 +135,10 @@ TEST(SpiderRig, RigidlyMovedSpiderGivesTheBodyTransformEverywhere) {
   pose.body_orientation = orientation;
   for (int i = 0; i < 4; ++i) {
     LegChainPose& leg = pose.legs[i];
-    leg.hip = position + orientation * leg.hip;
-    leg.coxa_end = position + orientation * leg.coxa_end;
-    leg.knee = position + orientation * leg.knee;
-    leg.foot = position + orientation * leg.foot;
+    leg.joints[0] = position + orientation * leg.joints[0];
+    leg.joints[1] = position + orientation * leg.joints[1];
+    leg.joints[2] = position + orientation * leg.joints[2];
+    leg.joints[3] = position + orientation * leg.joints[3];
   }
   const glm::mat4 expected =
       glm::translate(glm::mat4(1.0f), position) * glm::mat4_cast(orientation);
@@ -167,9 +167,9 @@ TEST(SpiderRig, BentKneeTurnsTheTibiaByTheBendAngle) {
   const glm::vec3 plane_normal = glm::normalize(glm::cross(outward, glm::vec3(0, 1, 0)));
   const float bend = 30.0f * kPi / 180.0f;
   const glm::quat turn = glm::angleAxis(bend, plane_normal);
-  const glm::vec3 knee = leg.knee;
-  const glm::vec3 bind_foot = leg.foot;
-  leg.foot = knee + turn * (bind_foot - knee);
+  const glm::vec3 knee = leg.joints[2];
+  const glm::vec3 bind_foot = leg.joints[3];
+  leg.joints[3] = knee + turn * (bind_foot - knee);
 
   const Matrices skin = Skin(rig, pose);
   ExpectMatNear(skin[rig_leg_joint(0, LegJoint::coxa)], glm::mat4(1.0f), 1e-5f, "coxa");
@@ -181,7 +181,7 @@ TEST(SpiderRig, BentKneeTurnsTheTibiaByTheBendAngle) {
   // A point on the mesh's shin, halfway down in the bind pose, lands halfway down the new shin.
   const glm::vec3 shin = 0.5f * (knee + bind_foot);
   ExpectVecNear(glm::vec3(skin[rig_leg_joint(0, LegJoint::tibia)] * glm::vec4(shin, 1.0f)),
-                0.5f * (knee + leg.foot), 1e-5f, "shin point");
+                0.5f * (knee + leg.joints[3]), 1e-5f, "shin point");
   // The other legs did not move.
   for (int j = rig_leg_joint(1, LegJoint::coxa); j < rig.joint_count; ++j) {
     ExpectMatNear(skin[j], glm::mat4(1.0f), 1e-6f, rig.joint_name(j));
@@ -232,7 +232,7 @@ TEST(SpiderRig, BonesPointAlongThePoseAndBendInTheLegPlane) {
   const glm::vec3 up = pose.body_orientation * glm::vec3(0, 1, 0);
   for (int leg = 0; leg < 8; ++leg) {
     const LegChainPose& chain = pose.legs[leg];
-    const glm::vec3 plane_normal = glm::normalize(glm::cross(chain.coxa_end - chain.hip, up));
+    const glm::vec3 plane_normal = glm::normalize(glm::cross(chain.joints[1] - chain.joints[0], up));
     for (int k = 0; k < 4; ++k) {
       const int j = rig_leg_joint(leg, static_cast<LegJoint>(k));
       const glm::mat3 rotation(globals[j]);
@@ -268,9 +268,15 @@ TEST(SpiderRig, HeadFollowsTheBodyRigidly) {
 
 TEST(SpiderRig, InvalidConfigThrows) {
   SpiderConfig config = default_spider_config(4);
-  config.leg_count = 5;
+  config.leg_count = 17;
   EXPECT_THROW(SpiderRig{config}, std::invalid_argument);
   EXPECT_THROW(rest_pose(config), std::invalid_argument);
+  // The generated mesh's rig has coxa, femur and tibia: a 4-bone leg is refused.
+  SpiderConfig four_bones = default_spider_config(4);
+  four_bones.legs[2].bone_count = 4;
+  four_bones.legs[2].bone_lengths[3] = 0.1f;
+  EXPECT_NO_THROW(rest_pose(four_bones));
+  EXPECT_THROW(SpiderRig{four_bones}, std::invalid_argument);
 }
 
 TEST(SpiderRig, JointNameOutsideTheRigThrows) {
@@ -304,7 +310,7 @@ TEST(SpiderRig, NonFinitePoseLeavesTheOutputUntouched) {
   Matrices out{};
   out.fill(glm::mat4(2.0f));
   SpiderPose pose = rest_pose(config);
-  pose.legs[3].knee.y = nan;
+  pose.legs[3].joints[2].y = nan;
   EXPECT_FALSE(compute_joint_globals(rig, pose, out));
   pose = rest_pose(config);
   pose.body_orientation.w = nan;
@@ -321,7 +327,7 @@ TEST(SpiderRig, ZeroLengthBoneKeepsItsBindDirection) {
   const SpiderConfig config = default_spider_config(4);
   const SpiderRig rig(config);
   SpiderPose pose = rest_pose(config);
-  pose.legs[1].foot = pose.legs[1].knee;
+  pose.legs[1].joints[3] = pose.legs[1].joints[2];
   Matrices globals{};
   ASSERT_TRUE(compute_joint_globals(rig, pose, globals));
   ExpectMatNear(glm::mat4(glm::mat3(globals[rig_leg_joint(1, LegJoint::tibia)])), glm::mat4(1.0f),

@@ -35,7 +35,7 @@ struct GaitWatch {
   explicit GaitWatch(const Spider& s) {
     for (int i = 0; i < s.config().leg_count; ++i) {
       was_airborne[i] = s.legs()[i].airborne();
-      touchdown[i] = s.pose().legs[i].foot;
+      touchdown[i] = s.pose().legs[i].foot();
     }
   }
   void check(const Spider& s) {
@@ -45,8 +45,8 @@ struct GaitWatch {
       const bool up = s.legs()[i].airborne();
       airborne += up ? 1 : 0;
       if (!up) {
-        if (was_airborne[i]) touchdown[i] = s.pose().legs[i].foot;
-        max_slide = std::max(max_slide, glm::length(s.pose().legs[i].foot - touchdown[i]));
+        if (was_airborne[i]) touchdown[i] = s.pose().legs[i].foot();
+        max_slide = std::max(max_slide, glm::length(s.pose().legs[i].foot() - touchdown[i]));
       }
       if (was_airborne[i] && !up) ++touchdowns[i];
       was_airborne[i] = up;
@@ -74,7 +74,7 @@ TEST(Spider, StandsAtRestHeightWithFeetOnTheirHomePoints) {
     const glm::vec3 home = spider.home_point(i);
     EXPECT_NEAR(home.y, 0.0f, 1e-6f);
     EXPECT_NEAR(glm::length(spider.legs()[i].planted_at - home), 0.0f, 1e-5f);
-    EXPECT_NEAR(glm::length(spider.pose().legs[i].foot - home), 0.0f, 1e-4f)
+    EXPECT_NEAR(glm::length(spider.pose().legs[i].foot() - home), 0.0f, 1e-4f)
         << "IK reaches the foot";
   }
 }
@@ -116,7 +116,7 @@ TEST(Spider, LegsReturnToRestWhenTheBodyStops) {
     const glm::vec3 home = spider.home_point(i);
     const glm::vec3 foot = spider.legs()[i].planted_at;
     EXPECT_LE(glm::length(glm::vec2(foot.x - home.x, foot.z - home.z)),
-              spider.config().step.rest_tolerance + 1e-4f)
+              spider.config().gait.rest_tolerance + 1e-4f)
         << "leg " << i;
   }
   EXPECT_LT(glm::length(spider.body_velocity()), 1e-3f);

@@ -1,8 +1,8 @@
 #include "skitter/anim/spider_config.hpp"
 
 #include <cmath>
-#include <stdexcept>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -123,8 +123,10 @@ SpiderConfig default_spider_config(int leg_count) {
   SpiderConfig config;
   config.leg_count = leg_count;
   if (leg_count != 4 && leg_count != 6 && leg_count != 8) {
-    throw std::invalid_argument("skitter::anim::default_spider_config: the built-in spider has 4, "
-                                "6 or 8 legs (got " + std::to_string(leg_count) + ")");
+    throw std::invalid_argument(
+        "skitter::anim::default_spider_config: the built-in spider has 4, "
+        "6 or 8 legs (got " +
+        std::to_string(leg_count) + ")");
   }
   const int pairs = leg_count / 2;
   const auto angles = leg_angles_degrees(pairs);

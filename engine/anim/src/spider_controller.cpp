@@ -20,11 +20,13 @@ glm::vec3 forward_from_yaw(float yaw) {
 
 SpiderController::SpiderController(const SpiderConfig& config, const glm::vec3& start_position,
                                    float start_yaw)
-    : config_(config),
+    : walk_speed_(config.walk_speed),
+      run_speed_(config.run_speed),
+      turn_speed_(config.turn_speed),
       target_position_(start_position),
       target_yaw_(start_yaw),
       planar_(config.position_dynamics, glm::vec2(start_position.x, start_position.z)) {
-  config_.validate();
+  config.validate();
   if (!core::is_finite(start_position) || !std::isfinite(start_yaw)) {
     throw std::invalid_argument(
         "skitter::anim::SpiderController: start position and yaw must be finite");
@@ -33,9 +35,9 @@ SpiderController::SpiderController(const SpiderConfig& config, const glm::vec3& 
 
 void SpiderController::apply_input(const SpiderInput& input, float dt) {
   if (!std::isfinite(dt) || dt <= 0.0f) return;
-  const float speed = input.run ? config_.run_speed : config_.walk_speed;
+  const float speed = input.run ? run_speed_ : walk_speed_;
   // Turning clockwise seen from above is a negative rotation about +Y.
-  const float turn_rate = -axis(input.turn) * config_.turn_speed;
+  const float turn_rate = -axis(input.turn) * turn_speed_;
   glm::vec2 move(axis(input.forward), axis(input.strafe));
   const float len = glm::length(move);
   if (len > 1.0f) move /= len;  // diagonal input is not faster
@@ -49,6 +51,12 @@ void SpiderController::apply_input(const SpiderInput& input, float dt) {
   const glm::vec3 right(-forward.z, 0.0f, forward.x);  // forward rotated -90 degrees about +Y
   target_position_ += (forward * move.x + right * move.y) * (speed * dt * sinc);
   target_yaw_ += turn_rate * dt;
+}
+
+void SpiderController::set_speeds(const SpiderConfig& config) {
+  walk_speed_ = config.walk_speed;
+  run_speed_ = config.run_speed;
+  turn_speed_ = config.turn_speed;
 }
 
 void SpiderController::set_target(const glm::vec3& position, float yaw) {

@@ -8,7 +8,9 @@
 namespace skitter::anim {
 
 namespace {
-glm::vec3 lerp(const glm::vec3& a, const glm::vec3& b, float t) { return a + (b - a) * t; }
+glm::vec3 lerp(const glm::vec3& a, const glm::vec3& b, float t) {
+  return a + (b - a) * t;
+}
 }  // namespace
 
 void blend_poses(const SpiderPose& from, const SpiderPose& to, float alpha, SpiderPose& out) {
@@ -28,10 +30,12 @@ void blend_poses(const SpiderPose& from, const SpiderPose& to, float alpha, Spid
     const auto k = static_cast<std::size_t>(i);
     const LegChainPose& p = a.legs[k];
     const LegChainPose& q = to.legs[k];
-    out.legs[k].hip = lerp(p.hip, q.hip, t);
-    out.legs[k].coxa_end = lerp(p.coxa_end, q.coxa_end, t);
-    out.legs[k].knee = lerp(p.knee, q.knee, t);
-    out.legs[k].foot = lerp(p.foot, q.foot, t);
+    out.legs[k].joint_count = q.joint_count;
+    for (int j = 0; j < q.joint_count; ++j) {
+      const auto m = static_cast<std::size_t>(j);
+      out.legs[k].joints[m] =
+          p.joint_count == q.joint_count ? lerp(p.joints[m], q.joints[m], t) : q.joints[m];
+    }
     out.legs[k].reachable = t < 0.5f ? p.reachable : q.reachable;
   }
 }

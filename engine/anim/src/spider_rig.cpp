@@ -16,7 +16,7 @@ constexpr int kBonesPerLeg = 3;  // coxa, femur, tibia; the foot is an end joint
 
 // The points of a leg from the hip to the foot tip, one per leg joint.
 std::array<glm::vec3, kRigJointsPerLeg> leg_points(const LegChainPose& leg) {
-  return {leg.hip, leg.coxa_end, leg.knee, leg.foot};
+  return {leg.joints[0], leg.joints[1], leg.joints[2], leg.joints[3]};
 }
 
 // A unit vector perpendicular to unit `axis`, from the world axis least aligned with it.
@@ -50,9 +50,8 @@ bool pose_finite(const SpiderPose& pose) {
   }
   for (int i = 0; i < pose.leg_count; ++i) {
     const LegChainPose& leg = pose.legs[static_cast<std::size_t>(i)];
-    if (!core::is_finite(leg.hip) || !core::is_finite(leg.coxa_end) || !core::is_finite(leg.knee) ||
-        !core::is_finite(leg.foot)) {
-      return false;
+    for (const glm::vec3& joint : leg.joints) {
+      if (!core::is_finite(joint)) return false;
     }
   }
   return true;
@@ -83,6 +82,13 @@ SpiderPose rest_pose(const SpiderConfig& config) {
 
 SpiderRig::SpiderRig(const SpiderConfig& config) {
   const SpiderPose rest = rest_pose(config);  // validates the config
+  for (int leg = 0; leg < config.leg_count; ++leg) {
+    if (!config.legs[static_cast<std::size_t>(leg)].has_coxa() ||
+        config.legs[static_cast<std::size_t>(leg)].bone_count != kBonesPerLeg) {
+      throw std::invalid_argument("skitter::anim::SpiderRig: leg " + std::to_string(leg) +
+                                  " must have 3 bones with a coxa (coxa, femur, tibia)");
+    }
+  }
   leg_count = config.leg_count;
   joint_count = kRigFirstLegJoint + kRigJointsPerLeg * leg_count;
   head_local = rig_head_local(config);
@@ -101,9 +107,9 @@ SpiderRig::SpiderRig(const SpiderConfig& config) {
       bind_positions[static_cast<std::size_t>(joint)] = points[static_cast<std::size_t>(k)];
     }
     const glm::vec3 outward =
-        core::normalize_or(glm::vec3(chain.hip.x, 0.0f, chain.hip.z), glm::vec3(0, 0, 1));
+        core::normalize_or(glm::vec3(chain.hip().x, 0.0f, chain.hip().z), glm::vec3(0, 0, 1));
     const glm::vec3 normal =
-        leg_plane_normal(up, chain.hip, chain.coxa_end, glm::cross(outward, up));
+        leg_plane_normal(up, chain.joints[0], chain.joints[1], glm::cross(outward, up));
     for (int b = 0; b < kBonesPerLeg; ++b) {
       const glm::vec3 d = core::normalize_or(
           points[static_cast<std::size_t>(b + 1)] - points[static_cast<std::size_t>(b)], outward);
@@ -156,7 +162,7 @@ bool compute_joint_globals(const SpiderRig& rig, const SpiderPose& pose, std::sp
     const auto points = leg_points(chain);
     const std::size_t first_frame = static_cast<std::size_t>(kBonesPerLeg * leg);
     // The bind plane normal carried along by the body, for a coxa with no length.
-    const glm::vec3 normal = leg_plane_normal(up, chain.hip, chain.coxa_end,
+    const glm::vec3 normal = leg_plane_normal(up, chain.joints[0], chain.joints[1],
                                               body_rotation * rig.bind_bone_frames[first_frame][1]);
     glm::mat3 rotation(1.0f);
     for (int k = 0; k < kRigJointsPerLeg; ++k) {

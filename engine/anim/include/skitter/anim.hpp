@@ -1,9 +1,13 @@
 #pragma once
 /// @file
 /// Everything in skitter::anim: second-order dynamics (scalar, vector, rotation, batched), IK
-/// (two-bone and FABRIK), gait, ground-plane fitting, and the whole procedurally animated Spider
-/// with its ECS systems and the rig that maps its pose onto a skinned mesh. Link `skitter::anim` (it brings skitter::physics and skitter::core).
+/// (two-bone and FABRIK), gait, ground-plane fitting, creatures as data (definitions, creature
+/// files, components) with the locomotion systems that walk them, the one-creature Spider facade,
+/// and the rig that maps its pose onto a skinned mesh. Link `skitter::anim` (it brings
+/// skitter::physics and skitter::core).
 
+#include "skitter/anim/creature.hpp"
+#include "skitter/anim/creature_components.hpp"
 #include "skitter/anim/dynamics_batch.hpp"
 #include "skitter/anim/dynamics_coefficients.hpp"
 #include "skitter/anim/dynamics_params.hpp"
@@ -12,6 +16,7 @@
 #include "skitter/anim/landing_prediction.hpp"
 #include "skitter/anim/leg_chain.hpp"
 #include "skitter/anim/leg_fix.hpp"
+#include "skitter/anim/locomotion_systems.hpp"
 #include "skitter/anim/plane_fit.hpp"
 #include "skitter/anim/rotation_dynamics.hpp"
 #include "skitter/anim/second_order_dynamics.hpp"
@@ -21,7 +26,6 @@
 #include "skitter/anim/spider_controller.hpp"
 #include "skitter/anim/spider_pose_blend.hpp"
 #include "skitter/anim/spider_rig.hpp"
-#include "skitter/anim/spider_systems.hpp"
 #include "skitter/anim/step_arc.hpp"
 #include "skitter/anim/two_bone_ik.hpp"
 

@@ -1,44 +1,35 @@
 #pragma once
 /// @file
-/// A whole procedurally animated spider on static ground: the controller moves the target and the
-/// body's planar position, the body fits its height and tilt to the feet, the legs find footholds
-/// and step under the gait's rules, and IK poses every leg. One fixed step runs four phases in this
-/// order (the ECS systems in spider_systems.hpp call them the same way):
+/// One creature on static ground, for code that walks a single one: a thin facade over one entity
+/// of its own registry, stepped by the locomotion systems (locomotion_systems.hpp). A crowd uses
+/// the systems directly on one registry. One fixed step runs four phases in this order:
 ///
 ///   step_control  target from input; planar position through the dynamics
 ///   step_body     height and tilt from the support points of the last step
 ///   step_legs     ground targets, gait, swings and touchdowns
 ///   solve_legs    IK of every leg for its foot target
 ///
-/// Steps allocate nothing: legs live in fixed arrays of kMaxLegs.
+/// Steps allocate nothing.
 
-#include <array>
-#include <cstdint>
+#include <memory>
 #include <span>
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
-#include "skitter/anim/gait.hpp"
-#include "skitter/anim/leg_chain.hpp"
-#include "skitter/anim/leg_fix.hpp"
-#include "skitter/anim/spider_body.hpp"
+#include "skitter/anim/creature_components.hpp"
+#include "skitter/anim/locomotion_systems.hpp"
 #include "skitter/anim/spider_config.hpp"
-#include "skitter/anim/spider_controller.hpp"
+#include "skitter/core/registry.hpp"
 #include "skitter/core/state_hash.hpp"
 #include "skitter/physics/mesh_collider.hpp"
 
 namespace skitter::anim {
 
-/// Everything a renderer needs to draw a spider: body transform and every leg's joints.
-struct SpiderPose {
-  glm::vec3 body_position{0.0f};
-  glm::quat body_orientation{1, 0, 0, 0};
-  int leg_count = 0;
-  std::array<LegChainPose, kMaxLegs> legs{};
-};
+/// The pose of one creature (kept under its first name).
+using SpiderPose = CreaturePose;
 
-/// A whole procedurally animated spider on static ground (see the file comment for a step's
+/// One procedurally animated creature on static ground (see the file comment for a step's
 /// phases).
 class Spider {
  public:
@@ -47,11 +38,14 @@ class Spider {
   /// outlive the spider. Throws std::invalid_argument for an invalid config or non-finite start.
   Spider(const SpiderConfig& config, const physics::MeshCollider& ground,
          const glm::vec3& start_position, float start_yaw = 0.0f);
+  /// The same for a shared creature definition (e.g. from a creature file).
+  Spider(const CreatureHandle& creature, const physics::MeshCollider& ground,
+         const glm::vec3& start_position, float start_yaw = 0.0f);
 
   /// Steering applied on every following step until changed (the game's WASD).
-  void set_input(const SpiderInput& input) { input_ = input; }
-  SpiderController& controller() { return controller_; }
-  const SpiderController& controller() const { return controller_; }
+  void set_input(const SpiderInput& input) { control().input = input; }
+  SpiderController& controller() { return control().controller; }
+  const SpiderController& controller() const { return control().controller; }
 
   /// One fixed step of dt seconds: all four phases. In each phase, dt <= 0 or NaN does nothing.
   void step(float dt);
@@ -65,14 +59,15 @@ class Spider {
   void set_step_settings(const StepSettings& settings);
   void set_dynamics(const DynamicsParams& position, const DynamicsParams& height,
                     const DynamicsParams& orientation);
+  /// A new definition where the creature stands (see redefine_creature).
+  void redefine(const CreatureHandle& creature);
 
-  const SpiderConfig& config() const { return config_; }
-  const SpiderBody& body() const { return body_; }
-  std::span<const LegFix> legs() const {
-    return {legs_.data(), static_cast<std::size_t>(config_.leg_count)};
-  }
-  const SpiderPose& pose() const { return pose_; }
-  const GaitCoordinator& gait() const { return gait_; }
+  const CreatureHandle& definition() const;
+  const SpiderConfig& config() const { return definition()->config; }
+  const GaitTopology& gait() const { return definition()->gait; }
+  const SpiderBody& body() const;
+  std::span<const LegFix> legs() const;
+  const SpiderPose& pose() const;
   int airborne_count() const;
   /// World-space linear velocity of the body centre.
   glm::vec3 body_velocity() const;
@@ -84,20 +79,17 @@ class Spider {
   /// True when every piece of state is finite.
   bool finite() const;
 
- private:
-  float swing_duration_for_speed(float planar_speed) const;
-  void begin_swing(LegFix& leg, float duration);
-  void retarget_swing(LegFix& leg, int index, float dt);
+  /// The registry and entity behind the facade.
+  core::Registry& registry() { return *registry_; }
+  core::Entity entity() const { return entity_; }
 
-  SpiderConfig config_;
-  const physics::MeshCollider* ground_;
-  SpiderInput input_{};
-  SpiderController controller_;
-  SpiderBody body_;
-  GaitCoordinator gait_;
-  GaitRestPolicy rest_policy_{};
-  std::array<LegFix, kMaxLegs> legs_{};
-  SpiderPose pose_{};
+ private:
+  CreatureControl& control();
+  const CreatureControl& control() const;
+
+  std::unique_ptr<core::Registry> registry_;
+  std::unique_ptr<LocomotionContext> context_;
+  core::Entity entity_{};
 };
 
 }  // namespace skitter::anim

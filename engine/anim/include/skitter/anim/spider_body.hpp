@@ -40,6 +40,7 @@ class SpiderBody {
   void update(float dt, float x, float z, const BodyAim& aim);
   void reset(const glm::vec3& position, const glm::quat& orientation);
   void set_dynamics(const DynamicsParams& height, const DynamicsParams& orientation);
+  void set_rest_height(float rest_height) { rest_height_ = rest_height; }
 
   glm::vec3 position() const { return position_; }
   glm::quat orientation() const { return orientation_.value(); }

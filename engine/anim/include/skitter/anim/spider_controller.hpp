@@ -37,6 +37,8 @@ class SpiderController {
   /// Advances the body's ground-plane position towards the target by dt seconds.
   void update(float dt);
   void set_position_dynamics(const DynamicsParams& params) { planar_.set_params(params); }
+  /// Walk, run and turn speeds from the config (already validated).
+  void set_speeds(const SpiderConfig& config);
 
   /// The target on the ground plane (y is whatever the caller gave; the body's height is
   /// SpiderBody's business).
@@ -49,7 +51,9 @@ class SpiderController {
   glm::vec2 body_planar_velocity() const { return planar_.velocity(); }
 
  private:
-  SpiderConfig config_;
+  float walk_speed_;
+  float run_speed_;
+  float turn_speed_;
   glm::vec3 target_position_;
   float target_yaw_;
   Vec2Dynamics planar_;

@@ -49,7 +49,7 @@ SpiderPose rest_pose(const SpiderConfig& config);
 
 struct SpiderRig {
   // Builds the skeleton from the config's rest pose. Throws std::invalid_argument for an invalid
-  // config.
+  // config or a leg that is not coxa, femur and tibia (the generated spider mesh's legs).
   explicit SpiderRig(const SpiderConfig& config);
 
   int leg_count = 0;

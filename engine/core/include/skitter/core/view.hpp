@@ -11,6 +11,7 @@
 
 #include "skitter/core/component_storage.hpp"
 #include "skitter/core/entity.hpp"
+#include "skitter/core/worker_pool.hpp"
 
 namespace skitter::core {
 
@@ -41,6 +42,38 @@ class View {
         fn(*std::get<ComponentStorage<Components>*>(storages_)->try_get(entity)...);
       }
     }
+  }
+
+  /// A data-parallel each: splits the candidate entities (the smallest storage's, in its dense
+  /// order) across the pool's threads and calls fn(index, Entity, Components&...) for each entity
+  /// that has them all, where index is its position among the candidates (stable while the
+  /// registry's structure does not change, e.g. for per-entity slots in a scratch buffer). fn runs
+  /// concurrently for different entities: it must touch only that entity's components and must not
+  /// change the registry's structure, not even deferred. A null pool runs on this thread.
+  template <typename Fn>
+  void each_parallel(WorkerPool* pool, Fn&& fn, std::size_t min_per_range = 16) {
+    IterationGuard guard(*registry_);
+    const std::span<const Entity> entities = smallest().entities();
+    parallel_for(
+        pool, entities.size(),
+        [&](std::size_t begin, std::size_t end) {
+          for (std::size_t i = begin; i < end; ++i) {
+            const Entity entity = entities[i];
+            if (!contains_all(entity)) continue;
+            fn(i, entity, *std::get<ComponentStorage<Components>*>(storages_)->try_get(entity)...);
+          }
+        },
+        min_per_range);
+  }
+
+  /// The entities each_parallel walks, in its index order (the smallest storage's dense order);
+  /// some may lack one of Components.
+  std::span<const Entity> candidates() const { return smallest().entities(); }
+
+  /// One of the view's components of an entity, or null.
+  template <typename Component>
+  Component* try_get(Entity entity) const {
+    return std::get<ComponentStorage<Component>*>(storages_)->try_get(entity);
   }
 
   /// Number of entities that have all of Components (walks the smallest storage).
