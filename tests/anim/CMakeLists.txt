@@ -1,5 +1,6 @@
 skitter_add_test(skitter_anim_tests
   SOURCES
+    creature_walk_test.cpp
     dynamics_batch_test.cpp
     dynamics_coefficients_test.cpp
     dynamics_params_test.cpp
