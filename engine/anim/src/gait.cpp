@@ -1,130 +1,228 @@
 #include "skitter/anim/gait.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 namespace skitter::anim {
 
-GaitCoordinator::GaitCoordinator(int leg_count) : leg_count_(leg_count) {
-  if (leg_count < kMinLegs || leg_count > kMaxLegs || leg_count % 2 != 0) {
-    throw std::invalid_argument(
-        "skitter::anim::GaitCoordinator: leg_count must be 4, 6 or 8, got " +
-        std::to_string(leg_count));
+namespace {
+
+// A leg's direction from the body centre in the ground plane, as (x, z) of body space. Doubles
+// hold the products of two floats exactly, so the comparisons below are exact.
+struct Direction {
+  double x = 0.0;
+  double z = 1.0;
+};
+
+[[noreturn]] void fail(const char* function, const std::string& what) {
+  throw std::invalid_argument(std::string("skitter::anim::") + function + ": " + what);
+}
+
+Direction direction_of(const LegLayout& leg, int index) {
+  const auto finite = [](float v) { return std::isfinite(v); };
+  if (!finite(leg.hip_local.x) || !finite(leg.hip_local.z)) {
+    fail("make_gait_topology", "leg " + std::to_string(index) + " has a non-finite hip");
   }
-  for (int leg = 0; leg < leg_count_; ++leg) {
-    int count = 0;
-    if (leg - 2 >= 0) neighbours_[leg][count++] = leg - 2;
-    if (leg + 2 < leg_count_) neighbours_[leg][count++] = leg + 2;
-    neighbours_[leg][count++] = leg ^ 1;
-    neighbour_count_[leg] = count;
+  if (leg.hip_local.x != 0.0f || leg.hip_local.z != 0.0f) {
+    return {leg.hip_local.x, leg.hip_local.z};
+  }
+  // A hip on the up axis has no direction of its own: its home point gives it one.
+  if (!finite(leg.home_local.x) || !finite(leg.home_local.z)) {
+    fail("make_gait_topology",
+         "leg " + std::to_string(index) + " has its hip at the body centre and a non-finite home");
+  }
+  if (leg.home_local.x != 0.0f || leg.home_local.z != 0.0f) {
+    return {leg.home_local.x, leg.home_local.z};
+  }
+  return {};  // hip and home both on the up axis: straight ahead
+}
+
+// 0 for angles atan2(x, z) in [0, pi) (straight ahead and the left side), 1 for [pi, 2 pi).
+int half_of(const Direction& d) {
+  return (d.x > 0.0 || (d.x == 0.0 && d.z > 0.0)) ? 0 : 1;
+}
+
+// True when a's angle atan2(x, z), taken in [0, 2 pi), is smaller than b's. Within one half the
+// sign of the cross product decides; it is exact (see Direction), so equal directions compare
+// equal however far from the centre they are.
+bool angle_less(const Direction& a, const Direction& b) {
+  const int half_a = half_of(a);
+  const int half_b = half_of(b);
+  if (half_a != half_b) return half_a < half_b;
+  return a.z * b.x - a.x * b.z > 0.0;
+}
+
+void check_topology(const GaitTopology& topology, const char* function) {
+  if (topology.leg_count < kMinLegs || topology.leg_count > kMaxLegs || topology.group_count < 2 ||
+      topology.group_count > GaitTopology::kMaxGroups) {
+    fail(function, "the topology has " + std::to_string(topology.leg_count) + " legs in " +
+                       std::to_string(topology.group_count) +
+                       " groups; build it with make_gait_topology()");
   }
 }
 
-void GaitCoordinator::check_leg(int leg) const {
-  if (leg < 0 || leg >= leg_count_) {
-    throw std::invalid_argument("skitter::anim::GaitCoordinator: leg index " + std::to_string(leg) +
-                                " outside [0, " + std::to_string(leg_count_) + ")");
+void check_leg(const GaitTopology& topology, int leg, const char* function) {
+  if (leg < 0 || leg >= topology.leg_count) {
+    fail(function, "leg index " + std::to_string(leg) + " outside [0, " +
+                       std::to_string(topology.leg_count) + ")");
   }
 }
 
-int GaitCoordinator::group_of(int leg) const {
-  check_leg(leg);
-  return (pair_of(leg) + side_of(leg)) % 2;
-}
-
-std::span<const int> GaitCoordinator::neighbours(int leg) const {
-  check_leg(leg);
-  return std::span<const int>(neighbours_[leg].data(), neighbour_count_[leg]);
-}
-
-bool GaitCoordinator::are_neighbours(int leg_a, int leg_b) const {
-  check_leg(leg_b);
-  for (int n : neighbours(leg_a)) {
-    if (n == leg_b) return true;
-  }
-  return false;
-}
-
-bool GaitCoordinator::may_lift(int leg, std::span<const bool> airborne) const {
-  check_leg(leg);
-  if (static_cast<int>(airborne.size()) != leg_count_) {
-    throw std::invalid_argument(
-        "skitter::anim::GaitCoordinator::may_lift: airborne.size() must equal leg_count");
-  }
+// may_lift() without the argument checks; `airborne` holds at least leg_count flags.
+bool lift_allowed(const GaitTopology& topology, int leg, const bool* airborne) {
   if (airborne[leg]) return false;
+  const int group = topology.group[static_cast<std::size_t>(leg)];
   int in_air = 0;
-  const int group = group_of(leg);
-  for (int other = 0; other < leg_count_; ++other) {
+  for (int other = 0; other < topology.leg_count; ++other) {
     if (!airborne[other]) continue;
     ++in_air;
-    if (group_of(other) != group) return false;  // the other group is mid-step
+    if (topology.group[static_cast<std::size_t>(other)] != group) return false;
   }
-  // Implied by the group rule (a group is half the legs) unless the caller's airborne state is
-  // already inconsistent; kept so the promise holds on its own.
-  if (in_air + 1 > max_airborne()) return false;
-  for (int n : neighbours(leg)) {
+  if (in_air + 1 > topology.max_airborne) return false;
+  // Implied by the group rule (groups colour the ring); kept so the promise holds on its own.
+  for (const int n : topology.neighbours_of(leg)) {
     if (airborne[n]) return false;
   }
   return true;
 }
 
-int GaitCoordinator::select_steps(std::span<const float> urgency, std::span<const bool> airborne,
-                                  std::span<bool> out_lift) {
-  const auto n = static_cast<std::size_t>(leg_count_);
-  if (urgency.size() != n || airborne.size() != n || out_lift.size() != n) {
-    throw std::invalid_argument(
-        "skitter::anim::GaitCoordinator::select_steps: urgency, airborne and out_lift must each "
-        "have leg_count elements");
+}  // namespace
+
+bool GaitTopology::are_neighbours(int leg_a, int leg_b) const {
+  check_leg(*this, leg_a, "GaitTopology::are_neighbours");
+  check_leg(*this, leg_b, "GaitTopology::are_neighbours");
+  for (const int n : neighbours_of(leg_a)) {
+    if (n == leg_b) return true;
+  }
+  return false;
+}
+
+GaitTopology make_gait_topology(const SpiderConfig& config) {
+  const int n = config.leg_count;
+  if (n < kMinLegs || n > kMaxLegs) {
+    fail("make_gait_topology", "leg_count must be in [" + std::to_string(kMinLegs) + ", " +
+                                   std::to_string(kMaxLegs) + "], got " + std::to_string(n));
+  }
+  const float fraction = config.gait.max_airborne_fraction;
+  if (!(fraction > 0.0f && fraction <= 0.5f)) {  // written so that NaN fails
+    fail("make_gait_topology",
+         "gait.max_airborne_fraction must be in (0, 0.5], got " + std::to_string(fraction));
+  }
+
+  GaitTopology topology;
+  topology.leg_count = n;
+  topology.max_airborne =
+      std::max(1, static_cast<int>(std::floor(static_cast<double>(n) * fraction)));  // exact
+
+  std::array<Direction, kMaxLegs> direction{};
+  for (int leg = 0; leg < n; ++leg) {
+    direction[static_cast<std::size_t>(leg)] =
+        direction_of(config.legs[static_cast<std::size_t>(leg)], leg);
+  }
+
+  // Ring: legs by angle, equal angles by index (an insertion sort over legs taken in index order
+  // is stable, so equal angles keep index order).
+  for (int leg = 0; leg < n; ++leg) {
+    int at = leg;
+    const Direction& d = direction[static_cast<std::size_t>(leg)];
+    while (at > 0 && angle_less(d, direction[static_cast<std::size_t>(topology.ring[at - 1])])) {
+      topology.ring[static_cast<std::size_t>(at)] = topology.ring[static_cast<std::size_t>(at - 1)];
+      --at;
+    }
+    topology.ring[static_cast<std::size_t>(at)] = leg;
+  }
+
+  std::array<int, kMaxLegs> position{};  // of each leg on the ring
+  for (int p = 0; p < n; ++p) position[static_cast<std::size_t>(topology.ring[p])] = p;
+
+  for (int p = 0; p < n; ++p) {
+    const auto leg = static_cast<std::size_t>(topology.ring[static_cast<std::size_t>(p)]);
+    const int before = topology.ring[static_cast<std::size_t>((p + n - 1) % n)];
+    const int after = topology.ring[static_cast<std::size_t>((p + 1) % n)];
+    topology.neighbours[leg][0] = before;
+    topology.neighbours[leg][1] = after;
+    topology.neighbour_count[leg] = before == after ? 1 : 2;  // a biped's one other leg
+  }
+
+  // Colours along the ring: alternating; an odd ring's last leg, between two legs of different
+  // colours, takes a third. Shifted cyclically so that leg 0 is in group 0.
+  const bool odd = n % 2 != 0;
+  topology.group_count = odd ? 3 : 2;
+  const auto colour = [&](int p) { return odd && p == n - 1 ? 2 : p % 2; };
+  const int shift = colour(position[0]);
+  for (int leg = 0; leg < n; ++leg) {
+    topology.group[static_cast<std::size_t>(leg)] =
+        (colour(position[static_cast<std::size_t>(leg)]) - shift + topology.group_count) %
+        topology.group_count;
+  }
+  return topology;
+}
+
+bool may_lift(const GaitTopology& topology, int leg, std::span<const bool> airborne) {
+  check_topology(topology, "may_lift");
+  check_leg(topology, leg, "may_lift");
+  if (airborne.size() != static_cast<std::size_t>(topology.leg_count)) {
+    fail("may_lift", "airborne.size() must equal leg_count (" + std::to_string(topology.leg_count) +
+                         "), got " + std::to_string(airborne.size()));
+  }
+  return lift_allowed(topology, leg, airborne.data());
+}
+
+int select_steps(const GaitTopology& topology, GaitState& state, std::span<const float> urgency,
+                 std::span<const bool> airborne, std::span<bool> out_lift) {
+  check_topology(topology, "select_steps");
+  const int n = topology.leg_count;
+  const auto size = static_cast<std::size_t>(n);
+  if (urgency.size() != size || airborne.size() != size || out_lift.size() != size) {
+    fail("select_steps", "urgency, airborne and out_lift must each have leg_count (" +
+                             std::to_string(n) + ") elements");
+  }
+  if (state.priority_group < 0 || state.priority_group >= topology.group_count) {
+    fail("select_steps", "state.priority_group " + std::to_string(state.priority_group) +
+                             " outside [0, " + std::to_string(topology.group_count) + ")");
   }
   const auto wants = [&](int leg) { return !airborne[leg] && urgency[leg] > 0.0f; };  // NaN: no
+  const auto group_of = [&](int leg) { return topology.group[static_cast<std::size_t>(leg)]; };
 
   // Working copy of who is in the air, growing as legs are chosen.
   std::array<bool, kMaxLegs> in_air{};
-  for (int leg = 0; leg < leg_count_; ++leg) {
-    in_air[leg] = airborne[leg];
+  for (int leg = 0; leg < n; ++leg) {
+    in_air[static_cast<std::size_t>(leg)] = airborne[leg];
     out_lift[leg] = false;
   }
-  const std::span<const bool> in_air_view(in_air.data(), n);
 
-  bool priority_waiting = false;
-  for (int leg = 0; leg < leg_count_; ++leg) {
-    if (group_of(leg) == priority_group_ && wants(leg)) priority_waiting = true;
-  }
-
-  int chosen = 0;
-  int lifted_group = -1;
-  for (int pass = 0; pass < 2; ++pass) {
-    const int group = pass == 0 ? priority_group_ : 1 - priority_group_;
-    if (pass == 1 && priority_waiting) break;  // the other group waits for the priority group
-    // Most urgent first, ties to the lower index: repeated selection over at most 4 legs.
-    while (true) {
-      int best = -1;
-      for (int leg = 0; leg < leg_count_; ++leg) {
-        if (group_of(leg) != group || !wants(leg) || out_lift[leg]) continue;
-        if (!may_lift(leg, in_air_view)) continue;
-        if (best < 0 || urgency[leg] > urgency[best]) best = leg;
+  // The first group around from the priority group that has a leg waiting is the only one that
+  // may start steps now, even if its legs cannot lift yet.
+  int group = -1;
+  for (int k = 0; k < topology.group_count && group < 0; ++k) {
+    const int candidate = (state.priority_group + k) % topology.group_count;
+    for (int leg = 0; leg < n; ++leg) {
+      if (group_of(leg) == candidate && wants(leg)) {
+        group = candidate;
+        break;
       }
-      if (best < 0) break;
-      out_lift[best] = true;
-      in_air[best] = true;
-      ++chosen;
-      lifted_group = group;
     }
-    if (chosen > 0) break;
   }
-  if (lifted_group >= 0) priority_group_ = 1 - lifted_group;
-  return chosen;
-}
+  if (group < 0) return 0;
 
-void GaitCoordinator::set_priority_group(int group) {
-  if (group != 0 && group != 1) {
-    throw std::invalid_argument(
-        "skitter::anim::GaitCoordinator::set_priority_group: group must "
-        "be 0 or 1, got " +
-        std::to_string(group));
+  // Most urgent first, ties to the lower index: repeated selection over at most kMaxLegs legs.
+  int chosen = 0;
+  while (true) {
+    int best = -1;
+    for (int leg = 0; leg < n; ++leg) {
+      if (group_of(leg) != group || !wants(leg) || out_lift[leg]) continue;
+      if (!lift_allowed(topology, leg, in_air.data())) continue;
+      if (best < 0 || urgency[leg] > urgency[best]) best = leg;
+    }
+    if (best < 0) break;
+    out_lift[best] = true;
+    in_air[static_cast<std::size_t>(best)] = true;
+    ++chosen;
   }
-  priority_group_ = group;
+  if (chosen > 0) state.priority_group = (group + 1) % topology.group_count;
+  return chosen;
 }
 
 bool GaitRestPolicy::valid() const {
