@@ -1,5 +1,14 @@
+# nlohmann/json reads creature files (src/creature_file.cpp only). It is header-only, so it is used
+# through its include folder, not linked: a PRIVATE link of a static library, even wrapped in
+# $<BUILD_INTERFACE:...>, lands in the build tree's export (export() keeps BUILD_INTERFACE) as
+# $<LINK_ONLY:nlohmann_json::nlohmann_json>, which consumers of the build tree could not resolve.
+# This way neither the build tree's nor the installed package needs anything extra.
+find_package(nlohmann_json 3 REQUIRED)
+
 skitter_add_module(anim
   SOURCES
+    src/creature.cpp
+    src/creature_file.cpp
     src/dynamics_batch.cpp
     src/dynamics_coefficients.cpp
     src/dynamics_params.cpp
@@ -21,6 +30,8 @@ skitter_add_module(anim
     src/two_bone_ik.cpp
   HEADERS
     include/skitter/anim.hpp
+    include/skitter/anim/creature.hpp
+    include/skitter/anim/creature_file.hpp
     include/skitter/anim/dynamics_batch.hpp
     include/skitter/anim/dynamics_coefficients.hpp
     include/skitter/anim/dynamics_params.hpp
@@ -43,3 +54,5 @@ skitter_add_module(anim
     include/skitter/anim/two_bone_ik.hpp
   PACKAGES glm
   DEPENDS skitter::core skitter::physics glm::glm)
+target_include_directories(skitter_anim SYSTEM PRIVATE
+  $<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>)

@@ -1,5 +1,6 @@
 skitter_add_test(skitter_anim_tests
   SOURCES
+    creature_file_test.cpp
     dynamics_batch_test.cpp
     dynamics_coefficients_test.cpp
     dynamics_params_test.cpp
@@ -20,6 +21,8 @@ skitter_add_test(skitter_anim_tests
     step_arc_test.cpp
     two_bone_ik_test.cpp
   DEPENDS skitter::anim)
+target_compile_definitions(skitter_anim_tests PRIVATE
+  SKITTER_CREATURES_DIR="${PROJECT_SOURCE_DIR}/assets/creatures")
 
 # Replaces the global operator new to count allocations, so it needs a binary of its own.
 skitter_add_test(skitter_anim_no_allocation_tests SOURCES spider_no_allocation_test.cpp DEPENDS skitter::anim)
