@@ -1,3 +1,8 @@
+# nlohmann/json reads creature files (src/creature_file.cpp only). It is header-only, so it is used
+# through its include folder, not linked: a PRIVATE link of a static library, even wrapped in
+# $<BUILD_INTERFACE:...>, lands in the build tree's export (export() keeps BUILD_INTERFACE) as
+# $<LINK_ONLY:nlohmann_json::nlohmann_json>, which consumers of the build tree could not resolve.
+# This way neither the build tree's nor the installed package needs anything extra.
 find_package(nlohmann_json 3 REQUIRED)
 
 skitter_add_module(anim
@@ -49,5 +54,6 @@ skitter_add_module(anim
     include/skitter/anim/step_arc.hpp
     include/skitter/anim/two_bone_ik.hpp
   PACKAGES glm
-  DEPENDS skitter::core skitter::physics glm::glm
-  PRIVATE_DEPENDS $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+  DEPENDS skitter::core skitter::physics glm::glm)
+target_include_directories(skitter_anim SYSTEM PRIVATE
+  $<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>)

@@ -1,7 +1,10 @@
 skitter_add_test(skitter_sim_tests
   SOURCES
+    crowd_command_test.cpp
     response_command_test.cpp
     walk_command_test.cpp
     walk_path_test.cpp
   DEPENDS skitter_sim_lib)
 add_dependencies(skitter_sim_tests skitter-sim)
+target_compile_definitions(skitter_sim_tests PRIVATE
+  SKITTER_CREATURES_DIR="${PROJECT_SOURCE_DIR}/assets/creatures")

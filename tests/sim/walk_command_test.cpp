@@ -144,6 +144,61 @@ TEST(WalkCommand, TraceHasOneRowPerStepAndEndsAtTheReportedBody) {
   std::filesystem::remove(trace);
 }
 
+// Every shipped creature file walks the hills and the steps within the built-in spiders' bars.
+class CreatureFileWalk
+    : public ::testing::TestWithParam<std::tuple<const char*, const char*, const char*>> {};
+
+TEST_P(CreatureFileWalk, WithinTheSpidersBars) {
+  const auto [creature, terrain, path] = GetParam();
+  const std::string file = std::string(SKITTER_CREATURES_DIR) + "/" + creature + ".json";
+  const RunResult r = run_sim("walk --creature " + file + " --terrain " + terrain + " --path " +
+                              path + " --seconds 15 --hz 50 --seed 4 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json_field(r.out, "nan"), "false");
+  EXPECT_LT(json_number(r.out, "max_planted_slide"), 1e-3) << r.out;
+  EXPECT_LE(json_number(r.out, "max_swing_fraction"), 0.5) << r.out;
+  EXPECT_GT(json_number(r.out, "leg_steps"), 20.0) << r.out;
+  EXPECT_EQ(json_number(r.out, "adjacent_swing_overlaps"), 0.0) << r.out;
+  EXPECT_LT(json_number(r.out, "foot_penetration_max"), 1e-3) << r.out;
+  EXPECT_LT(json_number(r.out, "body_height_error_max"), 0.06) << r.out;
+  EXPECT_LT(json_number(r.out, "path_error_max"), 0.15) << r.out;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    ShippedCreatures, CreatureFileWalk,
+    ::testing::Combine(::testing::Values("spider4", "spider6", "spider8", "starfish5",
+                                         "harvestman8", "fiddler6"),
+                       ::testing::Values("hills", "steps"), ::testing::Values("square")),
+    [](const auto& info) {
+      return std::string(std::get<0>(info.param)) + "_" + std::get<1>(info.param);
+    });
+
+TEST(WalkCommand, ReportsTheCreaturesLegCount) {
+  const RunResult r = run_sim("walk --creature " + std::string(SKITTER_CREATURES_DIR) +
+                              "/starfish5.json --terrain flat --path line --seconds 1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json_number(r.out, "legs"), 5.0);
+}
+
+TEST(WalkCommand, UnusableCreatureFileExitsThreeNamingFileAndKey) {
+  const std::string bad = temp_path("bad_creature.json");
+  std::ofstream(bad) << R"({"format": "skitter-creature", "version": 1, "legs": [
+    {"hip": [0.1, 0, 0], "home": [0.4, -0.26, 0], "bones": [{"length": 0.3}, {"length": -0.2}]},
+    {"hip": [-0.1, 0, 0], "home": [-0.4, -0.26, 0], "bones": [{"length": 0.3}, {"length": 0.4}]}]})";
+  for (const std::string& file : {bad, temp_path("no_such_creature.json"), temp_path("")}) {
+    const RunResult r = run_sim("walk --creature " + file + " --seconds 1 --json");
+    EXPECT_EQ(r.exit_code, 3) << file << ": " << r.err;
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  const RunResult r = run_sim("walk --creature " + bad + " --seconds 1 --json");
+  EXPECT_NE(r.err.find("bad_creature.json: /legs/0/bones/1/length: must be > 0 (got -0.2)"),
+            std::string::npos)
+      << r.err;
+  const RunResult both = run_sim("walk --legs 4 --creature " + bad + " --seconds 1 --json");
+  EXPECT_EQ(both.exit_code, 2) << both.err;
+}
+
 TEST(WalkCommand, BadArgumentsFailWithOneClearLine) {
   const std::string ok = " --seconds 1 --hz 50 --seed 1 --json";
   for (const std::string& args :

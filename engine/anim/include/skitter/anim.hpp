@@ -8,6 +8,7 @@
 
 #include "skitter/anim/creature.hpp"
 #include "skitter/anim/creature_components.hpp"
+#include "skitter/anim/creature_file.hpp"
 #include "skitter/anim/dynamics_batch.hpp"
 #include "skitter/anim/dynamics_coefficients.hpp"
 #include "skitter/anim/dynamics_params.hpp"
