@@ -1,3 +1,6 @@
+# The worker pool's threads.
+find_package(Threads REQUIRED)
+
 skitter_add_module(core
   SOURCES
     src/fixed_step_clock.cpp
@@ -5,6 +8,7 @@ skitter_add_module(core
     src/registry.cpp
     src/state_hash.cpp
     src/system_schedule.cpp
+    src/worker_pool.cpp
   HEADERS
     include/skitter/core.hpp
     include/skitter/core/component_storage.hpp
@@ -15,5 +19,7 @@ skitter_add_module(core
     include/skitter/core/state_hash.hpp
     include/skitter/core/system_schedule.hpp
     include/skitter/core/view.hpp
-  PACKAGES glm
-  DEPENDS glm::glm)
+    include/skitter/core/worker_pool.hpp
+  PACKAGES glm Threads
+  DEPENDS glm::glm
+  PRIVATE_DEPENDS Threads::Threads)

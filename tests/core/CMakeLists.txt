@@ -8,4 +8,9 @@ skitter_add_test(skitter_core_tests
     state_hash_test.cpp
     system_schedule_test.cpp
     view_test.cpp
+    worker_pool_test.cpp
   DEPENDS skitter::core)
+
+# Replaces the global operator new to count allocations, so it needs a binary of its own.
+skitter_add_test(skitter_core_no_allocation_tests
+  SOURCES worker_pool_no_allocation_test.cpp DEPENDS skitter::core)

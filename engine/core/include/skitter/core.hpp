@@ -2,7 +2,8 @@
 /// @file
 /// Everything in skitter::core, the module every other one builds on: the ECS (entities,
 /// sparse-set component storage, views, the registry, the system schedule), the fixed-step clock,
-/// math helpers and the state hash used for determinism checks. Link `skitter::core`.
+/// math helpers, the state hash used for determinism checks and the worker pool for
+/// data-parallel passes. Link `skitter::core`.
 
 #include "skitter/version.hpp"
 
@@ -14,6 +15,7 @@
 #include "skitter/core/state_hash.hpp"
 #include "skitter/core/system_schedule.hpp"
 #include "skitter/core/view.hpp"
+#include "skitter/core/worker_pool.hpp"
 
 /// The ECS, the fixed-step clock and the math the other modules share.
 namespace skitter::core {}
