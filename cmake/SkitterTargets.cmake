@@ -70,8 +70,14 @@ function(skitter_module_internal_targets name)
   set_property(TARGET skitter_${name} APPEND PROPERTY SKITTER_INTERNAL_TARGETS ${ARGN})
 endfunction()
 
+# The GoogleTest suites that exercise threads: those whose names contain Threads or WorkerPool
+# (WorkerPool, CrowdThreads, ...), in any test executable. Their tests get the ctest label
+# `threads`, which `cmake/dev.sh tsan` runs under ThreadSanitizer (`ctest -L threads`), and a
+# timeout of their own so that a deadlock fails instead of hanging.
+set(SKITTER_THREADS_TEST_FILTER "*Threads*.*:*WorkerPool*.*")
+
 # skitter_add_test(<name> SOURCES ... DEPENDS ...): one GoogleTest executable, its tests registered
-# with ctest one by one.
+# with ctest one by one (the threads suites labelled `threads`, see above).
 function(skitter_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -80,5 +86,7 @@ function(skitter_add_test name)
   target_compile_definitions(${name} PRIVATE
     SKITTER_SHARED_DIR="${SKITTER_SHARED_DIR}" SKITTER_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
   skitter_set_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${SKITTER_THREADS_TEST_FILTER}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${SKITTER_THREADS_TEST_FILTER}"
+    PROPERTIES LABELS threads TIMEOUT 120)
 endfunction()

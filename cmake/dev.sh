@@ -2,8 +2,16 @@
 # One entry point for a fresh Debian 12 machine: installs the apt packages Skitter needs,
 # configures and builds, then runs the requested job.
 #   cmake/dev.sh run    build, then run the main job: the game (headless demo without a display)
-#   cmake/dev.sh test   build, then run every test with ctest, then the glTF loader fuzzer (60 s)
+#   cmake/dev.sh test   build, then run every test with ctest, then the tsan job, then the glTF
+#                       loader fuzzer (60 s)
 #   cmake/dev.sh build  install packages, configure and build only
+#   cmake/dev.sh tsan   the threaded tests under ThreadSanitizer: a g++ -fsanitize=thread
+#                       RelWithDebInfo build in its own dir (SKITTER_TSAN_BUILD_DIR, default
+#                       build-tsan) without render, assets, tools and benchmarks, building only the
+#                       core and anim test executables (SKITTER_TSAN_TARGETS overrides the list),
+#                       then `ctest -L threads`: the tests of every GoogleTest suite whose name
+#                       contains Threads or WorkerPool (cmake/SkitterTargets.cmake labels them).
+#                       TSAN_OPTIONS gets halt_on_error=1, so a data race fails its test.
 #   cmake/dev.sh fuzz   build the glTF loader fuzzer with clang (separate build dir) and run it
 #                       for SKITTER_FUZZ_SECONDS (default 60) as the ctest assets_fuzz_smoke
 set -euo pipefail
@@ -56,6 +64,21 @@ configure_and_build() {
   cmake --build "$build" -j "$jobs"
 }
 
+# The tests labelled `threads` (suites named *Threads* or *WorkerPool*) under ThreadSanitizer, in
+# their own g++ build dir with only what the core and anim tests need. A few minutes on 2 cores.
+tsan_targets="skitter_core_tests skitter_core_no_allocation_tests skitter_anim_tests"
+run_tsan() {
+  local tsan_build=${SKITTER_TSAN_BUILD_DIR:-$root/build-tsan}
+  local targets
+  read -r -a targets <<<"${SKITTER_TSAN_TARGETS:-$tsan_targets}"
+  CXX=g++ cmake -S "$root" -B "$tsan_build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS=-fsanitize=thread -DSKITTER_BUILD_RENDER=OFF -DSKITTER_BUILD_ASSETS=OFF \
+    -DSKITTER_BUILD_TOOLS=OFF -DSKITTER_BUILD_BENCHMARKS=OFF
+  cmake --build "$tsan_build" -j "$jobs" --target "${targets[@]}"
+  TSAN_OPTIONS="${TSAN_OPTIONS:+$TSAN_OPTIONS }halt_on_error=1" \
+    ctest --test-dir "$tsan_build" -L threads -j 2 --output-on-failure --timeout 300
+}
+
 # The glTF loader's libFuzzer target, in its own clang build dir so the main build keeps its
 # compiler; runs for SKITTER_FUZZ_SECONDS (default 60) as the ctest assets_fuzz_smoke.
 run_fuzz_smoke() {
@@ -77,6 +100,7 @@ case "${1:-}" in
     configure_and_build
     install_gltf_validator
     SKITTER_REQUIRE_GLTF_VALIDATOR=1 ctest --test-dir "$build" -j 2 --output-on-failure --timeout 300
+    run_tsan
     run_fuzz_smoke
     ;;
   run)
@@ -87,12 +111,16 @@ case "${1:-}" in
     # ./skitter-frames (it says so). Arguments after `run` go to the game.
     "$build/bin/skitter" "$@"
     ;;
+  tsan)
+    install_packages
+    run_tsan
+    ;;
   fuzz)
     install_packages
     run_fuzz_smoke
     ;;
   *)
-    echo "usage: cmake/dev.sh run|test|build|fuzz" >&2
+    echo "usage: cmake/dev.sh run|test|build|tsan|fuzz" >&2
     exit 2
     ;;
 esac
