@@ -1,3 +1,4 @@
+# The worker pool's threads.
 find_package(Threads REQUIRED)
 
 skitter_add_module(core
@@ -20,4 +21,5 @@ skitter_add_module(core
     include/skitter/core/view.hpp
     include/skitter/core/worker_pool.hpp
   PACKAGES glm Threads
-  DEPENDS glm::glm Threads::Threads)
+  DEPENDS glm::glm
+  PRIVATE_DEPENDS Threads::Threads)
