@@ -63,6 +63,14 @@ GameOptions parse_game_options(const std::vector<std::string>& args) {
       o.overlay = true;
     } else if (a == "--assets") {
       o.asset_dir = value();
+    } else if (a == "--creature") {
+      const std::string& v = value();
+      if (v.empty()) throw OptionsError("--creature needs a file");
+      o.creature = v;
+    } else if (a == "--crowd") {
+      o.crowd = static_cast<int>(parse_integer(a, value(), 0, 4096));
+    } else if (a == "--threads") {
+      o.threads = static_cast<int>(parse_integer(a, value(), 0, 256));
     } else {
       throw OptionsError("unknown argument '" + a + "'");
     }

@@ -1,6 +1,7 @@
 // skitter: the game. A robot spider the player steers over uneven ground, in a window or headless.
 //   skitter [--headless] [--frames N] [--size WxH] [--out-dir DIR] [--demo] [--script FILE]
 //           [--legs N] [--seed K] [--validate] [--overlay] [--assets DIR]
+//           [--creature FILE] [--crowd N] [--threads T]
 // With no display and no flags it says so and renders the demo headless.
 
 #include <cstdlib>
@@ -9,17 +10,20 @@
 #include <string>
 #include <vector>
 
+#include "exit_codes.hpp"
 #include "game_app.hpp"
 #include "game_options.hpp"
 #include "game_session.hpp"
 #include "input_script.hpp"
+#include "skitter/anim/creature_file.hpp"
 
 namespace {
 
 constexpr const char* kUsage =
     "usage: skitter [--headless] [--frames N] [--size WxH] [--out-dir DIR] [--demo] [--script "
     "FILE]\n"
-    "               [--legs 4|6|8] [--seed K] [--validate] [--overlay] [--assets DIR]\n";
+    "               [--legs 4|6|8] [--seed K] [--validate] [--overlay] [--assets DIR]\n"
+    "               [--creature FILE] [--crowd 0..4096] [--threads T]\n";
 
 bool have_display() {
   const char* x = std::getenv("DISPLAY");
@@ -58,7 +62,10 @@ int main(int argc, char** argv) {
     return 3;
   } catch (const AssetError& e) {
     std::cerr << "skitter: " << e.what() << "\n";
-    return 3;
+    return kExitBadInput;
+  } catch (const skitter::anim::CreatureFileError& e) {
+    std::cerr << "skitter: " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "skitter: " << e.what() << "\n";
     return 1;

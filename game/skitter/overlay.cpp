@@ -27,7 +27,6 @@ Tuning clamp_tuning(const Tuning& in) {
   t.step.height = clamp_finite(in.step.height, R::kHeightMin, R::kHeightMax);
   t.step.duration = clamp_finite(in.step.duration, R::kDurationMin, R::kDurationMax);
   t.step.min_duration = std::min(t.step.min_duration, t.step.duration);
-  t.step.rest_tolerance = std::min(t.step.rest_tolerance, 0.5f * t.step.threshold);
   t.legs = in.legs <= 4 ? 4 : in.legs <= 6 ? 6 : 8;
   return t;
 }
@@ -51,7 +50,7 @@ void Overlay::sample(const GameSession& session) {
   }
   const auto axis = static_cast<glm::length_t>(axis_);
   history_.record(session.simulated_seconds(), session.target_position()[axis],
-                  session.spider().pose().body_position[axis]);
+                  session.pose().body_position[axis]);
 }
 
 void Overlay::build(GameSession& session, const OverlayStats& stats) {
@@ -63,6 +62,13 @@ void Overlay::build(GameSession& session, const OverlayStats& stats) {
   if (!ImGui::Begin("Skitter (F1)", nullptr, ImGuiWindowFlags_NoSavedSettings)) {
     ImGui::End();
     return;
+  }
+  if (!session.creature_error().empty()) {
+    // A broken edit of the creature file: the old creature walks on until a good edit arrives.
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.35f, 0.3f, 1.0f));
+    ImGui::TextWrapped("creature file not applied:\n%s", session.creature_error().c_str());
+    ImGui::PopStyleColor();
+    ImGui::Separator();
   }
   const Tuning before = session.tuning();
   Tuning t = before;
@@ -76,14 +82,21 @@ void Overlay::build(GameSession& session, const OverlayStats& stats) {
                      "%.2f");
   ImGui::SliderFloat("height (m)", &t.step.height, R::kHeightMin, R::kHeightMax, "%.2f");
   ImGui::SliderFloat("duration (s)", &t.step.duration, R::kDurationMin, R::kDurationMax, "%.2f");
-  ImGui::TextUnformatted("legs");
-  for (const int legs : {4, 6, 8}) {
-    ImGui::SameLine();
-    char label[8];
-    std::snprintf(label, sizeof label, "%d", legs);
-    if (ImGui::RadioButton(label, t.legs == legs)) t.legs = legs;
+  if (session.creature_file()) {
+    // The creature file decides the legs; its edits are re-applied as they are saved.
+    ImGui::Text("creature: %s (%d legs)", session.creature_file()->filename().string().c_str(),
+                session.config().leg_count);
+  } else {
+    ImGui::TextUnformatted("legs");
+    for (const int legs : {4, 6, 8}) {
+      ImGui::SameLine();
+      char label[8];
+      std::snprintf(label, sizeof label, "%d", legs);
+      if (ImGui::RadioButton(label, t.legs == legs)) t.legs = legs;
+    }
   }
-  const Tuning clamped = clamp_tuning(t);  // Ctrl+click typing can leave a slider's range
+  Tuning clamped = clamp_tuning(t);  // Ctrl+click typing can leave a slider's range
+  if (session.creature_file()) clamped.legs = before.legs;
   if (clamped.body.frequency_hz != before.body.frequency_hz ||
       clamped.body.damping != before.body.damping ||
       clamped.body.response != before.body.response ||
@@ -140,6 +153,9 @@ void Overlay::build(GameSession& session, const OverlayStats& stats) {
   } else {
     ImGui::Text("frame %.2f ms simulated, fixed steps %d", stats.frame_ms, stats.fixed_steps);
     ImGui::TextUnformatted("(headless: no wall-clock times)");
+  }
+  if (session.creature_count() > 1) {
+    ImGui::Text("%d creatures, %d threads", session.creature_count(), session.thread_count());
   }
   ImGui::End();
 }

@@ -25,7 +25,8 @@ struct TuningRanges {
 
 // Clamps every slider field into TuningRanges (NaN goes to the range's low end), snaps the leg
 // count to 4, 6 or 8, and keeps the fields the sliders do not show consistent with them
-// (min_duration <= duration, rest_tolerance < threshold).
+// (min_duration <= duration; GameSession::apply_tuning keeps the gait's rest_tolerance below the
+// threshold).
 Tuning clamp_tuning(const Tuning& tuning);
 
 // What the timings line shows. `wall_clock` false (headless) hides measured times, which would

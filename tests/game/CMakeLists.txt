@@ -13,12 +13,23 @@ endif()
 skitter_add_test(skitter_game_render_tests
   SOURCES
     contact_sheet_test.cpp
+    creature_session_test.cpp
     game_session_test.cpp
     overlay_test.cpp
     world_scene_test.cpp
   DEPENDS skitter_game_render)
 target_include_directories(skitter_game_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
 target_compile_definitions(skitter_game_render_tests PRIVATE
+  SKITTER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+  SKITTER_CREATURES_DIR="${PROJECT_SOURCE_DIR}/assets/creatures")
+
+# A warmed-up session with a crowd allocates nothing per frame. Replaces the global operator new
+# to count allocations, so it needs a binary of its own.
+skitter_add_test(skitter_game_no_allocation_tests SOURCES game_no_allocation_test.cpp
+  DEPENDS skitter_game_render)
+target_include_directories(skitter_game_no_allocation_tests PRIVATE
+  ${PROJECT_SOURCE_DIR}/tests/render)
+target_compile_definitions(skitter_game_no_allocation_tests PRIVATE
   SKITTER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 
 # The game binary run as a user would.

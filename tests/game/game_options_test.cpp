@@ -22,6 +22,27 @@ TEST(GameOptions, ParsesEveryOption) {
   EXPECT_EQ(o.asset_dir, std::filesystem::path("a"));
 }
 
+TEST(GameOptions, ParsesCreatureCrowdAndThreads) {
+  const GameOptions o =
+      parse_game_options({"--creature", "c/starfish5.json", "--crowd", "16", "--threads", "3"});
+  EXPECT_EQ(o.creature, std::filesystem::path("c/starfish5.json"));
+  EXPECT_EQ(o.crowd, 16);
+  EXPECT_EQ(o.threads, 3);
+  const GameOptions d = parse_game_options({});
+  EXPECT_FALSE(d.creature);
+  EXPECT_EQ(d.crowd, 0);
+  EXPECT_EQ(d.threads, 0);
+  EXPECT_EQ(parse_game_options({"--crowd", "4096"}).crowd, 4096);
+  for (const std::vector<std::string>& args :
+       std::vector<std::vector<std::string>>{{"--crowd", "4097"},
+                                             {"--crowd", "-1"},
+                                             {"--threads", "257"},
+                                             {"--creature"},
+                                             {"--creature", ""}}) {
+    EXPECT_THROW(parse_game_options(args), OptionsError) << args[0];
+  }
+}
+
 TEST(GameOptions, RejectsBadArgumentsNamingThem) {
   const std::vector<std::vector<std::string>> bad = {
       {"--frames", "0"}, {"--frames", "x"},          {"--size", "10x10"}, {"--size", "640"},

@@ -15,6 +15,17 @@
 namespace skitter::game {
 namespace {
 
+// The built-in spider's session config.
+GameConfig spider_config(int legs, std::uint64_t seed, const std::filesystem::path& assets,
+                         bool demo) {
+  GameConfig c;
+  c.legs = legs;
+  c.seed = seed;
+  c.asset_dir = assets;
+  c.demo = demo;
+  return c;
+}
+
 class GameSessionTest : public render::testing::RenderTest {
  protected:
   void TearDown() override {
@@ -38,15 +49,16 @@ class GameSessionTest : public render::testing::RenderTest {
 };
 
 TEST_F(GameSessionTest, SwitchingLegCountsUploadsEachSpiderOnce) {
-  session = std::make_unique<GameSession>(*renderer, GameConfig{4, 1, SKITTER_ASSETS_DIR, false});
+  session =
+      std::make_unique<GameSession>(*renderer, spider_config(4, 1, SKITTER_ASSETS_DIR, false));
   const render::ResourceCounts four = renderer->resource_counts();
   set_legs(6);
-  EXPECT_EQ(session->spider().config().leg_count, 6);
+  EXPECT_EQ(session->config().leg_count, 6);
   const render::ResourceCounts four_and_six = renderer->resource_counts();
   EXPECT_GT(four_and_six.meshes, four.meshes);
   for (int legs : {4, 6, 4, 6}) {
     set_legs(legs);
-    EXPECT_EQ(session->spider().config().leg_count, legs);
+    EXPECT_EQ(session->config().leg_count, legs);
     EXPECT_EQ(renderer->resource_counts(), four_and_six) << "after switching to " << legs;
   }
   expect_draws();
@@ -59,14 +71,14 @@ TEST_F(GameSessionTest, AFailedSwitchKeepsTheSpiderThatWasThere) {
   std::filesystem::copy_file(std::string(SKITTER_ASSETS_DIR) + "/spider_4legs.glb",
                              dir / "spider_4legs.glb",
                              std::filesystem::copy_options::overwrite_existing);
-  session = std::make_unique<GameSession>(*renderer, GameConfig{4, 1, dir, false});
+  session = std::make_unique<GameSession>(*renderer, spider_config(4, 1, dir, false));
   try {
     set_legs(6);
     FAIL() << "switching to a missing spider_6legs.glb did not throw";
   } catch (const AssetError& e) {
     EXPECT_NE(std::string(e.what()).find("spider_6legs.glb"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(session->spider().config().leg_count, 4);
+  EXPECT_EQ(session->config().leg_count, 4);
   expect_draws();
   session.reset();
   std::filesystem::remove_all(dir);

@@ -72,9 +72,9 @@ TEST(ClampTuning, ValuesBelowTheRangesGoToTheLowerEndsAndStayConsistent) {
   EXPECT_EQ(out.step.height, 0.0f);
   EXPECT_EQ(out.step.duration, 0.1f);
   // The default min_duration 0.14 s exceeds the shortest duration 0.1 s: it follows it down, and
-  // the rest tolerance (default 0.03 m) stays below the 0.05 m threshold.
+  // the gait's rest tolerance (default 0.03 m) stays below the 0.05 m threshold.
   EXPECT_EQ(out.step.min_duration, 0.1f);
-  EXPECT_LT(out.step.rest_tolerance, out.step.threshold);
+  EXPECT_LT(skitter::anim::GaitSettings{}.rest_tolerance, out.step.threshold);
   EXPECT_EQ(out.legs, 4);
   expect_accepted_by_spider(out);
 }

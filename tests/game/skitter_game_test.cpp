@@ -285,6 +285,10 @@ TEST(SkitterGame, BadInputIsOneClearLineAndAnExitCodeBelow128) {
        "bad.script:2: unknown event 'jump'"},
       {"--headless --frames 1 --script /nonexistent.script" + out, 3, "/nonexistent.script"},
       {"--headless --frames 1 --assets /nonexistent" + out, 3, "/nonexistent/spider_4legs.glb"},
+      {"--headless --frames 1 --creature /nonexistent.json" + out, 3, "/nonexistent.json"},
+      {"--headless --frames 1 --creature '" + bad_script + "'" + out, 3, "bad.script"},
+      {"--crowd 5000", 2, "--crowd"},
+      {"--threads -1", 2, "--threads"},
   };
   for (const Case& c : cases) {
     const ProcessResult r = run_tool("skitter", c.args);

@@ -1,0 +1,56 @@
+// A warmed-up GameSession with a crowd allocates nothing on the C++ heap per frame: the fixed steps
+// (the locomotion systems on the worker pool, the crowd's wandering and pose history) and filling
+// the scene (every crowd member's joints into a reused Scene). This executable replaces the global
+// operator new to count allocations, so it is its own test binary.
+
+#include <gtest/gtest.h>
+
+#include "allocation_counter.hpp"
+
+#include "game_session.hpp"
+#include "skitter/render/device.hpp"
+#include "skitter/render/renderer.hpp"
+
+namespace skitter::game {
+namespace {
+
+// The built-in spider's session config.
+GameConfig spider_config(int legs, std::uint64_t seed, const std::filesystem::path& assets,
+                         bool demo) {
+  GameConfig c;
+  c.legs = legs;
+  c.seed = seed;
+  c.asset_dir = assets;
+  c.demo = demo;
+  return c;
+}
+
+TEST(GameNoAllocation, AWarmedUpCrowdStepsAndFillsTheSceneWithoutAllocating) {
+  render::ValidationCounter counter;
+  render::Device device({.validation = false, .validation_counter = &counter});
+  render::Renderer renderer(device);
+  GameConfig config = spider_config(6, 1, SKITTER_ASSETS_DIR, true);
+  config.crowd = 32;
+  config.threads = 2;
+  GameSession session(renderer, config);
+  InputState input;
+  render::Scene scene;
+  auto frame = [&] {
+    session.update(1.0 / 30.0, input);
+    scene.clear();
+    session.fill_scene(scene, 1.5f, true);
+  };
+  for (int i = 0; i < 30; ++i) frame();
+  const long before = skitter::testing::allocation_count();
+  int steps = 0;
+  for (int i = 0; i < 60; ++i) {
+    steps += session.update(1.0 / 30.0, input);
+    scene.clear();
+    session.fill_scene(scene, 1.5f, true);
+  }
+  EXPECT_EQ(skitter::testing::allocation_count() - before, 0);
+  EXPECT_GT(steps, 0);
+}
+
+}  // namespace
+}  // namespace skitter::game
