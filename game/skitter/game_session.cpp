@@ -105,15 +105,24 @@ bool rig_supports(const anim::SpiderConfig& config) {
   return true;
 }
 
+namespace {
+
+// Equal body size and legs: the same mesh and rig fit both.
+bool same_layout(const anim::SpiderConfig& a, const anim::SpiderConfig& b) {
+  if (a.leg_count != b.leg_count || a.body_radius != b.body_radius) return false;
+  for (int i = 0; i < a.leg_count; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (!same_leg(a.legs[k], b.legs[k])) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 bool uses_builtin_spider_mesh(const anim::SpiderConfig& config) {
   if (config.leg_count != 4 && config.leg_count != 6 && config.leg_count != 8) return false;
   const anim::SpiderConfig builtin = anim::default_spider_config(config.leg_count);
-  if (config.body_radius != builtin.body_radius) return false;
-  for (int i = 0; i < config.leg_count; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    if (!same_leg(config.legs[k], builtin.legs[k])) return false;
-  }
-  return true;
+  return same_layout(config, builtin);
 }
 
 GameSession::GameSession(render::Renderer& renderer, const GameConfig& config)
@@ -313,10 +322,14 @@ GameSession::CreatureStamp GameSession::stamp_creature_file() const {
 }
 
 void GameSession::redefine_player(const anim::CreatureHandle& definition) {
-  Drawing drawing = make_drawing(definition->config);  // may throw: before anything changes
+  // A new mesh only when the body or the legs changed (the renderer frees nothing before it is
+  // destroyed, so an edit of, say, the walk speed must not upload the creature again).
+  const bool new_mesh = !same_layout(definition->config, config());
+  Drawing drawing;
+  if (new_mesh) drawing = make_drawing(definition->config);  // may throw: before anything changes
   const int old_legs = pose().leg_count;
   anim::redefine_creature(registry_, player_, definition, collider_);
-  player_drawing_ = std::move(drawing);
+  if (new_mesh) player_drawing_ = std::move(drawing);
   if (pose().leg_count != old_legs) previous_pose_ = shown_pose_ = pose();
 }
 

@@ -110,6 +110,17 @@ TEST_F(CreatureSessionTest, AStarfishFromACreatureFileWalksAndDraws) {
   const render::Scene scene = draw();
   EXPECT_GE(skinned_instances(scene), 1u);  // the generated, rigged mesh
   EXPECT_TRUE(session->creature_error().empty());
+  // An edit that keeps body and legs reuses the generated mesh: nothing is uploaded again.
+  const render::ResourceCounts uploaded = renderer->resource_counts();
+  const std::filesystem::path file = dir / "starfish5.json";
+  anim::SpiderConfig edited = session->config();
+  edited.walk_speed += 0.2f;
+  rewrite(file, anim::creature_to_json(*anim::make_creature(edited, session->creature().name)));
+  run_frames(10);
+  EXPECT_EQ(session->creature_reloads(), 1);
+  EXPECT_FLOAT_EQ(session->config().walk_speed, edited.walk_speed);
+  EXPECT_EQ(renderer->resource_counts(), uploaded);
+  draw();
 }
 
 TEST_F(CreatureSessionTest, FourBoneLegsWalkWithABodyMeshAndLegLines) {
