@@ -175,7 +175,7 @@ TEST_P(SpiderMeshTest, SkinningABentKneeMovesOnlyThatLeg) {
     if (v.joints[0] >= anim::rig_leg_joint(1, anim::LegJoint::coxa) || v.joints[0] < 2) {
       EXPECT_NEAR(glm::length(p - v.position), 0.0f, 1e-6f);
     } else if (v.joints[0] == tibia && v.weights[0] == 1.0f) {
-      EXPECT_NEAR(glm::length(p - pose.legs[0].knee), glm::length(v.position - bind_knee), 1e-5f);
+      EXPECT_NEAR(glm::length(p - pose.legs[0].joints[2]), glm::length(v.position - bind_knee), 1e-5f);
       if (glm::length(p - v.position) > 0.05f) ++moved_tibia;
     }
   }

@@ -48,12 +48,15 @@ void BM_Fabrik4Bones(benchmark::State& state) {
 BENCHMARK(BM_Fabrik4Bones);
 
 void BM_GaitSelect8Legs(benchmark::State& state) {
-  skitter::anim::GaitCoordinator gait(8);
+  const skitter::anim::GaitTopology gait =
+      skitter::anim::make_gait_topology(skitter::anim::default_spider_config(8));
+  skitter::anim::GaitState state_of_gait;
   const std::array<float, 8> urgency = {0.1f, 0.3f, 0.2f, 0.05f, 0.4f, 0.0f, 0.2f, 0.1f};
   std::array<bool, 8> airborne{};
   std::array<bool, 8> lift{};
   for (auto _ : state) {
-    benchmark::DoNotOptimize(gait.select_steps(urgency, airborne, lift));
+    benchmark::DoNotOptimize(
+        skitter::anim::select_steps(gait, state_of_gait, urgency, airborne, lift));
     benchmark::DoNotOptimize(lift);
   }
 }

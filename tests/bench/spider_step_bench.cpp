@@ -1,41 +1,52 @@
-// The cost of one fixed step (all four spider systems) for 1, 64 and 1024 eight-legged spiders
-// walking over hills, through the ECS schedule the game uses.
+// The cost of one fixed step (all four locomotion systems) for crowds of 1, 64, 1,024 and 10,000
+// eight-legged spiders walking over hills, on 1 and 2 threads, through the schedule the game and
+// `skitter-sim crowd` use.
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
-#include "skitter/anim/spider_systems.hpp"
+#include "skitter/anim/locomotion_systems.hpp"
 #include "skitter/physics/terrain.hpp"
 
 namespace {
 
 using namespace skitter;
 
+// Hills big enough for 10,000 spiders at 2.5 m spacing (250 m, 0.5 m cells).
 const physics::MeshCollider& HillsGround() {
-  static const auto ground = std::make_unique<physics::MeshCollider>(
-      physics::Heightfield(physics::TerrainDesc::hills(1)).to_mesh());
+  static const auto ground = [] {
+    physics::TerrainDesc desc = physics::TerrainDesc::hills(1);
+    desc.size = 256.0f;
+    desc.cells_per_side = 512;
+    return std::make_unique<physics::MeshCollider>(physics::Heightfield(desc).to_mesh());
+  }();
   return *ground;
 }
 
-void BM_SpiderFixedStep(benchmark::State& state) {
+void BM_CrowdFixedStep(benchmark::State& state) {
   const int spiders = static_cast<int>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
   const physics::MeshCollider& ground = HillsGround();
-  const anim::SpiderConfig config = anim::default_spider_config(8);
+  const anim::CreatureHandle spider = anim::make_creature(anim::default_spider_config(8));
   core::Registry registry;
+  core::WorkerPool pool(threads);
+  anim::LocomotionContext context{&ground, &pool, {}};
   core::SystemSchedule schedule;
-  anim::add_spider_systems(schedule);
+  anim::add_locomotion_systems(schedule, context);
   const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(spiders))));
+  const float spacing = std::min(2.5f, 240.0f / static_cast<float>(side));
   for (int i = 0; i < spiders; ++i) {
-    // A grid inside the 64 m terrain; each spider walks its own small circle, so a long run never
-    // leaves the ground.
-    const float x = -24.0f + 48.0f * static_cast<float>(i % side) / static_cast<float>(side);
-    const float z = -24.0f + 48.0f * static_cast<float>(i / side) / static_cast<float>(side);
+    // A grid on the terrain; each spider walks its own small circle, so a long run never leaves
+    // the ground.
+    const float x = spacing * (static_cast<float>(i % side) - 0.5f * static_cast<float>(side));
+    const float z = spacing * (static_cast<float>(i / side) - 0.5f * static_cast<float>(side));
     const core::Entity e =
-        anim::spawn_spider(registry, config, ground, glm::vec3(x, 0, z), 0.1f * i);
-    registry.get<anim::Spider>(e).set_input(
-        anim::SpiderInput{1.0f, 0.0f, 0.3f + 0.05f * static_cast<float>(i % 5), false});
+        anim::spawn_creature(registry, spider, ground, glm::vec3(x, 0, z), 0.1f * i);
+    registry.get<anim::CreatureControl>(e).input =
+        anim::SpiderInput{1.0f, 0.0f, 0.3f + 0.05f * static_cast<float>(i % 5), false};
   }
   for (int i = 0; i < 50; ++i) schedule.run(registry, 0.02);  // warm up into a steady gait
   for (auto _ : state) {
@@ -43,11 +54,14 @@ void BM_SpiderFixedStep(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(state.iterations() * spiders);
-  // Seconds per spider step (printed with an SI prefix, e.g. "4.1u" for 4.1 microseconds).
+  // Seconds per spider step (printed with an SI prefix, e.g. "2.1u" for 2.1 microseconds).
   state.counters["time_per_spider"] =
       benchmark::Counter(static_cast<double>(state.iterations()) * spiders,
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_SpiderFixedStep)->Arg(1)->Arg(64)->Arg(1024)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CrowdFixedStep)
+    ->ArgsProduct({{1, 64, 1024, 10000}, {1, 2}})
+    ->ArgNames({"spiders", "threads"})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

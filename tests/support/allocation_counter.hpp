@@ -15,13 +15,14 @@ inline long allocation_count() {
 }
 }  // namespace skitter::testing
 
-void* operator new(std::size_t size) {
+// None of these is inlined: where g++ inlines one side (e.g. -O2 -fsanitize=thread, or -O3) it
+// sees malloc's result reach operator delete, or operator new's reach std::free, and warns
+// -Wmismatched-new-delete.
+[[gnu::noinline]] void* operator new(std::size_t size) {
   skitter::testing::g_allocations.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
-// Not inlined: where g++ inlines them (e.g. -O2 -fsanitize=thread) it sees operator new's result
-// reach std::free and warns -Wmismatched-new-delete.
 [[gnu::noinline]] void operator delete(void* p) noexcept {
   std::free(p);
 }

@@ -1,5 +1,6 @@
 #include "skitter/physics/bvh.hpp"
 
+#include <stdexcept>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -695,6 +696,14 @@ std::optional<RayHit> Bvh::closest_hit(const Ray& ray, const RayCastOptions& opt
 
 bool Bvh::any_hit(const Ray& ray, const RayCastOptions& options) const {
   return traverse<true>(ray, options, nullptr);
+}
+
+void Bvh::closest_hits(std::span<const Ray> rays, std::span<std::optional<RayHit>> out,
+                       const RayCastOptions& options) const {
+  if (out.size() != rays.size()) {
+    throw std::invalid_argument("skitter::physics::Bvh::closest_hits: out.size() != rays.size()");
+  }
+  for (std::size_t i = 0; i < rays.size(); ++i) out[i] = closest_hit(rays[i], options);
 }
 
 }  // namespace skitter::physics

@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -45,6 +46,10 @@ class Bvh {
 
   /// The nearest hit within [0, ray.max_distance], or nullopt.
   std::optional<RayHit> closest_hit(const Ray& ray, const RayCastOptions& options = {}) const;
+  /// A batch of closest_hit casts: out[i] is exactly closest_hit(rays[i], options). Throws
+  /// std::invalid_argument when out.size() != rays.size(). Allocates nothing.
+  void closest_hits(std::span<const Ray> rays, std::span<std::optional<RayHit>> out,
+                    const RayCastOptions& options = {}) const;
   /// Whether any triangle is hit within [0, ray.max_distance]; stops at the first one found.
   bool any_hit(const Ray& ray, const RayCastOptions& options = {}) const;
 

@@ -3,6 +3,7 @@
 /// A triangle mesh together with its BVH: the static world the legs ray-cast against.
 
 #include <optional>
+#include <span>
 
 #include "skitter/physics/bvh.hpp"
 #include "skitter/physics/ray.hpp"
@@ -21,6 +22,11 @@ class MeshCollider {
 
   std::optional<RayHit> closest_hit(const Ray& ray, const RayCastOptions& options = {}) const {
     return bvh_.closest_hit(ray, options);
+  }
+  /// Batched closest_hit casts (Bvh::closest_hits).
+  void closest_hits(std::span<const Ray> rays, std::span<std::optional<RayHit>> out,
+                    const RayCastOptions& options = {}) const {
+    bvh_.closest_hits(rays, out, options);
   }
   bool any_hit(const Ray& ray, const RayCastOptions& options = {}) const {
     return bvh_.any_hit(ray, options);
