@@ -23,7 +23,7 @@ jobs=$(nproc 2>/dev/null || echo 2)
 packages=(
   cmake ninja-build g++ pkg-config
   libglm-dev libgtest-dev libgmock-dev libbenchmark-dev libembree-dev
-  libtinygltf-dev libstb-dev nlohmann-json3-dev clang nodejs
+  libtinygltf-dev libstb-dev nlohmann-json3-dev clang libclang-rt-14-dev nodejs
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools libglfw3-dev
   xvfb xauth openbox
   libimgui-dev
