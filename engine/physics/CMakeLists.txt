@@ -1,6 +1,7 @@
 skitter_add_module(physics
   SOURCES
     src/bvh.cpp
+    src/bvh_traverse.cpp
     src/mesh_collider.cpp
     src/terrain.cpp
     src/triangle_mesh.cpp

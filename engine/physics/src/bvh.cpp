@@ -1,3 +1,6 @@
+// Bvh::build: binned SAH over a binary tree, then collapsed into 4-wide nodes. The queries are in
+// bvh_traverse.cpp.
+
 #include "skitter/physics/bvh.hpp"
 
 #include <algorithm>
@@ -13,17 +16,11 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
-#include "skitter/core/math.hpp"
-
 namespace skitter::physics {
 
 namespace {
 
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
-
-// Slab distances are widened by a few ulps so that float rounding cannot make a ray that grazes a
-// box face (a ray along a flat terrain's edge, say) miss the box while it hits a triangle inside.
-constexpr float kSlabFarScale = 1.0f + 4.0f * std::numeric_limits<float>::epsilon();
 
 // Node boxes are padded outward a little: a ray lying exactly in a box face (a downward ray along
 // the terrain's border, whose zero direction components become tiny ones) stays inside the slab,
@@ -36,13 +33,6 @@ inline float pad_down(float v) {
 inline float pad_up(float v) {
   return v + (std::fabs(v) * kBoxPadRelative + kBoxPadAbsolute);
 }
-
-// Directions below this length are "no direction": no hit.
-constexpr float kMinDirectionLength = 1e-20f;
-
-// A direction component this small is replaced by a signed tiny value before inverting, so the
-// inverse is finite and the slab test never computes 0 * inf.
-constexpr float kMinInverseComponent = 1e-20f;
 
 // SAH costs, relative: one node traversal vs one triangle test.
 constexpr float kTraversalCost = 1.0f;
@@ -266,90 +256,6 @@ Box bounds_of(const PrimRef* prims, std::uint32_t begin, std::uint32_t end, Box*
   return bounds;
 }
 
-// Everything a query needs about its ray, computed once.
-struct PreparedRay {
-  glm::vec3 origin;
-  glm::vec3 direction;
-  glm::vec3 inverse_direction;
-  float max_distance;
-  // Watertight test (Woop, Benthin, Wald 2013): axis permutation and shear.
-  int kx, ky, kz;
-  float shear_x, shear_y, shear_z;
-};
-
-bool prepare(const Ray& ray, PreparedRay* out) {
-  if (!core::is_finite(ray.origin)) return false;
-  if (std::isnan(ray.max_distance) || ray.max_distance < 0.0f) return false;
-  // Scale by the largest component first, so huge finite directions normalise too.
-  const glm::vec3 abs_dir = glm::abs(ray.direction);
-  const float largest = std::max(abs_dir.x, std::max(abs_dir.y, abs_dir.z));
-  if (!core::is_finite(ray.direction) || !(largest > kMinDirectionLength)) return false;
-  const glm::vec3 dir = glm::normalize(ray.direction / largest);
-  out->origin = ray.origin;
-  out->direction = dir;
-  out->max_distance = ray.max_distance;
-  for (int axis = 0; axis < 3; ++axis) {
-    const float d = std::fabs(dir[axis]) < kMinInverseComponent
-                        ? std::copysign(kMinInverseComponent, dir[axis])
-                        : dir[axis];
-    out->inverse_direction[axis] = 1.0f / d;
-  }
-  const glm::vec3 a = glm::abs(dir);
-  int kz = (a.x > a.y) ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
-  int kx = (kz + 1) % 3;
-  int ky = (kx + 1) % 3;
-  if (dir[kz] < 0.0f) std::swap(kx, ky);  // keeps the winding, so det > 0 means a front face
-  out->kx = kx;
-  out->ky = ky;
-  out->kz = kz;
-  out->shear_x = dir[kx] / dir[kz];
-  out->shear_y = dir[ky] / dir[kz];
-  out->shear_z = 1.0f / dir[kz];
-  return true;
-}
-
-// Watertight ray/triangle test. Returns the distance in [0, t_max] or a negative value on a miss.
-// Edges are inclusive (u, v or w exactly 0 counts as inside); exact zeros are recomputed in double
-// precision, as the paper does, so a ray through a shared edge is decided consistently.
-template <int kX, int kY, int kZ>
-inline float intersect_triangle(const PreparedRay& r, const glm::vec3& a, const glm::vec3& b,
-                                const glm::vec3& c, float t_max, bool hit_back_faces) {
-  const glm::vec3 pa = a - r.origin;
-  const glm::vec3 pb = b - r.origin;
-  const glm::vec3 pc = c - r.origin;
-  const float ax = pa[kX] - r.shear_x * pa[kZ];
-  const float ay = pa[kY] - r.shear_y * pa[kZ];
-  const float bx = pb[kX] - r.shear_x * pb[kZ];
-  const float by = pb[kY] - r.shear_y * pb[kZ];
-  const float cx = pc[kX] - r.shear_x * pc[kZ];
-  const float cy = pc[kY] - r.shear_y * pc[kZ];
-  float u = cx * by - cy * bx;
-  float v = ax * cy - ay * cx;
-  float w = bx * ay - by * ax;
-  if (u == 0.0f || v == 0.0f || w == 0.0f) {
-    u = static_cast<float>(static_cast<double>(cx) * by - static_cast<double>(cy) * bx);
-    v = static_cast<float>(static_cast<double>(ax) * cy - static_cast<double>(ay) * cx);
-    w = static_cast<float>(static_cast<double>(bx) * ay - static_cast<double>(by) * ax);
-  }
-  const bool any_negative = u < 0.0f || v < 0.0f || w < 0.0f;
-  const bool any_positive = u > 0.0f || v > 0.0f || w > 0.0f;
-  if (any_negative && any_positive) return -1.0f;
-  const float det = u + v + w;
-  if (det == 0.0f) return -1.0f;  // in the triangle's plane, or degenerate
-  if (det < 0.0f && !hit_back_faces) return -1.0f;
-  const float az = r.shear_z * pa[kZ];
-  const float bz = r.shear_z * pb[kZ];
-  const float cz = r.shear_z * pc[kZ];
-  const float t_scaled = u * az + v * bz + w * cz;
-  if (det > 0.0f) {
-    if (t_scaled < 0.0f || t_scaled > t_max * det) return -1.0f;
-  } else {
-    if (t_scaled > 0.0f || t_scaled < t_max * det) return -1.0f;
-  }
-  const float t = t_scaled / det;
-  return t <= t_max ? t : -1.0f;
-}
-
 }  // namespace
 
 namespace {
@@ -530,171 +436,6 @@ Bvh Bvh::build(const TriangleMesh& mesh) {
     bvh.triangle_ids_.push_back(p.id);
   }
   return bvh;
-}
-
-namespace {
-
-// The traversal loop, compiled once per axis permutation of the watertight test so that the
-// triangle test reads fixed components.
-template <bool kAnyHit, int kX, int kY, int kZ, typename NodeT, typename TriangleT>
-bool traverse_nodes(const NodeT* nodes, const TriangleT* triangles, const PreparedRay& r,
-                    bool hit_back_faces, float* io_best_t, std::uint32_t* out_best_triangle) {
-  float best_t = *io_best_t;
-  bool found_any = false;
-  // Near and far planes by the sign of the direction: rows 0-2 hold the minima, 3-5 the maxima.
-  const int near_x = r.inverse_direction.x >= 0.0f ? 0 : 3;
-  const int near_y = r.inverse_direction.y >= 0.0f ? 1 : 4;
-  const int near_z = r.inverse_direction.z >= 0.0f ? 2 : 5;
-  const int far_x = 3 - near_x, far_y = 5 - near_y, far_z = 7 - near_z;
-#if defined(__SSE2__)
-  const __m128 ox = _mm_set1_ps(r.origin.x), oy = _mm_set1_ps(r.origin.y),
-               oz = _mm_set1_ps(r.origin.z);
-  const __m128 ix = _mm_set1_ps(r.inverse_direction.x), iy = _mm_set1_ps(r.inverse_direction.y),
-               iz = _mm_set1_ps(r.inverse_direction.z);
-  const __m128 far_scale = _mm_set1_ps(kSlabFarScale);
-#endif
-
-  // Each visit pushes at most three entries and the depth is at most kMaxDepth.
-  struct Entry {
-    std::uint32_t child;
-    std::uint32_t count;  // > 0: a leaf's triangle count
-    float t_near;
-  };
-  std::array<Entry, 3 * Bvh::kMaxDepth + 1> stack;
-  std::size_t stack_size = 0;
-  stack[stack_size++] = Entry{0, 0, 0.0f};
-
-  while (stack_size > 0) {
-    const Entry entry = stack[--stack_size];
-    if (entry.t_near > best_t) continue;
-    if (entry.count > 0) {
-      for (std::uint32_t i = entry.child, end = entry.child + entry.count; i < end; ++i) {
-        const TriangleT& tri = triangles[i];
-        const float t =
-            intersect_triangle<kX, kY, kZ>(r, tri.a, tri.b, tri.c, best_t, hit_back_faces);
-        if (t >= 0.0f) {
-          if constexpr (kAnyHit) return true;
-          best_t = t;
-          *out_best_triangle = i;
-          found_any = true;
-        }
-      }
-      continue;
-    }
-    const NodeT& node = nodes[entry.child];
-    alignas(16) float t_near[4];
-    int hit_mask;
-#if defined(__SSE2__)
-    const __m128 tnx = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.bounds[near_x]), ox), ix);
-    const __m128 tny = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.bounds[near_y]), oy), iy);
-    const __m128 tnz = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.bounds[near_z]), oz), iz);
-    const __m128 tfx = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.bounds[far_x]), ox), ix);
-    const __m128 tfy = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.bounds[far_y]), oy), iy);
-    const __m128 tfz = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.bounds[far_z]), oz), iz);
-    const __m128 tn = _mm_max_ps(_mm_max_ps(tnx, tny), _mm_max_ps(tnz, _mm_setzero_ps()));
-    const __m128 tf = _mm_mul_ps(
-        _mm_min_ps(_mm_min_ps(tfx, tfy), _mm_min_ps(tfz, _mm_set1_ps(best_t))), far_scale);
-    hit_mask = _mm_movemask_ps(_mm_cmple_ps(tn, tf));
-    _mm_store_ps(t_near, tn);
-#else
-    hit_mask = 0;
-    for (int lane = 0; lane < 4; ++lane) {
-      const float tnx = (node.bounds[near_x][lane] - r.origin.x) * r.inverse_direction.x;
-      const float tny = (node.bounds[near_y][lane] - r.origin.y) * r.inverse_direction.y;
-      const float tnz = (node.bounds[near_z][lane] - r.origin.z) * r.inverse_direction.z;
-      const float tfx = (node.bounds[far_x][lane] - r.origin.x) * r.inverse_direction.x;
-      const float tfy = (node.bounds[far_y][lane] - r.origin.y) * r.inverse_direction.y;
-      const float tfz = (node.bounds[far_z][lane] - r.origin.z) * r.inverse_direction.z;
-      const float tn = std::max(std::max(tnx, tny), std::max(tnz, 0.0f));
-      const float tf = std::min(std::min(tfx, tfy), std::min(tfz, best_t)) * kSlabFarScale;
-      t_near[lane] = tn;
-      if (tn <= tf) hit_mask |= 1 << lane;
-    }
-#endif
-    if (hit_mask == 0) continue;
-    // Push the children hit, farthest first, so the nearest is popped next.
-    Entry hits[4];
-    int hit_count = 0;
-    for (int lane = 0; lane < 4; ++lane) {
-      if (!(hit_mask & (1 << lane))) continue;
-      Entry e{node.child[lane], node.count[lane], t_near[lane]};
-#if defined(__SSE2__)
-      // Traversal is bound by memory latency: start fetching every child that will be visited.
-      if (e.count > 0) {
-        _mm_prefetch(reinterpret_cast<const char*>(triangles + e.child), _MM_HINT_T0);
-        _mm_prefetch(reinterpret_cast<const char*>(triangles + e.child) + 64, _MM_HINT_T0);
-      } else {
-        _mm_prefetch(reinterpret_cast<const char*>(nodes + e.child), _MM_HINT_T0);
-        _mm_prefetch(reinterpret_cast<const char*>(nodes + e.child) + 64, _MM_HINT_T0);
-      }
-#endif
-      int j = hit_count++;
-      while (j > 0 && hits[j - 1].t_near < e.t_near) {
-        hits[j] = hits[j - 1];
-        --j;
-      }
-      hits[j] = e;
-    }
-    for (int i = 0; i < hit_count; ++i) stack[stack_size++] = hits[i];
-  }
-  *io_best_t = best_t;
-  return found_any;
-}
-
-}  // namespace
-
-template <bool kAnyHit>
-bool Bvh::traverse(const Ray& ray, const RayCastOptions& options, RayHit* out_hit) const {
-  if (nodes_.empty()) return false;
-  PreparedRay r;
-  if (!prepare(ray, &r)) return false;
-  float best_t = r.max_distance;
-  std::uint32_t best = 0;
-  const Node* nodes = nodes_.data();
-  const LeafTriangle* tris = triangles_.data();
-  const bool back = options.hit_back_faces;
-  bool hit = false;
-  // (kx, ky) is the cyclic successor pair of kz, swapped when the direction along kz is negative.
-  switch (r.kz * 2 + (r.kx == (r.kz + 1) % 3 ? 0 : 1)) {
-    case 0:
-      hit = traverse_nodes<kAnyHit, 1, 2, 0>(nodes, tris, r, back, &best_t, &best);
-      break;
-    case 1:
-      hit = traverse_nodes<kAnyHit, 2, 1, 0>(nodes, tris, r, back, &best_t, &best);
-      break;
-    case 2:
-      hit = traverse_nodes<kAnyHit, 2, 0, 1>(nodes, tris, r, back, &best_t, &best);
-      break;
-    case 3:
-      hit = traverse_nodes<kAnyHit, 0, 2, 1>(nodes, tris, r, back, &best_t, &best);
-      break;
-    case 4:
-      hit = traverse_nodes<kAnyHit, 0, 1, 2>(nodes, tris, r, back, &best_t, &best);
-      break;
-    default:
-      hit = traverse_nodes<kAnyHit, 1, 0, 2>(nodes, tris, r, back, &best_t, &best);
-      break;
-  }
-  if (!hit || kAnyHit) return hit;
-  const LeafTriangle& tri = triangles_[best];
-  out_hit->distance = best_t;
-  out_hit->point = r.origin + best_t * r.direction;
-  // In double: the cross product of a huge (but valid) triangle would overflow in float.
-  const glm::dvec3 normal =
-      glm::cross(glm::dvec3(tri.b) - glm::dvec3(tri.a), glm::dvec3(tri.c) - glm::dvec3(tri.a));
-  out_hit->normal = glm::vec3(normal / glm::length(normal));
-  out_hit->triangle = triangle_ids_[best];
-  return true;
-}
-
-std::optional<RayHit> Bvh::closest_hit(const Ray& ray, const RayCastOptions& options) const {
-  RayHit hit;
-  if (traverse<false>(ray, options, &hit)) return hit;
-  return std::nullopt;
-}
-
-bool Bvh::any_hit(const Ray& ray, const RayCastOptions& options) const {
-  return traverse<true>(ray, options, nullptr);
 }
 
 }  // namespace skitter::physics
