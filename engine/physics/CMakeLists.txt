@@ -1,6 +1,8 @@
 skitter_add_module(physics
   SOURCES
     src/bvh.cpp
+    src/bvh_batch.cpp
+    src/bvh_ray.hpp
     src/bvh_traverse.cpp
     src/mesh_collider.cpp
     src/terrain.cpp

@@ -15,15 +15,12 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include "bvh_ray.hpp"
 #include "skitter/core/math.hpp"
 
 namespace skitter::physics {
 
 namespace {
-
-// Slab distances are widened by a few ulps so that float rounding cannot make a ray that grazes a
-// box face (a ray along a flat terrain's edge, say) miss the box while it hits a triangle inside.
-constexpr float kSlabFarScale = 1.0f + 4.0f * std::numeric_limits<float>::epsilon();
 
 // Directions below this length are "no direction": no hit.
 constexpr float kMinDirectionLength = 1e-20f;
@@ -32,18 +29,9 @@ constexpr float kMinDirectionLength = 1e-20f;
 // inverse is finite and the slab test never computes 0 * inf.
 constexpr float kMinInverseComponent = 1e-20f;
 
-// Everything a query needs about its ray, computed once.
-struct PreparedRay {
-  glm::vec3 origin;
-  glm::vec3 direction;
-  glm::vec3 inverse_direction;
-  float max_distance;
-  // Watertight test (Woop, Benthin, Wald 2013): axis permutation and shear.
-  int kx, ky, kz;
-  float shear_x, shear_y, shear_z;
-};
+}  // namespace
 
-bool prepare(const Ray& ray, PreparedRay* out) {
+bool detail::prepare_ray(const Ray& ray, PreparedRay* out) {
   if (!core::is_finite(ray.origin)) return false;
   if (std::isnan(ray.max_distance) || ray.max_distance < 0.0f) return false;
   // Scale by the largest component first, so huge finite directions normalise too.
@@ -73,6 +61,10 @@ bool prepare(const Ray& ray, PreparedRay* out) {
   out->shear_z = 1.0f / dir[kz];
   return true;
 }
+
+namespace {
+
+using detail::PreparedRay;
 
 // Watertight ray/triangle test. Returns the distance in [0, t_max] or a negative value on a miss.
 // Edges are inclusive (u, v or w exactly 0 counts as inside); exact zeros are recomputed in double
@@ -121,24 +113,15 @@ inline float intersect_triangle(const PreparedRay& r, const glm::vec3& a, const 
 namespace {
 
 // The traversal loop, compiled once per axis permutation of the watertight test so that the
-// triangle test reads fixed components.
+// triangle test reads fixed components. It starts with `start` on the stack (the root, or see
+// Bvh::traverse).
 template <bool kAnyHit, int kX, int kY, int kZ, typename NodeT, typename TriangleT>
 bool traverse_nodes(const NodeT* nodes, const TriangleT* triangles, const PreparedRay& r,
-                    bool hit_back_faces, float* io_best_t, std::uint32_t* out_best_triangle) {
+                    const detail::TraversalStart& start, bool hit_back_faces, float* io_best_t,
+                    std::uint32_t* out_best_triangle) {
   float best_t = *io_best_t;
   bool found_any = false;
-  // Near and far planes by the sign of the direction: rows 0-2 hold the minima, 3-5 the maxima.
-  const int near_x = r.inverse_direction.x >= 0.0f ? 0 : 3;
-  const int near_y = r.inverse_direction.y >= 0.0f ? 1 : 4;
-  const int near_z = r.inverse_direction.z >= 0.0f ? 2 : 5;
-  const int far_x = 3 - near_x, far_y = 5 - near_y, far_z = 7 - near_z;
-#if defined(__SSE2__)
-  const __m128 ox = _mm_set1_ps(r.origin.x), oy = _mm_set1_ps(r.origin.y),
-               oz = _mm_set1_ps(r.origin.z);
-  const __m128 ix = _mm_set1_ps(r.inverse_direction.x), iy = _mm_set1_ps(r.inverse_direction.y),
-               iz = _mm_set1_ps(r.inverse_direction.z);
-  const __m128 far_scale = _mm_set1_ps(kSlabFarScale);
-#endif
+  const detail::SlabTester slabs(r);
 
   // Each visit pushes at most three entries and the depth is at most kMaxDepth.
   struct Entry {
@@ -148,7 +131,7 @@ bool traverse_nodes(const NodeT* nodes, const TriangleT* triangles, const Prepar
   };
   std::array<Entry, 3 * Bvh::kMaxDepth + 1> stack;
   std::size_t stack_size = 0;
-  stack[stack_size++] = Entry{0, 0, 0.0f};
+  stack[stack_size++] = Entry{start.child, start.count, start.t_near};
 
   while (stack_size > 0) {
     const Entry entry = stack[--stack_size];
@@ -169,34 +152,7 @@ bool traverse_nodes(const NodeT* nodes, const TriangleT* triangles, const Prepar
     }
     const NodeT& node = nodes[entry.child];
     alignas(16) float t_near[4];
-    int hit_mask;
-#if defined(__SSE2__)
-    const __m128 tnx = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.bounds[near_x]), ox), ix);
-    const __m128 tny = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.bounds[near_y]), oy), iy);
-    const __m128 tnz = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.bounds[near_z]), oz), iz);
-    const __m128 tfx = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.bounds[far_x]), ox), ix);
-    const __m128 tfy = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.bounds[far_y]), oy), iy);
-    const __m128 tfz = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.bounds[far_z]), oz), iz);
-    const __m128 tn = _mm_max_ps(_mm_max_ps(tnx, tny), _mm_max_ps(tnz, _mm_setzero_ps()));
-    const __m128 tf = _mm_mul_ps(
-        _mm_min_ps(_mm_min_ps(tfx, tfy), _mm_min_ps(tfz, _mm_set1_ps(best_t))), far_scale);
-    hit_mask = _mm_movemask_ps(_mm_cmple_ps(tn, tf));
-    _mm_store_ps(t_near, tn);
-#else
-    hit_mask = 0;
-    for (int lane = 0; lane < 4; ++lane) {
-      const float tnx = (node.bounds[near_x][lane] - r.origin.x) * r.inverse_direction.x;
-      const float tny = (node.bounds[near_y][lane] - r.origin.y) * r.inverse_direction.y;
-      const float tnz = (node.bounds[near_z][lane] - r.origin.z) * r.inverse_direction.z;
-      const float tfx = (node.bounds[far_x][lane] - r.origin.x) * r.inverse_direction.x;
-      const float tfy = (node.bounds[far_y][lane] - r.origin.y) * r.inverse_direction.y;
-      const float tfz = (node.bounds[far_z][lane] - r.origin.z) * r.inverse_direction.z;
-      const float tn = std::max(std::max(tnx, tny), std::max(tnz, 0.0f));
-      const float tf = std::min(std::min(tfx, tfy), std::min(tfz, best_t)) * kSlabFarScale;
-      t_near[lane] = tn;
-      if (tn <= tf) hit_mask |= 1 << lane;
-    }
-#endif
+    const int hit_mask = slabs.test(node, best_t, t_near);
     if (hit_mask == 0) continue;
     // Push the children hit, farthest first, so the nearest is popped next.
     Entry hits[4];
@@ -230,10 +186,9 @@ bool traverse_nodes(const NodeT* nodes, const TriangleT* triangles, const Prepar
 }  // namespace
 
 template <bool kAnyHit>
-bool Bvh::traverse(const Ray& ray, const RayCastOptions& options, RayHit* out_hit) const {
+bool Bvh::traverse(const PreparedRay& r, const RayCastOptions& options,
+                   const detail::TraversalStart& start, RayHit* out_hit) const {
   if (nodes_.empty()) return false;
-  PreparedRay r;
-  if (!prepare(ray, &r)) return false;
   float best_t = r.max_distance;
   std::uint32_t best = 0;
   const Node* nodes = nodes_.data();
@@ -243,22 +198,22 @@ bool Bvh::traverse(const Ray& ray, const RayCastOptions& options, RayHit* out_hi
   // (kx, ky) is the cyclic successor pair of kz, swapped when the direction along kz is negative.
   switch (r.kz * 2 + (r.kx == (r.kz + 1) % 3 ? 0 : 1)) {
     case 0:
-      hit = traverse_nodes<kAnyHit, 1, 2, 0>(nodes, tris, r, back, &best_t, &best);
+      hit = traverse_nodes<kAnyHit, 1, 2, 0>(nodes, tris, r, start, back, &best_t, &best);
       break;
     case 1:
-      hit = traverse_nodes<kAnyHit, 2, 1, 0>(nodes, tris, r, back, &best_t, &best);
+      hit = traverse_nodes<kAnyHit, 2, 1, 0>(nodes, tris, r, start, back, &best_t, &best);
       break;
     case 2:
-      hit = traverse_nodes<kAnyHit, 2, 0, 1>(nodes, tris, r, back, &best_t, &best);
+      hit = traverse_nodes<kAnyHit, 2, 0, 1>(nodes, tris, r, start, back, &best_t, &best);
       break;
     case 3:
-      hit = traverse_nodes<kAnyHit, 0, 2, 1>(nodes, tris, r, back, &best_t, &best);
+      hit = traverse_nodes<kAnyHit, 0, 2, 1>(nodes, tris, r, start, back, &best_t, &best);
       break;
     case 4:
-      hit = traverse_nodes<kAnyHit, 0, 1, 2>(nodes, tris, r, back, &best_t, &best);
+      hit = traverse_nodes<kAnyHit, 0, 1, 2>(nodes, tris, r, start, back, &best_t, &best);
       break;
     default:
-      hit = traverse_nodes<kAnyHit, 1, 0, 2>(nodes, tris, r, back, &best_t, &best);
+      hit = traverse_nodes<kAnyHit, 1, 0, 2>(nodes, tris, r, start, back, &best_t, &best);
       break;
   }
   if (!hit || kAnyHit) return hit;
@@ -273,14 +228,23 @@ bool Bvh::traverse(const Ray& ray, const RayCastOptions& options, RayHit* out_hi
   return true;
 }
 
+template bool Bvh::traverse<false>(const PreparedRay&, const RayCastOptions&,
+                                   const detail::TraversalStart&, RayHit*) const;
+template bool Bvh::traverse<true>(const PreparedRay&, const RayCastOptions&,
+                                  const detail::TraversalStart&, RayHit*) const;
+
 std::optional<RayHit> Bvh::closest_hit(const Ray& ray, const RayCastOptions& options) const {
+  PreparedRay r;
+  if (!detail::prepare_ray(ray, &r)) return std::nullopt;
   RayHit hit;
-  if (traverse<false>(ray, options, &hit)) return hit;
+  if (traverse<false>(r, options, detail::TraversalStart{}, &hit)) return hit;
   return std::nullopt;
 }
 
 bool Bvh::any_hit(const Ray& ray, const RayCastOptions& options) const {
-  return traverse<true>(ray, options, nullptr);
+  PreparedRay r;
+  return detail::prepare_ray(ray, &r) &&
+         traverse<true>(r, options, detail::TraversalStart{}, nullptr);
 }
 
 }  // namespace skitter::physics

@@ -10,11 +10,13 @@
 /// triangles are copied into leaf order, so the Bvh does not refer to the mesh after the build.
 /// Queries are const, thread-safe, allocate nothing (a fixed traversal stack: the build caps the
 /// depth) and use a watertight ray/triangle test (see ray.hpp for the hit rules). Degenerate
-/// (zero-area) triangles are left out of the tree.
+/// (zero-area) triangles are left out of the tree. A batch of coherent rays (closest_hits) shares
+/// the top of the descent and gives the single casts' results bit for bit.
 
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -23,6 +25,11 @@
 #include "skitter/physics/triangle_mesh.hpp"
 
 namespace skitter::physics {
+
+namespace detail {
+struct PreparedRay;
+struct TraversalStart;
+}  // namespace detail
 
 /// An axis-aligned bounding box.
 struct Aabb {
@@ -47,6 +54,18 @@ class Bvh {
   std::optional<RayHit> closest_hit(const Ray& ray, const RayCastOptions& options = {}) const;
   /// Whether any triangle is hit within [0, ray.max_distance]; stops at the first one found.
   bool any_hit(const Ray& ray, const RayCastOptions& options = {}) const;
+  /// closest_hit for every ray of a batch: out[i] is closest_hit(rays[i], options), bit for bit
+  /// (disabled rays give nullopt as there). Throws std::invalid_argument when out.size() !=
+  /// rays.size(). Allocates nothing; const and thread-safe like the single casts.
+  ///
+  /// Meant for many short, spatially coherent rays, such as the legs' foothold probes: each run of
+  /// up to 16 consecutive rays whose segments lie within about twice their length of each other
+  /// (one creature's probes, say) descends the tree once, as deep as the run's bounding box
+  /// allows, and its rays' traversals start there; the runs of a block are descended together,
+  /// prefetching, so their cache misses overlap. Rays of infinite reach, lone rays and incoherent
+  /// stretches are cast one by one, as closest_hit does. Order rays creature by creature.
+  void closest_hits(std::span<const Ray> rays, std::span<std::optional<RayHit>> out,
+                    const RayCastOptions& options = {}) const;
 
   /// 4-wide nodes in the tree (at least 1 unless empty).
   std::size_t node_count() const { return nodes_.size(); }
@@ -71,8 +90,12 @@ class Bvh {
   struct LeafTriangle {
     glm::vec3 a, b, c;
   };
+  /// The query for a prepared ray, from `start` (the root by default). A caller that starts lower
+  /// guarantees that a traversal from the root would reach `start` with nothing else left to
+  /// visit, so the result is the same.
   template <bool kAnyHit>
-  bool traverse(const Ray& ray, const RayCastOptions& options, RayHit* out_hit) const;
+  bool traverse(const detail::PreparedRay& ray, const RayCastOptions& options,
+                const detail::TraversalStart& start, RayHit* out_hit) const;
 
   std::vector<Node> nodes_;
   std::vector<LeafTriangle> triangles_;

@@ -3,6 +3,7 @@
 /// A triangle mesh together with its BVH: the static world the legs ray-cast against.
 
 #include <optional>
+#include <span>
 
 #include "skitter/physics/bvh.hpp"
 #include "skitter/physics/ray.hpp"
@@ -24,6 +25,11 @@ class MeshCollider {
   }
   bool any_hit(const Ray& ray, const RayCastOptions& options = {}) const {
     return bvh_.any_hit(ray, options);
+  }
+  /// Bvh::closest_hits: closest_hit for every ray of a batch, bit for bit.
+  void closest_hits(std::span<const Ray> rays, std::span<std::optional<RayHit>> out,
+                    const RayCastOptions& options = {}) const {
+    bvh_.closest_hits(rays, out, options);
   }
 
  private:
