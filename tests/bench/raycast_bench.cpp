@@ -4,14 +4,19 @@
 //   ours_Mrays_per_s, embree_Mrays_per_s, ours_per_embree (throughput ratio: target >= 0.5),
 //   mismatches (rays where hit/miss or the distance disagree: should be ~0).
 // The build benchmark reports ours_ms, embree_ms, ours_per_embree (time ratio: target <= 2).
+// The batch benchmark casts the same rays one by one with Bvh::closest_hit and as one batch with
+// Bvh::closest_hits, and reports single_Mrays_per_s, batch_Mrays_per_s, batch_per_single and
+// mismatches (rays whose two results differ in any bit: must be 0).
 // Embree runs on a device created with "threads=1", so its build is single-threaded like ours;
 // rtcIntersect1 is single-threaded anyway.
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -28,6 +33,7 @@ namespace {
 using skitter::physics::Bvh;
 using skitter::physics::Heightfield;
 using skitter::physics::Ray;
+using skitter::physics::RayHit;
 using skitter::physics::TerrainDesc;
 using skitter::physics::TriangleMesh;
 using Clock = std::chrono::steady_clock;
@@ -87,7 +93,34 @@ struct Terrain {
   RTCScene embree_scene = nullptr;
   std::vector<Ray> downward_rays;
   std::vector<Ray> random_rays;
+  // Foothold probes: per creature (in random order over the terrain), legs_per_creature (8, or 2
+  // to 16) short rays close to -Y from above the ground within 1 m of each other.
+  std::vector<Ray> creature8_rays;
+  std::vector<Ray> creature2to16_rays;
+  // random_rays cut to 1.5 m: short but incoherent.
+  std::vector<Ray> random_short_rays;
 };
+
+// Each creature: a centre anywhere on the terrain, its feet within 0.5 m of it; each probe starts
+// 0.2 to 0.9 m above the ground below the foot and reaches 1.5 m, tilted up to about 8 degrees.
+void add_creature_rays(const Heightfield& field, int min_legs, int max_legs, Random* random,
+                       std::vector<Ray>* out) {
+  const float half = 0.5f * field.size() - 1.0f;
+  while (out->size() < static_cast<std::size_t>(kRaysPerBatch)) {
+    const float cx = random->uniform(-half, half);
+    const float cz = random->uniform(-half, half);
+    const int legs = min_legs + static_cast<int>(random->uniform(0.0f, 1.0f) *
+                                                 static_cast<float>(max_legs - min_legs + 1));
+    for (int leg = 0; leg < std::min(legs, max_legs); ++leg) {
+      const float x = cx + random->uniform(-0.35f, 0.35f);
+      const float z = cz + random->uniform(-0.35f, 0.35f);
+      const glm::vec3 origin(x, field.height_at(x, z) + random->uniform(0.2f, 0.9f), z);
+      const glm::vec3 dir(random->uniform(-0.15f, 0.15f), -1.0f, random->uniform(-0.15f, 0.15f));
+      out->push_back(Ray{origin, dir, 1.5f});
+    }
+  }
+  out->resize(kRaysPerBatch);
+}
 
 // Hilly terrain, 256 m square; 362 cells a side is 262k triangles, 724 is 1.05M.
 const Terrain& terrain(int cells_per_side) {
@@ -122,6 +155,12 @@ const Terrain& terrain(int cells_per_side) {
                       random.uniform(-1.0f, 1.0f));
     } while (glm::length(dir) < 0.1f || glm::length(dir) > 1.0f);
     t.random_rays.push_back(Ray{origin, glm::normalize(dir)});
+  }
+  add_creature_rays(field, 8, 8, &random, &t.creature8_rays);
+  add_creature_rays(field, 2, 16, &random, &t.creature2to16_rays);
+  for (Ray ray : t.random_rays) {
+    ray.max_distance = 1.5f;
+    t.random_short_rays.push_back(ray);
   }
   return t;
 }
@@ -185,6 +224,51 @@ void BM_RayCast(benchmark::State& state, int cells_per_side, bool downward) {
   state.counters["mismatches"] = mismatches;
 }
 
+bool same_bits(const std::optional<RayHit>& a, const std::optional<RayHit>& b) {
+  if (a.has_value() != b.has_value()) return false;
+  if (!a) return true;
+  const float fa[7] = {a->distance, a->point.x,  a->point.y, a->point.z,
+                       a->normal.x, a->normal.y, a->normal.z};
+  const float fb[7] = {b->distance, b->point.x,  b->point.y, b->point.z,
+                       b->normal.x, b->normal.y, b->normal.z};
+  return std::memcmp(fa, fb, sizeof(fa)) == 0 && a->triangle == b->triangle;
+}
+
+enum class RaySet { kCreatures8, kCreatures2to16, kRandom, kRandomShort };
+
+void BM_RayCastBatch(benchmark::State& state, int cells_per_side, RaySet set) {
+  const Terrain& t = terrain(cells_per_side);
+  const std::vector<Ray>& rays = set == RaySet::kCreatures8       ? t.creature8_rays
+                                 : set == RaySet::kCreatures2to16 ? t.creature2to16_rays
+                                 : set == RaySet::kRandomShort    ? t.random_short_rays
+                                                                  : t.random_rays;
+  std::vector<std::optional<RayHit>> single(rays.size()), batch(rays.size());
+  double single_s = 0.0, batch_s = 0.0, batches = 0.0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    for (std::size_t i = 0; i < rays.size(); ++i) single[i] = t.bvh.closest_hit(rays[i]);
+    const auto t1 = Clock::now();
+    t.bvh.closest_hits(rays, batch);
+    const auto t2 = Clock::now();
+    benchmark::DoNotOptimize(single.data());
+    benchmark::DoNotOptimize(batch.data());
+    single_s += std::chrono::duration<double>(t1 - t0).count();
+    batch_s += std::chrono::duration<double>(t2 - t1).count();
+    batches += 1.0;
+  }
+  int mismatches = 0, hits = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    hits += single[i].has_value();
+    mismatches += !same_bits(single[i], batch[i]);
+  }
+  const double ray_count = batches * static_cast<double>(rays.size());
+  state.counters["single_Mrays_per_s"] = ray_count / single_s * 1e-6;
+  state.counters["batch_Mrays_per_s"] = ray_count / batch_s * 1e-6;
+  state.counters["batch_per_single"] = single_s / batch_s;
+  state.counters["hit_fraction"] = static_cast<double>(hits) / static_cast<double>(rays.size());
+  state.counters["mismatches"] = mismatches;
+}
+
 void BM_BvhBuild(benchmark::State& state, int cells_per_side) {
   const Terrain& t = terrain(cells_per_side);
   double ours_s = 0.0, embree_s = 0.0, builds = 0.0;
@@ -213,6 +297,14 @@ BENCHMARK_CAPTURE(BM_RayCast, terrain256k_down, 362, true)->Unit(benchmark::kMil
 BENCHMARK_CAPTURE(BM_RayCast, terrain256k_random, 362, false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RayCast, terrain1M_down, 724, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RayCast, terrain1M_random, 724, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RayCastBatch, terrain256k_creatures8, 362, RaySet::kCreatures8)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RayCastBatch, terrain256k_creatures2to16, 362, RaySet::kCreatures2to16)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RayCastBatch, terrain256k_random, 362, RaySet::kRandom)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RayCastBatch, terrain256k_random_short, 362, RaySet::kRandomShort)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_BvhBuild, terrain256k, 362)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_BvhBuild, terrain1M, 724)->Unit(benchmark::kMillisecond);
 
