@@ -1,6 +1,9 @@
 skitter_add_module(physics
   SOURCES
     src/bvh.cpp
+    src/bvh_batch.cpp
+    src/bvh_ray.hpp
+    src/bvh_traverse.cpp
     src/mesh_collider.cpp
     src/terrain.cpp
     src/triangle_mesh.cpp

@@ -23,13 +23,13 @@ class MeshCollider {
   std::optional<RayHit> closest_hit(const Ray& ray, const RayCastOptions& options = {}) const {
     return bvh_.closest_hit(ray, options);
   }
-  /// Batched closest_hit casts (Bvh::closest_hits).
+  bool any_hit(const Ray& ray, const RayCastOptions& options = {}) const {
+    return bvh_.any_hit(ray, options);
+  }
+  /// Bvh::closest_hits: closest_hit for every ray of a batch, bit for bit.
   void closest_hits(std::span<const Ray> rays, std::span<std::optional<RayHit>> out,
                     const RayCastOptions& options = {}) const {
     bvh_.closest_hits(rays, out, options);
-  }
-  bool any_hit(const Ray& ray, const RayCastOptions& options = {}) const {
-    return bvh_.any_hit(ray, options);
   }
 
  private:
