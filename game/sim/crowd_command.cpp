@@ -25,6 +25,7 @@
 #include "skitter/core/system_schedule.hpp"
 #include "skitter/core/worker_pool.hpp"
 #include "skitter/physics/terrain.hpp"
+#include "split_mix64.hpp"
 #include "world_geometry.hpp"
 
 namespace skitter::sim {
@@ -32,18 +33,6 @@ namespace skitter::sim {
 namespace {
 
 constexpr float kTwoPi = 6.28318530717958647692f;
-
-// splitmix64: a tiny, well-mixed generator, so the layout depends on the seed alone.
-struct SplitMix64 {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  float uniform() { return static_cast<float>(next() >> 40) / static_cast<float>(1ull << 24); }
-};
 
 struct Wander {
   float base_turn = 0.0f;  // input units in [-1, 1]
@@ -118,7 +107,7 @@ int run_crowd(const std::vector<std::string>& args, std::ostream& out) {
   std::vector<Wander> wander;
   entities.reserve(static_cast<std::size_t>(count));
   wander.reserve(static_cast<std::size_t>(count));
-  SplitMix64 random{useed * 0x2545F4914F6CDD1Dull + 1};
+  game::SplitMix64 random{useed * 0x2545F4914F6CDD1Dull + 1};
   const float origin = -0.5f * spacing * static_cast<float>(columns - 1);
   for (long long k = 0; k < count; ++k) {
     const float x =

@@ -16,6 +16,7 @@
 #include "skitter/assets/gltf_loader.hpp"
 #include "spider_gltf.hpp"
 #include "spider_mesh.hpp"
+#include "split_mix64.hpp"
 
 namespace skitter::game {
 
@@ -24,24 +25,6 @@ namespace {
 constexpr float kTwoPi = 6.28318530717958647692f;
 constexpr float kCrowdSpacing = 2.5f;  // metres between neighbours in a ring
 constexpr float kCrowdMargin = 3.0f;   // metres kept free at the terrain's edge
-
-// splitmix64, so the crowd depends on the seed alone.
-struct SplitMix64 {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  float uniform() { return static_cast<float>(next() >> 40) / static_cast<float>(1ull << 24); }
-};
-
-bool same_leg(const anim::LegLayout& a, const anim::LegLayout& b) {
-  return a.hip_local == b.hip_local && a.home_local == b.home_local &&
-         a.bone_count == b.bone_count && a.bone_lengths == b.bone_lengths &&
-         a.knee_direction == b.knee_direction && a.coxa == b.coxa;
-}
 
 float wrap_angle(float a) {
   a = std::fmod(a + 0.5f * kTwoPi, kTwoPi);
@@ -112,7 +95,7 @@ bool same_layout(const anim::SpiderConfig& a, const anim::SpiderConfig& b) {
   if (a.leg_count != b.leg_count || a.body_radius != b.body_radius) return false;
   for (int i = 0; i < a.leg_count; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    if (!same_leg(a.legs[k], b.legs[k])) return false;
+    if (a.legs[k] != b.legs[k]) return false;
   }
   return true;
 }

@@ -17,21 +17,13 @@
 #include "game_session.hpp"
 #include "process_runner.hpp"
 #include "render_fixture.hpp"
+#include "session_config.hpp"
 #include "skitter/anim/creature_file.hpp"
 
 namespace skitter::game {
 namespace {
 
-// The built-in spider's session config.
-GameConfig spider_config(int legs, std::uint64_t seed, const std::filesystem::path& assets,
-                         bool demo) {
-  GameConfig c;
-  c.legs = legs;
-  c.seed = seed;
-  c.asset_dir = assets;
-  c.demo = demo;
-  return c;
-}
+using testing::spider_config;
 
 std::string read_text(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);

@@ -8,22 +8,14 @@
 #include "allocation_counter.hpp"
 
 #include "game_session.hpp"
+#include "session_config.hpp"
 #include "skitter/render/device.hpp"
 #include "skitter/render/renderer.hpp"
 
 namespace skitter::game {
 namespace {
 
-// The built-in spider's session config.
-GameConfig spider_config(int legs, std::uint64_t seed, const std::filesystem::path& assets,
-                         bool demo) {
-  GameConfig c;
-  c.legs = legs;
-  c.seed = seed;
-  c.asset_dir = assets;
-  c.demo = demo;
-  return c;
-}
+using testing::spider_config;
 
 TEST(GameNoAllocation, AWarmedUpCrowdStepsAndFillsTheSceneWithoutAllocating) {
   render::ValidationCounter counter;

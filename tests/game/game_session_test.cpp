@@ -2,6 +2,7 @@
 // where it stands, uploads each leg count's mesh once, and a failed switch keeps the old spider.
 
 #include "game_session.hpp"
+#include "session_config.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,16 +16,7 @@
 namespace skitter::game {
 namespace {
 
-// The built-in spider's session config.
-GameConfig spider_config(int legs, std::uint64_t seed, const std::filesystem::path& assets,
-                         bool demo) {
-  GameConfig c;
-  c.legs = legs;
-  c.seed = seed;
-  c.asset_dir = assets;
-  c.demo = demo;
-  return c;
-}
+using testing::spider_config;
 
 class GameSessionTest : public render::testing::RenderTest {
  protected:

@@ -10,15 +10,9 @@
 
 namespace {
 
+using skitter::sim::testing::json_field;
 using skitter::sim::testing::run_sim;
 using skitter::sim::testing::RunResult;
-
-std::string json_field(const std::string& json, const std::string& key) {
-  const std::regex pattern("\"" + key + "\": (\"[^\"]*\"|[^,}]+)");
-  std::smatch m;
-  if (!std::regex_search(json, m, pattern)) return "";
-  return m[1].str();
-}
 
 TEST(CrowdCommand, ReportsEveryFieldTheSpecNames) {
   const RunResult r = run_sim("crowd --count 20 --legs 8 --seconds 1 --hz 50 --threads 2 --json");

@@ -14,17 +14,10 @@
 
 namespace {
 
+using skitter::sim::testing::json_field;
 using skitter::sim::testing::run_sim;
 using skitter::sim::testing::RunResult;
 using skitter::sim::testing::temp_path;
-
-// The value of "key": in a flat JSON object, as text.
-std::string json_field(const std::string& json, const std::string& key) {
-  const std::regex pattern("\"" + key + "\": (\"[^\"]*\"|[^,}]+)");
-  std::smatch m;
-  if (!std::regex_search(json, m, pattern)) return "";
-  return m[1].str();
-}
 
 double json_number(const std::string& json, const std::string& key) {
   const std::string text = json_field(json, key);

@@ -1,6 +1,7 @@
 #include "skitter/anim/creature_file.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <system_error>
 #include <utility>
@@ -311,6 +313,10 @@ class ObjectReader {
  public:
   ObjectReader(const Source& source, const Json& json, std::string path,
                std::initializer_list<std::string_view> keys)
+      : ObjectReader(source, json, std::move(path),
+                     std::span<const std::string_view>(keys.begin(), keys.size())) {}
+  ObjectReader(const Source& source, const Json& json, std::string path,
+               std::span<const std::string_view> keys)
       : source_(source), json_(json), path_(std::move(path)) {
     if (!json.is_object()) source.fail(path_, "must be an object (got " + describe(json) + ")");
     for (auto it = json.begin(); it != json.end(); ++it) {
@@ -349,6 +355,10 @@ class ObjectReader {
   /// The object of an optional key, when it is there.
   std::optional<ObjectReader> object(std::string_view key,
                                      std::initializer_list<std::string_view> keys) const {
+    return object(key, std::span<const std::string_view>(keys.begin(), keys.size()));
+  }
+  std::optional<ObjectReader> object(std::string_view key,
+                                     std::span<const std::string_view> keys) const {
     const Json* j = find(key);
     if (j == nullptr) return std::nullopt;
     return ObjectReader(source_, *j, path_of(key), keys);
@@ -379,10 +389,49 @@ void check_format(const Source& source, const Json& document) {
   }
 }
 
-void read_body(const ObjectReader& root, SpiderConfig& config) {
-  if (const auto body = root.object("body", {"radius", "rest_height"})) {
-    body->read("radius", config.body_radius);
-    body->read("rest_height", config.rest_height);
+// A section of float keys, each bound to a member: the one list the reader (allowed keys, values)
+// and the writer both use, so the two cannot drift apart.
+template <class Owner>
+struct FloatKey {
+  std::string_view key;
+  float Owner::*member;
+};
+
+constexpr std::array<FloatKey<SpiderConfig>, 2> kBodyKeys{
+    {{"radius", &SpiderConfig::body_radius}, {"rest_height", &SpiderConfig::rest_height}}};
+constexpr std::array<FloatKey<StepSettings>, 10> kStepKeys{
+    {{"threshold", &StepSettings::threshold},
+     {"height", &StepSettings::height},
+     {"duration", &StepSettings::duration},
+     {"min_duration", &StepSettings::min_duration},
+     {"speed_for_half_duration", &StepSettings::speed_for_half_duration},
+     {"lead_seconds", &StepSettings::lead_seconds},
+     {"lead_max_fraction", &StepSettings::lead_max_fraction},
+     {"overreach_fraction", &StepSettings::overreach_fraction},
+     {"cast_up", &StepSettings::cast_up},
+     {"cast_down", &StepSettings::cast_down}}};
+constexpr std::array<FloatKey<GaitSettings>, 5> kGaitKeys{
+    {{"max_airborne_fraction", &GaitSettings::max_airborne_fraction},
+     {"group_join_fraction", &GaitSettings::group_join_fraction},
+     {"rest_tolerance", &GaitSettings::rest_tolerance},
+     {"rest_speed", &GaitSettings::rest_speed},
+     {"rest_angular_speed", &GaitSettings::rest_angular_speed}}};
+constexpr std::array<FloatKey<DynamicsParams>, 3> kDynamicsKeys{
+    {{"frequency_hz", &DynamicsParams::frequency_hz},
+     {"damping", &DynamicsParams::damping},
+     {"response", &DynamicsParams::response}}};
+constexpr std::array<FloatKey<SpiderConfig>, 3> kSpeedKeys{{{"walk", &SpiderConfig::walk_speed},
+                                                            {"run", &SpiderConfig::run_speed},
+                                                            {"turn", &SpiderConfig::turn_speed}}};
+
+// Reads the optional object `section` of parent, allowing exactly the table's keys.
+template <class Owner, std::size_t N>
+void read_floats(const ObjectReader& parent, std::string_view section,
+                 const std::array<FloatKey<Owner>, N>& keys, Owner& out) {
+  std::array<std::string_view, N> names{};
+  for (std::size_t i = 0; i < N; ++i) names[i] = keys[i].key;
+  if (const auto object = parent.object(section, names)) {
+    for (const FloatKey<Owner>& k : keys) object->read(k.key, out.*k.member);
   }
 }
 
@@ -416,55 +465,11 @@ void read_legs(const ObjectReader& root, SpiderConfig& config) {
   }
 }
 
-void read_step(const ObjectReader& root, StepSettings& step) {
-  const auto s = root.object(
-      "step", {"threshold", "height", "duration", "min_duration", "speed_for_half_duration",
-               "lead_seconds", "lead_max_fraction", "overreach_fraction", "cast_up", "cast_down"});
-  if (!s) return;
-  s->read("threshold", step.threshold);
-  s->read("height", step.height);
-  s->read("duration", step.duration);
-  s->read("min_duration", step.min_duration);
-  s->read("speed_for_half_duration", step.speed_for_half_duration);
-  s->read("lead_seconds", step.lead_seconds);
-  s->read("lead_max_fraction", step.lead_max_fraction);
-  s->read("overreach_fraction", step.overreach_fraction);
-  s->read("cast_up", step.cast_up);
-  s->read("cast_down", step.cast_down);
-}
-
-void read_gait(const ObjectReader& root, GaitSettings& gait) {
-  const auto g = root.object("gait", {"max_airborne_fraction", "group_join_fraction",
-                                      "rest_tolerance", "rest_speed", "rest_angular_speed"});
-  if (!g) return;
-  g->read("max_airborne_fraction", gait.max_airborne_fraction);
-  g->read("group_join_fraction", gait.group_join_fraction);
-  g->read("rest_tolerance", gait.rest_tolerance);
-  g->read("rest_speed", gait.rest_speed);
-  g->read("rest_angular_speed", gait.rest_angular_speed);
-}
-
-void read_dynamics_params(const ObjectReader& dynamics, std::string_view key, DynamicsParams& out) {
-  if (const auto d = dynamics.object(key, {"frequency_hz", "damping", "response"})) {
-    d->read("frequency_hz", out.frequency_hz);
-    d->read("damping", out.damping);
-    d->read("response", out.response);
-  }
-}
-
 void read_dynamics(const ObjectReader& root, SpiderConfig& config) {
   if (const auto d = root.object("dynamics", {"position", "height", "orientation"})) {
-    read_dynamics_params(*d, "position", config.position_dynamics);
-    read_dynamics_params(*d, "height", config.height_dynamics);
-    read_dynamics_params(*d, "orientation", config.orientation_dynamics);
-  }
-}
-
-void read_speeds(const ObjectReader& root, SpiderConfig& config) {
-  if (const auto s = root.object("speeds", {"walk", "run", "turn"})) {
-    s->read("walk", config.walk_speed);
-    s->read("run", config.run_speed);
-    s->read("turn", config.turn_speed);
+    read_floats(*d, "position", kDynamicsKeys, config.position_dynamics);
+    read_floats(*d, "height", kDynamicsKeys, config.height_dynamics);
+    read_floats(*d, "orientation", kDynamicsKeys, config.orientation_dynamics);
   }
 }
 
@@ -515,12 +520,12 @@ CreatureHandle read_creature(const Source& source, const Json& document) {
   std::string name;
   root.read("name", name);
   SpiderConfig config;
-  read_body(root, config);
+  read_floats(root, "body", kBodyKeys, config);
   read_legs(root, config);
-  read_step(root, config.step);
-  read_gait(root, config.gait);
+  read_floats(root, "step", kStepKeys, config.step);
+  read_floats(root, "gait", kGaitKeys, config.gait);
   read_dynamics(root, config);
-  read_speeds(root, config);
+  read_floats(root, "speeds", kSpeedKeys, config);
   RigBinding rig = read_rig(root, config.leg_count);
   try {
     return make_creature(config, std::move(name), std::move(rig));
@@ -548,11 +553,10 @@ Json vec3_json(const glm::vec3& v) {
   return Json::array({float_json(v.x), float_json(v.y), float_json(v.z)});
 }
 
-Json dynamics_json(const DynamicsParams& d) {
+template <class Owner, std::size_t N>
+Json floats_json(const std::array<FloatKey<Owner>, N>& keys, const Owner& in) {
   Json j = Json::object();
-  j["frequency_hz"] = float_json(d.frequency_hz);
-  j["damping"] = float_json(d.damping);
-  j["response"] = float_json(d.response);
+  for (const FloatKey<Owner>& k : keys) j[std::string(k.key)] = float_json(in.*k.member);
   return j;
 }
 
@@ -570,31 +574,6 @@ Json leg_json(const LegLayout& leg) {
   j["bones"] = std::move(bones);
   j["knee"] = vec3_json(leg.knee_direction);
   j["coxa"] = leg.coxa;
-  return j;
-}
-
-Json step_json(const StepSettings& s) {
-  Json j = Json::object();
-  j["threshold"] = float_json(s.threshold);
-  j["height"] = float_json(s.height);
-  j["duration"] = float_json(s.duration);
-  j["min_duration"] = float_json(s.min_duration);
-  j["speed_for_half_duration"] = float_json(s.speed_for_half_duration);
-  j["lead_seconds"] = float_json(s.lead_seconds);
-  j["lead_max_fraction"] = float_json(s.lead_max_fraction);
-  j["overreach_fraction"] = float_json(s.overreach_fraction);
-  j["cast_up"] = float_json(s.cast_up);
-  j["cast_down"] = float_json(s.cast_down);
-  return j;
-}
-
-Json gait_json(const GaitSettings& g) {
-  Json j = Json::object();
-  j["max_airborne_fraction"] = float_json(g.max_airborne_fraction);
-  j["group_join_fraction"] = float_json(g.group_join_fraction);
-  j["rest_tolerance"] = float_json(g.rest_tolerance);
-  j["rest_speed"] = float_json(g.rest_speed);
-  j["rest_angular_speed"] = float_json(g.rest_angular_speed);
   return j;
 }
 
@@ -617,16 +596,14 @@ Json creature_document(const CreatureDefinition& creature) {
   j["format"] = std::string(kFormat);
   j["version"] = kVersion;
   j["name"] = creature.name;
-  j["body"] = {{"radius", float_json(c.body_radius)}, {"rest_height", float_json(c.rest_height)}};
+  j["body"] = floats_json(kBodyKeys, c);
   j["legs"] = std::move(legs);
-  j["step"] = step_json(c.step);
-  j["gait"] = gait_json(c.gait);
-  j["dynamics"] = {{"position", dynamics_json(c.position_dynamics)},
-                   {"height", dynamics_json(c.height_dynamics)},
-                   {"orientation", dynamics_json(c.orientation_dynamics)}};
-  j["speeds"] = {{"walk", float_json(c.walk_speed)},
-                 {"run", float_json(c.run_speed)},
-                 {"turn", float_json(c.turn_speed)}};
+  j["step"] = floats_json(kStepKeys, c.step);
+  j["gait"] = floats_json(kGaitKeys, c.gait);
+  j["dynamics"] = {{"position", floats_json(kDynamicsKeys, c.position_dynamics)},
+                   {"height", floats_json(kDynamicsKeys, c.height_dynamics)},
+                   {"orientation", floats_json(kDynamicsKeys, c.orientation_dynamics)}};
+  j["speeds"] = floats_json(kSpeedKeys, c);
   j["rig"] = rig_json(creature.rig);
   return j;
 }

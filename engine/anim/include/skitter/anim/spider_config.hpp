@@ -45,6 +45,7 @@ struct LegLayout {
     return {bone_lengths.data(), static_cast<std::size_t>(bone_count)};
   }
   bool has_coxa() const { return coxa && bone_count >= 3; }
+  bool operator==(const LegLayout&) const = default;
   float reach() const {
     float sum = 0.0f;
     for (const float length : bones()) sum += length;
