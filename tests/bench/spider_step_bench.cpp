@@ -15,21 +15,27 @@ namespace {
 
 using namespace skitter;
 
-// Hills big enough for 10,000 spiders at 2.5 m spacing (250 m, 0.5 m cells).
-const physics::MeshCollider& HillsGround() {
-  static const auto ground = [] {
+// The 64 m hills of the earlier single-spider benchmark, and hills big enough for 10,000 spiders
+// at 2.5 m spacing (256 m, the same 0.5 m cells).
+const physics::MeshCollider& HillsGround(float size) {
+  static const auto small = std::make_unique<physics::MeshCollider>(
+      physics::Heightfield(physics::TerrainDesc::hills(1)).to_mesh());
+  static const auto large = [] {
     physics::TerrainDesc desc = physics::TerrainDesc::hills(1);
     desc.size = 256.0f;
     desc.cells_per_side = 512;
     return std::make_unique<physics::MeshCollider>(physics::Heightfield(desc).to_mesh());
   }();
-  return *ground;
+  return size <= 64.0f ? *small : *large;
 }
 
 void BM_CrowdFixedStep(benchmark::State& state) {
   const int spiders = static_cast<int>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
-  const physics::MeshCollider& ground = HillsGround();
+  // Up to 1,024 spiders on a 48 m grid on the 64 m hills (as the earlier benchmark); 10,000 at
+  // 2.5 m spacing on the 256 m hills.
+  const bool small = spiders <= 1024;
+  const physics::MeshCollider& ground = HillsGround(small ? 64.0f : 256.0f);
   const anim::CreatureHandle spider = anim::make_creature(anim::default_spider_config(8));
   core::Registry registry;
   core::WorkerPool pool(threads);
@@ -37,7 +43,7 @@ void BM_CrowdFixedStep(benchmark::State& state) {
   core::SystemSchedule schedule;
   anim::add_locomotion_systems(schedule, context);
   const int side = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(spiders))));
-  const float spacing = std::min(2.5f, 240.0f / static_cast<float>(side));
+  const float spacing = small ? 48.0f / static_cast<float>(side) : 2.5f;
   for (int i = 0; i < spiders; ++i) {
     // A grid on the terrain; each spider walks its own small circle, so a long run never leaves
     // the ground.

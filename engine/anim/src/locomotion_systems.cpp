@@ -66,7 +66,9 @@ template <typename View, typename RaysPerCreature>
 std::size_t assign_ray_slots(View& view, LocomotionScratch& scratch,
                              RaysPerCreature rays_per_creature) {
   const std::span<const core::Entity> candidates = view.candidates();
-  if (scratch.first_ray.size() < candidates.size()) scratch.first_ray.resize(candidates.size());
+  if (scratch.first_ray.size() < candidates.size() + 1) {
+    scratch.first_ray.resize(candidates.size() + 1);
+  }
   std::uint32_t next = 0;
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     scratch.first_ray[i] = next;
@@ -74,6 +76,7 @@ std::size_t assign_ray_slots(View& view, LocomotionScratch& scratch,
       if (ref->definition) next += static_cast<std::uint32_t>(rays_per_creature(*ref->definition));
     }
   }
+  scratch.first_ray[candidates.size()] = next;
   if (scratch.rays.size() < next) {
     scratch.rays.resize(next);
     scratch.hits.resize(next);
@@ -81,17 +84,24 @@ std::size_t assign_ray_slots(View& view, LocomotionScratch& scratch,
   return next;
 }
 
-// Casts every slot, split across the pool. Each ray's result depends on that ray alone.
-void cast_batch(const LocomotionContext& context, LocomotionScratch& scratch, std::size_t count) {
-  const physics::MeshCollider& ground = ground_of(context);
-  core::parallel_for(
-      context.pool, count,
-      [&](std::size_t begin, std::size_t end) {
-        ground.closest_hits(
-            std::span<const Ray>(scratch.rays.data() + begin, end - begin),
-            std::span<std::optional<RayHit>>(scratch.hits.data() + begin, end - begin));
-      },
-      256);
+// Casts the slots of candidates [begin, end), on this thread. Each ray's result depends on that
+// ray alone, so how the crowd is split into blocks and threads changes nothing.
+void cast_block(const LocomotionContext& context, LocomotionScratch& scratch, std::size_t begin,
+                std::size_t end) {
+  const std::size_t first = scratch.first_ray[begin];
+  const std::size_t count = scratch.first_ray[end] - first;
+  ground_of(context).closest_hits(
+      std::span<const Ray>(scratch.rays.data() + first, count),
+      std::span<std::optional<RayHit>>(scratch.hits.data() + first, count));
+}
+
+// Creatures per block of the body and legs systems: at most 64, so that a block's components and
+// rays stay in cache between the phases while a batched cast still holds hundreds of rays, and
+// fewer when that leaves a thread idle. The split never changes a result, only who computes it.
+std::size_t block_size(const LocomotionContext& context, std::size_t creatures) {
+  const std::size_t threads =
+      context.pool != nullptr ? static_cast<std::size_t>(context.pool->thread_count()) : 1;
+  return std::clamp<std::size_t>((creatures + threads - 1) / threads, 1, 64);
 }
 
 // ---- legs: the three phases of one creature's step, between the batched casts ----
@@ -105,11 +115,15 @@ struct LegsStep {
   std::span<const std::optional<RayHit>> hits;
 };
 
+// Swinging legs need no ground probe: their landing probe comes next, and if that misses they land
+// on the ground target found when they lifted.
 void gather_ground_probes(const LegsStep& s) {
   const SpiderConfig& c = s.def.config;
   for (int i = 0; i < c.leg_count; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    s.rays[k] = down_ray(home_point(s.body, c.legs[k]), c.step.cast_up, c.step.cast_down);
+    s.rays[k] = s.legs.legs[k].airborne()
+                    ? no_ray()
+                    : down_ray(home_point(s.body, c.legs[k]), c.step.cast_up, c.step.cast_down);
   }
 }
 
@@ -138,15 +152,16 @@ void choose_steps(const LegsStep& s) {
   for (std::size_t i = 0; i < n; ++i) {
     LegFix& leg = s.legs.legs[i];
     const LegLayout& layout = c.legs[i];
+    airborne[i] = leg.airborne();
+    leg.urgency = 0.0f;
+    if (leg.airborne()) continue;
     if (const auto& hit = s.hits[i]) {
       leg.ground_target = hit->point;
       leg.ground_found = true;
     } else {
       leg.ground_found = false;
     }
-    airborne[i] = leg.airborne();
-    leg.urgency = 0.0f;
-    if (leg.airborne() || !leg.ground_found) continue;
+    if (!leg.ground_found) continue;
     const float off_target = glm::length(leg.planted_at - leg.ground_target);
     float u = off_target - st.threshold;
     const float stretch = glm::length(leg.planted_at - s.body.to_world(layout.hip_local));
@@ -303,32 +318,38 @@ void body_system(core::Registry& registry, LocomotionContext& context, float dt)
   if (!valid_step(dt)) return;
   LocomotionScratch& scratch = context.scratch;
   auto view = creatures(registry);
-  const std::size_t ray_count =
-      assign_ray_slots(view, scratch, [](const CreatureDefinition&) { return 1; });
-  view.each_parallel(
-      context.pool, [&](std::size_t index, core::Entity, CreatureRef& ref, CreatureControl& control,
-                        SpiderBody& body, CreatureLegs&, CreaturePose&) {
-        const float rest = ref.definition->config.rest_height;
-        const glm::vec2 xz = control.controller.body_planar_position();
-        scratch.rays[scratch.first_ray[index]] =
-            down_ray(glm::vec3(xz.x, body.position().y, xz.y), rest, rest * 4.0f);
-      });
-  cast_batch(context, scratch, ray_count);
-  view.each_parallel(context.pool, [&](std::size_t index, core::Entity, CreatureRef& ref,
-                                       CreatureControl& control, SpiderBody& body,
-                                       CreatureLegs& legs, CreaturePose&) {
-    const SpiderConfig& c = ref.definition->config;
-    std::array<glm::vec3, kMaxLegs> support{};
-    for (int i = 0; i < c.leg_count; ++i) {
-      support[static_cast<std::size_t>(i)] = legs.legs[static_cast<std::size_t>(i)].support_point();
-    }
-    const glm::vec2 xz = control.controller.body_planar_position();
-    float fallback_y = body.position().y - c.rest_height;
-    if (const auto& hit = scratch.hits[scratch.first_ray[index]]) fallback_y = hit->point.y;
-    const BodyAim aim =
-        body.aim(xz.x, xz.y, control.controller.target_yaw(),
-                 std::span<const glm::vec3>(support.data(), c.leg_count), fallback_y);
-    body.update(dt, xz.x, xz.y, aim);
+  const std::size_t block = block_size(context, view.candidates().size());
+  assign_ray_slots(view, scratch, [](const CreatureDefinition&) { return 1; });
+  // Per block: a probe under every body, one batched cast, then every body follows its aim.
+  view.each_block_parallel(context.pool, block, [&](std::size_t begin, std::size_t end) {
+    view.each_in(begin, end,
+                 [&](std::size_t index, core::Entity, CreatureRef& ref, CreatureControl& control,
+                     SpiderBody& body, CreatureLegs&, CreaturePose&) {
+                   const float rest = ref.definition->config.rest_height;
+                   const glm::vec2 xz = control.controller.body_planar_position();
+                   scratch.rays[scratch.first_ray[index]] =
+                       down_ray(glm::vec3(xz.x, body.position().y, xz.y), rest, rest * 4.0f);
+                 });
+    cast_block(context, scratch, begin, end);
+    view.each_in(begin, end,
+                 [&](std::size_t index, core::Entity, CreatureRef& ref, CreatureControl& control,
+                     SpiderBody& body, CreatureLegs& legs, CreaturePose&) {
+                   const SpiderConfig& c = ref.definition->config;
+                   std::array<glm::vec3, kMaxLegs> support{};
+                   for (int i = 0; i < c.leg_count; ++i) {
+                     const auto k = static_cast<std::size_t>(i);
+                     support[k] = legs.legs[k].support_point();
+                   }
+                   const glm::vec2 xz = control.controller.body_planar_position();
+                   float fallback_y = body.position().y - c.rest_height;
+                   if (const auto& hit = scratch.hits[scratch.first_ray[index]]) {
+                     fallback_y = hit->point.y;
+                   }
+                   const BodyAim aim = body.aim(
+                       xz.x, xz.y, control.controller.target_yaw(),
+                       std::span<const glm::vec3>(support.data(), c.leg_count), fallback_y);
+                   body.update(dt, xz.x, xz.y, aim);
+                 });
   });
 }
 
@@ -336,27 +357,31 @@ void legs_system(core::Registry& registry, LocomotionContext& context, float dt)
   if (!valid_step(dt)) return;
   LocomotionScratch& scratch = context.scratch;
   auto view = creatures(registry);
-  const std::size_t ray_count = assign_ray_slots(
-      view, scratch, [](const CreatureDefinition& def) { return def.config.leg_count; });
-  // One pass per phase over every creature, each followed by one batched cast of its rays.
-  const auto pass = [&](auto&& phase) {
-    view.each_parallel(context.pool, [&](std::size_t index, core::Entity, CreatureRef& ref,
-                                         CreatureControl& control, SpiderBody& body,
-                                         CreatureLegs& legs, CreaturePose&) {
-      const CreatureDefinition& def = *ref.definition;
-      const auto first = scratch.first_ray[index];
-      const auto n = static_cast<std::size_t>(def.config.leg_count);
-      phase(LegsStep{def, control, body, legs, std::span<Ray>(scratch.rays.data() + first, n),
-                     std::span<const std::optional<RayHit>>(scratch.hits.data() + first, n)});
-    });
-  };
-  pass([](const LegsStep& s) { gather_ground_probes(s); });
-  cast_batch(context, scratch, ray_count);
-  pass([](const LegsStep& s) { choose_steps(s); });
-  cast_batch(context, scratch, ray_count);
-  pass([dt](const LegsStep& s) { advance_swings(s, dt); });
-  cast_batch(context, scratch, ray_count);
-  pass([](const LegsStep& s) { keep_swings_clear(s); });
+  const std::size_t block = block_size(context, view.candidates().size());
+  assign_ray_slots(view, scratch,
+                   [](const CreatureDefinition& def) { return def.config.leg_count; });
+  // Per block of creatures: each phase walks the block, then one batched cast of the block's rays.
+  view.each_block_parallel(context.pool, block, [&](std::size_t begin, std::size_t end) {
+    const auto phase = [&](auto&& step_phase) {
+      view.each_in(begin, end,
+                   [&](std::size_t index, core::Entity, CreatureRef& ref, CreatureControl& control,
+                       SpiderBody& body, CreatureLegs& legs, CreaturePose&) {
+                     const CreatureDefinition& def = *ref.definition;
+                     const auto first = scratch.first_ray[index];
+                     const auto n = static_cast<std::size_t>(def.config.leg_count);
+                     step_phase(LegsStep{
+                         def, control, body, legs, std::span<Ray>(scratch.rays.data() + first, n),
+                         std::span<const std::optional<RayHit>>(scratch.hits.data() + first, n)});
+                   });
+    };
+    phase([](const LegsStep& s) { gather_ground_probes(s); });
+    cast_block(context, scratch, begin, end);
+    phase([](const LegsStep& s) { choose_steps(s); });
+    cast_block(context, scratch, begin, end);
+    phase([dt](const LegsStep& s) { advance_swings(s, dt); });
+    cast_block(context, scratch, begin, end);
+    phase([](const LegsStep& s) { keep_swings_clear(s); });
+  });
 }
 
 void ik_system(core::Registry& registry, LocomotionContext& context) {

@@ -5,16 +5,19 @@
 ///
 ///   control  CreatureControl            input moves the target; the planar dynamics follow it
 ///   body     SpiderBody                 height and tilt aim at the plane of the legs' support
-///                                       points; one batched cast finds the ground under bodies
-///   legs     CreatureLegs               three batched casts over every creature: ground probes
-///                                       under the home points, then (after the gait picked who
-///                                       lifts) landing probes of swinging feet, then clearance
-///                                       probes that keep swinging feet above the ground
+///                                       points; a batched cast finds the ground under bodies
+///   legs     CreatureLegs               three rounds of batched casts: ground probes under the
+///                                       home points of planted legs, then (after the gait picked
+///                                       who lifts) landing probes of swinging feet, then
+///                                       clearance probes that keep swinging feet above the ground
 ///   ik       CreaturePose               every leg chain solved for its foot target
 ///
 /// Each system is a data-parallel pass over all creatures: with a WorkerPool in the context it
-/// splits them across threads. No creature reads another's state and every ray is cast by the
-/// same code whichever thread casts it, so the results are bit-identical for any thread count.
+/// splits them across threads. The body and legs systems go block by block (up to 64 creatures):
+/// each phase walks the block, then the block's rays are cast as one batch, so a block's data stays
+/// in cache from phase to phase. No creature reads another's state and every ray is cast by the
+/// same code whichever block or thread casts it, so the results are bit-identical for any thread
+/// count.
 /// Steps allocate nothing once the scratch buffers have grown to the crowd's size.
 
 #include <cstdint>

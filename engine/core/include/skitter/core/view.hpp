@@ -4,6 +4,7 @@
 /// its dense order and probes the others, so iteration order is deterministic: it depends only on
 /// the sequence of structural changes, never on addresses or hashing.
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <tuple>
@@ -59,11 +60,39 @@ class View {
         [&](std::size_t begin, std::size_t end) {
           for (std::size_t i = begin; i < end; ++i) {
             const Entity entity = entities[i];
-            if (!contains_all(entity)) continue;
-            fn(i, entity, *std::get<ComponentStorage<Components>*>(storages_)->try_get(entity)...);
+            if (!(at<Components>(i, entity) && ...)) continue;
+            fn(i, entity, *at<Components>(i, entity)...);
           }
         },
         min_per_range);
+  }
+
+  /// Blocks of candidates across the pool's threads: calls block_fn(begin, end) for consecutive
+  /// candidate ranges of at most block_size, each range on one thread, inside one iteration guard.
+  /// Inside, each_in(begin, end, fn) walks a range. For passes that go over the same creatures
+  /// several times (phases between batched queries): a block's data stays in cache between them.
+  /// The same rules as each_parallel apply to what block_fn may touch.
+  template <typename BlockFn>
+  void each_block_parallel(WorkerPool* pool, std::size_t block_size, BlockFn&& block_fn) {
+    IterationGuard guard(*registry_);
+    const std::size_t n = smallest().size();
+    const std::size_t size = block_size > 0 ? block_size : 1;
+    const std::size_t blocks = (n + size - 1) / size;
+    parallel_for(pool, blocks, [&](std::size_t first, std::size_t last) {
+      for (std::size_t b = first; b < last; ++b) block_fn(b * size, std::min(n, (b + 1) * size));
+    });
+  }
+
+  /// Calls fn(index, Entity, Components&...) for the candidates in [begin, end) that have them
+  /// all, on this thread; for use inside each_block_parallel.
+  template <typename Fn>
+  void each_in(std::size_t begin, std::size_t end, Fn&& fn) const {
+    const std::span<const Entity> entities = smallest().entities();
+    for (std::size_t i = begin; i < end && i < entities.size(); ++i) {
+      const Entity entity = entities[i];
+      if (!(at<Components>(i, entity) && ...)) continue;
+      fn(i, entity, *at<Components>(i, entity)...);
+    }
   }
 
   /// The entities each_parallel walks, in its index order (the smallest storage's dense order);
@@ -103,6 +132,17 @@ class View {
       if (s->size() < best->size()) best = s;
     }
     return *best;
+  }
+
+  // The component of the entity that is candidate i. Entities created together usually sit at the
+  // same dense position in every storage, so that is tried first: a sequential read instead of a
+  // sparse lookup.
+  template <typename Component>
+  Component* at(std::size_t i, Entity entity) const {
+    ComponentStorage<Component>* s = std::get<ComponentStorage<Component>*>(storages_);
+    const std::span<const Entity> dense = s->entities();
+    if (i < dense.size() && dense[i] == entity) return &s->components()[i];
+    return s->try_get(entity);
   }
 
   bool contains_all(Entity entity) const {
