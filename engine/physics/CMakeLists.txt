@@ -4,12 +4,14 @@ skitter_add_module(physics
     src/bvh_batch.cpp
     src/bvh_ray.hpp
     src/bvh_traverse.cpp
+    src/heightfield_grid.cpp
     src/mesh_collider.cpp
     src/terrain.cpp
     src/triangle_mesh.cpp
   HEADERS
     include/skitter/physics.hpp
     include/skitter/physics/bvh.hpp
+    include/skitter/physics/heightfield_grid.hpp
     include/skitter/physics/mesh_collider.hpp
     include/skitter/physics/ray.hpp
     include/skitter/physics/terrain.hpp

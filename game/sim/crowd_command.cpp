@@ -92,14 +92,14 @@ int run_crowd(const std::vector<std::string>& args, std::ostream& out) {
   std::optional<physics::MeshCollider> ground;
   if (terrain_name == "world") {
     spacing = std::min(spacing, 56.0f / static_cast<float>(columns));
-    ground.emplace(game::build_world_geometry(useed).mesh);
+    ground.emplace(game::world_collider(game::build_world_geometry(useed)));
   } else {
     physics::TerrainDesc desc = physics::TerrainDesc::hills(useed);
     terrain_size = std::max(64.0f, spacing * static_cast<float>(columns) + 8.0f);
     desc.size = terrain_size;
     desc.cells_per_side = std::min(physics::TerrainDesc::kMaxCellsPerSide,
                                    static_cast<int>(std::ceil(terrain_size / 0.5f)));
-    ground.emplace(physics::Heightfield(desc).to_mesh());
+    ground.emplace(physics::Heightfield(desc));
   }
 
   core::Registry registry;

@@ -86,10 +86,10 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   }
 
   const auto useed = static_cast<std::uint64_t>(seed);
-  const physics::MeshCollider ground(
-      terrain_name == "world"
-          ? game::build_world_geometry(useed).mesh
-          : physics::Heightfield(physics::terrain_desc_from_name(terrain_name, useed)).to_mesh());
+  const physics::MeshCollider ground =
+      terrain_name == "world" ? game::world_collider(game::build_world_geometry(useed))
+                              : physics::MeshCollider(physics::Heightfield(
+                                    physics::terrain_desc_from_name(terrain_name, useed)));
   const anim::SpiderConfig& config = creature->config;
   // The demo course is steered by the game's autopilot, through the same input a player gives.
   std::optional<game::Autopilot> autopilot;

@@ -112,7 +112,7 @@ GameSession::GameSession(render::Renderer& renderer, const GameConfig& config)
     : renderer_(&renderer),
       config_(config),
       world_(build_world_geometry(config.seed)),
-      collider_(world_.mesh),
+      collider_(world_collider(world_)),
       world_scene_(renderer, world_),
       camera_(FollowCameraSettings{}, glm::vec3(demo_start().x, 0.5f, demo_start().y),
               demo_start_yaw()) {

@@ -24,6 +24,7 @@ WorldGeometry build_world_geometry(std::uint64_t seed) {
       {-9.0f, -3.0f, glm::vec3(0.8f, 0.3f, 0.4f), -0.4f},
   };
   std::vector<WorldBox> boxes;
+  physics::TriangleMesh props;
   for (const Placement& p : placements) {
     // Rest on the lowest ground under the footprint so no corner floats.
     float ground = heightfield.height_at(p.x, p.z);
@@ -33,10 +34,15 @@ WorldGeometry build_world_geometry(std::uint64_t seed) {
     }
     const WorldBox box{glm::vec3(p.x, ground + p.half.y, p.z), p.half, p.yaw};
     physics::append_box(mesh, box.center, box.half_extents, box.yaw);
+    physics::append_box(props, box.center, box.half_extents, box.yaw);
     boxes.push_back(box);
   }
   return WorldGeometry{std::move(terrain), std::move(heightfield), std::move(boxes),
-                       std::move(mesh), terrain_triangles};
+                       std::move(mesh),    terrain_triangles,      std::move(props)};
+}
+
+physics::MeshCollider world_collider(const WorldGeometry& world) {
+  return physics::MeshCollider(world.heightfield, world.props);
 }
 
 }  // namespace skitter::game

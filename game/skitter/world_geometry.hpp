@@ -8,6 +8,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "skitter/physics/mesh_collider.hpp"
 #include "skitter/physics/terrain.hpp"
 #include "skitter/physics/triangle_mesh.hpp"
 
@@ -25,8 +26,13 @@ struct WorldGeometry {
   std::vector<WorldBox> boxes;
   physics::TriangleMesh mesh;  // terrain triangles first, then each box's 12
   std::size_t terrain_triangle_count = 0;
+  physics::TriangleMesh props;  // the boxes alone, in the order mesh has them
 };
 
 WorldGeometry build_world_geometry(std::uint64_t seed);
+
+// What the creatures walk on: the heightfield, indexed by its grid, and the boxes; hits number the
+// triangles as `mesh` does.
+physics::MeshCollider world_collider(const WorldGeometry& world);
 
 }  // namespace skitter::game

@@ -48,7 +48,7 @@ TEST(TwoBoneIk, RightAngleKneeHandWorked) {
   EXPECT_TRUE(job.reachable);
   expect_near(job.mid_position, {1, 0, 0}, 1e-5f);
   expect_near(job.end_position, {1, -1, 0}, 1e-5f);
-  EXPECT_NEAR(job.knee_angle, kPi / 2.0f, 1e-5f);
+  EXPECT_NEAR(job.knee_angle(), kPi / 2.0f, 1e-5f);
   expect_near(job.upper_direction, {1, 0, 0}, 1e-5f);
   expect_near(job.lower_direction, {0, -1, 0}, 1e-5f);
 }
@@ -69,7 +69,7 @@ TEST(TwoBoneIk, ThreeFourFiveTriangle) {
   EXPECT_TRUE(job.reachable);
   expect_near(job.mid_position, {1.8f, 0.0f, 2.4f}, 1e-5f);
   expect_near(job.end_position, {5, 0, 0}, 1e-5f);
-  EXPECT_NEAR(job.knee_angle, kPi / 2.0f, 1e-5f);
+  EXPECT_NEAR(job.knee_angle(), kPi / 2.0f, 1e-5f);
 }
 
 TEST(TwoBoneIk, RandomCasesKeepLengthsPlaneAndLawOfCosines) {
@@ -96,7 +96,7 @@ TEST(TwoBoneIk, RandomCasesKeepLengthsPlaneAndLawOfCosines) {
     expect_near(job.end_position, target, 1e-5f);
     // Law of cosines at the knee: d^2 = l1^2 + l2^2 - 2 l1 l2 cos(knee).
     const float cos_knee = (l1 * l1 + l2 * l2 - d * d) / (2.0f * l1 * l2);
-    EXPECT_NEAR(std::cos(job.knee_angle), cos_knee, 1e-4f);
+    EXPECT_NEAR(std::cos(job.knee_angle()), cos_knee, 1e-4f);
     // The knee lies in the plane of root, target and pole, on the pole's side of the leg line.
     const glm::vec3 plane_normal = glm::normalize(glm::cross(target - root, pole));
     EXPECT_NEAR(glm::dot(job.mid_position - root, plane_normal), 0.0f, 1e-4f);
@@ -113,7 +113,7 @@ TEST(TwoBoneIk, UnreachableFarTargetStraightensTowardsIt) {
   EXPECT_FALSE(job.reachable);
   expect_near(job.mid_position, {0, 0, 1}, 1e-5f);
   expect_near(job.end_position, {0, 0, 1.5f}, 1e-5f);
-  EXPECT_NEAR(job.knee_angle, kPi, 1e-3f);
+  EXPECT_NEAR(job.knee_angle(), kPi, 1e-3f);
 }
 
 // With soften = 0.9 and L = 2 the soft zone starts at 1.8 (width 0.2). A target at 1.9 is eased
@@ -125,7 +125,7 @@ TEST(TwoBoneIk, SoftReachEasesTheDistance) {
   EXPECT_TRUE(job.reachable);
   const float eased = soft_start + width * (1.0f - std::exp(-0.1f / width));
   expect_near(job.end_position, {eased, 0, 0}, 1e-5f);
-  EXPECT_LT(job.knee_angle, kPi - 0.01f);  // still bent
+  EXPECT_LT(job.knee_angle(), kPi - 0.01f);  // still bent
 
   // Documented bound: at exactly full reach the shortfall is width / e.
   job.target_position = {2.0f, 0, 0};
@@ -153,9 +153,9 @@ TEST(TwoBoneIk, SoftReachIsContinuous) {
     job.target_position = {1.5f + 0.0025f * i, 0, 0};
     ASSERT_TRUE(job.Run());
     if (previous_angle >= 0.0f) {
-      EXPECT_LT(std::abs(job.knee_angle - previous_angle), 0.05f);
+      EXPECT_LT(std::abs(job.knee_angle() - previous_angle), 0.05f);
     }
-    previous_angle = job.knee_angle;
+    previous_angle = job.knee_angle();
   }
 }
 
@@ -167,7 +167,7 @@ TEST(TwoBoneIk, UnreachableNearTargetFoldsTheLeg) {
   EXPECT_FALSE(job.reachable);
   expect_near(job.end_position, {0.6f, 0, 0}, 1e-5f);
   expect_near(job.mid_position, {1.0f, 0, 0}, 1e-5f);
-  EXPECT_NEAR(job.knee_angle, 0.0f, 1e-3f);
+  EXPECT_NEAR(job.knee_angle(), 0.0f, 1e-3f);
 }
 
 // Target on the hip with equal bones: the foot folds back onto the hip and the knee goes straight

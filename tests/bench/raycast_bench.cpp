@@ -7,6 +7,10 @@
 // The batch benchmark casts the same rays one by one with Bvh::closest_hit and as one batch with
 // Bvh::closest_hits, and reports single_Mrays_per_s, batch_Mrays_per_s, batch_per_single and
 // mismatches (rays whose two results differ in any bit: must be 0).
+// The grid benchmark casts them through a MeshCollider built from the Heightfield (its grid answers
+// short rays) against Bvh::closest_hits, and reports bvh_batch_Mrays_per_s, grid_Mrays_per_s,
+// grid_per_batch and mismatches (distance or point bits differ: must be 0; which of two triangles
+// sharing the hit edge is named may differ, counted as edge_ties).
 // Embree runs on a device created with "threads=1", so its build is single-threaded like ours;
 // rtcIntersect1 is single-threaded anyway.
 
@@ -26,12 +30,14 @@
 #include <glm/geometric.hpp>
 
 #include "skitter/physics/bvh.hpp"
+#include "skitter/physics/mesh_collider.hpp"
 #include "skitter/physics/terrain.hpp"
 
 namespace {
 
 using skitter::physics::Bvh;
 using skitter::physics::Heightfield;
+using skitter::physics::MeshCollider;
 using skitter::physics::Ray;
 using skitter::physics::RayHit;
 using skitter::physics::TerrainDesc;
@@ -89,6 +95,7 @@ struct EmbreeInput {
 struct Terrain {
   TriangleMesh mesh;
   Bvh bvh;
+  std::unique_ptr<MeshCollider> grid;  ///< the same field, its rays answered by its grid
   std::unique_ptr<EmbreeInput> embree_input;
   RTCScene embree_scene = nullptr;
   std::vector<Ray> downward_rays;
@@ -138,6 +145,7 @@ const Terrain& terrain(int cells_per_side) {
   const Heightfield field(desc);
   t.mesh = field.to_mesh();
   t.bvh = Bvh::build(t.mesh);
+  t.grid = std::make_unique<MeshCollider>(field);
   t.embree_input = std::make_unique<EmbreeInput>(t.mesh);
   t.embree_scene = t.embree_input->build();
   Random random{12345};
@@ -269,6 +277,42 @@ void BM_RayCastBatch(benchmark::State& state, int cells_per_side, RaySet set) {
   state.counters["mismatches"] = mismatches;
 }
 
+void BM_RayCastGrid(benchmark::State& state, int cells_per_side, RaySet set) {
+  const Terrain& t = terrain(cells_per_side);
+  const std::vector<Ray>& rays = set == RaySet::kCreatures8       ? t.creature8_rays
+                                 : set == RaySet::kCreatures2to16 ? t.creature2to16_rays
+                                 : set == RaySet::kRandomShort    ? t.random_short_rays
+                                                                  : t.random_rays;
+  std::vector<std::optional<RayHit>> bvh(rays.size()), grid(rays.size());
+  double bvh_s = 0.0, grid_s = 0.0, batches = 0.0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    t.bvh.closest_hits(rays, bvh);
+    const auto t1 = Clock::now();
+    t.grid->closest_hits(rays, grid);
+    const auto t2 = Clock::now();
+    benchmark::DoNotOptimize(bvh.data());
+    benchmark::DoNotOptimize(grid.data());
+    bvh_s += std::chrono::duration<double>(t1 - t0).count();
+    grid_s += std::chrono::duration<double>(t2 - t1).count();
+    batches += 1.0;
+  }
+  int mismatches = 0, ties = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    if (same_bits(bvh[i], grid[i])) continue;
+    const bool same_place =
+        bvh[i].has_value() == grid[i].has_value() &&
+        (!bvh[i] || (bvh[i]->distance == grid[i]->distance && bvh[i]->point == grid[i]->point));
+    (same_place ? ties : mismatches) += 1;
+  }
+  const double ray_count = batches * static_cast<double>(rays.size());
+  state.counters["bvh_batch_Mrays_per_s"] = ray_count / bvh_s * 1e-6;
+  state.counters["grid_Mrays_per_s"] = ray_count / grid_s * 1e-6;
+  state.counters["grid_per_batch"] = bvh_s / grid_s;
+  state.counters["mismatches"] = mismatches;
+  state.counters["edge_ties"] = ties;
+}
+
 void BM_BvhBuild(benchmark::State& state, int cells_per_side) {
   const Terrain& t = terrain(cells_per_side);
   double ours_s = 0.0, embree_s = 0.0, builds = 0.0;
@@ -304,6 +348,14 @@ BENCHMARK_CAPTURE(BM_RayCastBatch, terrain256k_creatures2to16, 362, RaySet::kCre
 BENCHMARK_CAPTURE(BM_RayCastBatch, terrain256k_random, 362, RaySet::kRandom)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RayCastBatch, terrain256k_random_short, 362, RaySet::kRandomShort)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RayCastGrid, terrain256k_creatures8, 362, RaySet::kCreatures8)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RayCastGrid, terrain256k_creatures2to16, 362, RaySet::kCreatures2to16)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RayCastGrid, terrain256k_random_short, 362, RaySet::kRandomShort)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RayCastGrid, terrain256k_random, 362, RaySet::kRandom)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_BvhBuild, terrain256k, 362)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_BvhBuild, terrain1M, 724)->Unit(benchmark::kMillisecond);

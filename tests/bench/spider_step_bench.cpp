@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "skitter/anim/locomotion_systems.hpp"
+#include "skitter/physics/mesh_collider.hpp"
 #include "skitter/physics/terrain.hpp"
 
 namespace {
@@ -16,26 +17,34 @@ namespace {
 using namespace skitter;
 
 // The 64 m hills of the earlier single-spider benchmark, and hills big enough for 10,000 spiders
-// at 2.5 m spacing (256 m, the same 0.5 m cells).
-const physics::MeshCollider& HillsGround(float size) {
-  static const auto small = std::make_unique<physics::MeshCollider>(
-      physics::Heightfield(physics::TerrainDesc::hills(1)).to_mesh());
-  static const auto large = [] {
+// at 2.5 m spacing (256 m, the same 0.5 m cells); each as a heightfield collider (rays answered
+// by its grid, as the game and skitter-sim build it) or as a plain mesh (every ray descends the
+// BVH, as before the grid).
+const physics::MeshCollider& HillsGround(float size, bool grid) {
+  const auto make = [](float side, bool with_grid) {
     physics::TerrainDesc desc = physics::TerrainDesc::hills(1);
-    desc.size = 256.0f;
-    desc.cells_per_side = 512;
-    return std::make_unique<physics::MeshCollider>(physics::Heightfield(desc).to_mesh());
-  }();
-  return size <= 64.0f ? *small : *large;
+    desc.size = side;
+    desc.cells_per_side = static_cast<int>(side / 0.5f);
+    const physics::Heightfield field(desc);
+    return with_grid ? std::make_unique<physics::MeshCollider>(field)
+                     : std::make_unique<physics::MeshCollider>(field.to_mesh());
+  };
+  static const auto small_grid = make(64.0f, true);
+  static const auto small_mesh = make(64.0f, false);
+  static const auto large_grid = make(256.0f, true);
+  static const auto large_mesh = make(256.0f, false);
+  if (size <= 64.0f) return grid ? *small_grid : *small_mesh;
+  return grid ? *large_grid : *large_mesh;
 }
 
 void BM_CrowdFixedStep(benchmark::State& state) {
   const int spiders = static_cast<int>(state.range(0));
   const int threads = static_cast<int>(state.range(1));
+  const bool grid = state.range(2) != 0;
   // Up to 1,024 spiders on a 48 m grid on the 64 m hills (as the earlier benchmark); 10,000 at
   // 2.5 m spacing on the 256 m hills.
   const bool small = spiders <= 1024;
-  const physics::MeshCollider& ground = HillsGround(small ? 64.0f : 256.0f);
+  const physics::MeshCollider& ground = HillsGround(small ? 64.0f : 256.0f, grid);
   const anim::CreatureHandle spider = anim::make_creature(anim::default_spider_config(8));
   core::Registry registry;
   core::WorkerPool pool(threads);
@@ -66,8 +75,8 @@ void BM_CrowdFixedStep(benchmark::State& state) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_CrowdFixedStep)
-    ->ArgsProduct({{1, 64, 1024, 10000}, {1, 2}})
-    ->ArgNames({"spiders", "threads"})
+    ->ArgsProduct({{1, 64, 1024, 10000}, {1, 2}, {1, 0}})
+    ->ArgNames({"spiders", "threads", "grid"})
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -99,14 +99,16 @@ bool TwoBoneIkJob::Run() {
   dvec3 lower = end - mid;
   const double lower_len = glm::length(lower);
   lower = lower_len > 0.0 ? lower / lower_len : upper;
-  const double cos_knee = std::clamp(glm::dot(-upper, lower), -1.0, 1.0);
 
   mid_position = glm::vec3(mid);
   end_position = glm::vec3(end);
   upper_direction = glm::vec3(upper);
   lower_direction = glm::vec3(lower);
-  knee_angle = static_cast<float>(std::acos(cos_knee));
   return true;
+}
+
+float TwoBoneIkJob::knee_angle() const {
+  return std::acos(std::clamp(glm::dot(-upper_direction, lower_direction), -1.0f, 1.0f));
 }
 
 }  // namespace skitter::anim

@@ -4,33 +4,6 @@
 
 namespace skitter::core {
 
-bool is_finite(float v) {
-  return std::isfinite(v);
-}
-bool is_finite(const glm::vec2& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y);
-}
-bool is_finite(const glm::vec3& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
-bool is_finite(const glm::quat& q) {
-  return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
-}
-
-glm::vec3 normalize_or(const glm::vec3& v, const glm::vec3& fallback) {
-  if (!is_finite(v)) return fallback;
-  const float len = glm::length(v);
-  if (!(len > 1e-20f) || !std::isfinite(len)) return fallback;
-  return v / len;
-}
-
-glm::quat normalize_or_identity(const glm::quat& q) {
-  if (!is_finite(q)) return glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
-  const float len = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
-  if (!(len > 1e-20f) || !std::isfinite(len)) return glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
-  return glm::quat(q.w / len, q.x / len, q.y / len, q.z / len);
-}
-
 glm::quat quat_from_rotation_vector(const glm::vec3& v) {
   const float angle = glm::length(v);
   const float half = 0.5f * angle;

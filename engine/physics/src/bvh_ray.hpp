@@ -1,16 +1,18 @@
 #pragma once
 // Internal to skitter::physics: a ray as the BVH queries use it and the ray/box slab test, shared
-// by the single and the batched casts (bvh_traverse.cpp, bvh_batch.cpp) so both compute the same
-// bits.
+// by the single and the batched casts (bvh_traverse.cpp, bvh_batch.cpp) and the heightfield grid
+// (heightfield_grid.cpp), so all of them compute the same bits for the same triangle.
 
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 #if defined(__SSE2__)
 #include <immintrin.h>
 #endif
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include "skitter/physics/ray.hpp"
@@ -111,5 +113,88 @@ struct SlabTester {
   const __m128 ox, oy, oz, ix, iy, iz, far_scale;
 #endif
 };
+
+// Watertight ray/triangle test. Returns the distance in [0, t_max] or a negative value on a miss.
+// Edges are inclusive (u, v or w exactly 0 counts as inside); exact zeros are recomputed in double
+// precision, as the paper does, so a ray through a shared edge is decided consistently.
+template <int kX, int kY, int kZ>
+inline float intersect_triangle(const PreparedRay& r, const glm::vec3& a, const glm::vec3& b,
+                                const glm::vec3& c, float t_max, bool hit_back_faces) {
+  const glm::vec3 pa = a - r.origin;
+  const glm::vec3 pb = b - r.origin;
+  const glm::vec3 pc = c - r.origin;
+  const float ax = pa[kX] - r.shear_x * pa[kZ];
+  const float ay = pa[kY] - r.shear_y * pa[kZ];
+  const float bx = pb[kX] - r.shear_x * pb[kZ];
+  const float by = pb[kY] - r.shear_y * pb[kZ];
+  const float cx = pc[kX] - r.shear_x * pc[kZ];
+  const float cy = pc[kY] - r.shear_y * pc[kZ];
+  float u = cx * by - cy * bx;
+  float v = ax * cy - ay * cx;
+  float w = bx * ay - by * ax;
+  if (u == 0.0f || v == 0.0f || w == 0.0f) {
+    u = static_cast<float>(static_cast<double>(cx) * by - static_cast<double>(cy) * bx);
+    v = static_cast<float>(static_cast<double>(ax) * cy - static_cast<double>(ay) * cx);
+    w = static_cast<float>(static_cast<double>(bx) * ay - static_cast<double>(by) * ax);
+  }
+  const bool any_negative = u < 0.0f || v < 0.0f || w < 0.0f;
+  const bool any_positive = u > 0.0f || v > 0.0f || w > 0.0f;
+  if (any_negative && any_positive) return -1.0f;
+  const float det = u + v + w;
+  if (det == 0.0f) return -1.0f;  // in the triangle's plane, or degenerate
+  if (det < 0.0f && !hit_back_faces) return -1.0f;
+  const float az = r.shear_z * pa[kZ];
+  const float bz = r.shear_z * pb[kZ];
+  const float cz = r.shear_z * pc[kZ];
+  const float t_scaled = u * az + v * bz + w * cz;
+  if (det > 0.0f) {
+    if (t_scaled < 0.0f || t_scaled > t_max * det) return -1.0f;
+  } else {
+    if (t_scaled > 0.0f || t_scaled < t_max * det) return -1.0f;
+  }
+  const float t = t_scaled / det;
+  return t <= t_max ? t : -1.0f;
+}
+
+// Calls f(integral_constant<kX>, integral_constant<kY>, integral_constant<kZ>) for the ray's axis
+// permutation, so the triangle test inside f reads fixed components. (kx, ky) is the cyclic
+// successor pair of kz, swapped when the direction along kz is negative.
+template <typename F>
+decltype(auto) with_ray_axes(const PreparedRay& r, F&& f) {
+  using std::integral_constant;
+  switch (r.kz * 2 + (r.kx == (r.kz + 1) % 3 ? 0 : 1)) {
+    case 0:
+      return f(integral_constant<int, 1>{}, integral_constant<int, 2>{},
+               integral_constant<int, 0>{});
+    case 1:
+      return f(integral_constant<int, 2>{}, integral_constant<int, 1>{},
+               integral_constant<int, 0>{});
+    case 2:
+      return f(integral_constant<int, 2>{}, integral_constant<int, 0>{},
+               integral_constant<int, 1>{});
+    case 3:
+      return f(integral_constant<int, 0>{}, integral_constant<int, 2>{},
+               integral_constant<int, 1>{});
+    case 4:
+      return f(integral_constant<int, 0>{}, integral_constant<int, 1>{},
+               integral_constant<int, 2>{});
+    default:
+      return f(integral_constant<int, 1>{}, integral_constant<int, 0>{},
+               integral_constant<int, 2>{});
+  }
+}
+
+// Fills *out with the hit at distance t on triangle (a, b, c), in place: callers write straight
+// into their result, so no copy of a just-written RayHit stalls on store forwarding.
+inline void make_hit(const PreparedRay& r, float t, const glm::vec3& a, const glm::vec3& b,
+                     const glm::vec3& c, std::uint32_t triangle, RayHit* out) {
+  out->distance = t;
+  out->point = r.origin + t * r.direction;
+  // In double: the cross product of a huge (but valid) triangle would overflow in float.
+  const glm::dvec3 normal =
+      glm::cross(glm::dvec3(b) - glm::dvec3(a), glm::dvec3(c) - glm::dvec3(a));
+  out->normal = glm::vec3(normal / glm::length(normal));
+  out->triangle = triangle;
+}
 
 }  // namespace skitter::physics::detail

@@ -66,52 +66,6 @@ namespace {
 
 using detail::PreparedRay;
 
-// Watertight ray/triangle test. Returns the distance in [0, t_max] or a negative value on a miss.
-// Edges are inclusive (u, v or w exactly 0 counts as inside); exact zeros are recomputed in double
-// precision, as the paper does, so a ray through a shared edge is decided consistently.
-template <int kX, int kY, int kZ>
-inline float intersect_triangle(const PreparedRay& r, const glm::vec3& a, const glm::vec3& b,
-                                const glm::vec3& c, float t_max, bool hit_back_faces) {
-  const glm::vec3 pa = a - r.origin;
-  const glm::vec3 pb = b - r.origin;
-  const glm::vec3 pc = c - r.origin;
-  const float ax = pa[kX] - r.shear_x * pa[kZ];
-  const float ay = pa[kY] - r.shear_y * pa[kZ];
-  const float bx = pb[kX] - r.shear_x * pb[kZ];
-  const float by = pb[kY] - r.shear_y * pb[kZ];
-  const float cx = pc[kX] - r.shear_x * pc[kZ];
-  const float cy = pc[kY] - r.shear_y * pc[kZ];
-  float u = cx * by - cy * bx;
-  float v = ax * cy - ay * cx;
-  float w = bx * ay - by * ax;
-  if (u == 0.0f || v == 0.0f || w == 0.0f) {
-    u = static_cast<float>(static_cast<double>(cx) * by - static_cast<double>(cy) * bx);
-    v = static_cast<float>(static_cast<double>(ax) * cy - static_cast<double>(ay) * cx);
-    w = static_cast<float>(static_cast<double>(bx) * ay - static_cast<double>(by) * ax);
-  }
-  const bool any_negative = u < 0.0f || v < 0.0f || w < 0.0f;
-  const bool any_positive = u > 0.0f || v > 0.0f || w > 0.0f;
-  if (any_negative && any_positive) return -1.0f;
-  const float det = u + v + w;
-  if (det == 0.0f) return -1.0f;  // in the triangle's plane, or degenerate
-  if (det < 0.0f && !hit_back_faces) return -1.0f;
-  const float az = r.shear_z * pa[kZ];
-  const float bz = r.shear_z * pb[kZ];
-  const float cz = r.shear_z * pc[kZ];
-  const float t_scaled = u * az + v * bz + w * cz;
-  if (det > 0.0f) {
-    if (t_scaled < 0.0f || t_scaled > t_max * det) return -1.0f;
-  } else {
-    if (t_scaled > 0.0f || t_scaled < t_max * det) return -1.0f;
-  }
-  const float t = t_scaled / det;
-  return t <= t_max ? t : -1.0f;
-}
-
-}  // namespace
-
-namespace {
-
 // The traversal loop, compiled once per axis permutation of the watertight test so that the
 // triangle test reads fixed components. It starts with `start` on the stack (the root, or see
 // Bvh::traverse).
@@ -140,7 +94,7 @@ bool traverse_nodes(const NodeT* nodes, const TriangleT* triangles, const Prepar
       for (std::uint32_t i = entry.child, end = entry.child + entry.count; i < end; ++i) {
         const TriangleT& tri = triangles[i];
         const float t =
-            intersect_triangle<kX, kY, kZ>(r, tri.a, tri.b, tri.c, best_t, hit_back_faces);
+            detail::intersect_triangle<kX, kY, kZ>(r, tri.a, tri.b, tri.c, best_t, hit_back_faces);
         if (t >= 0.0f) {
           if constexpr (kAnyHit) return true;
           best_t = t;
@@ -194,37 +148,13 @@ bool Bvh::traverse(const PreparedRay& r, const RayCastOptions& options,
   const Node* nodes = nodes_.data();
   const LeafTriangle* tris = triangles_.data();
   const bool back = options.hit_back_faces;
-  bool hit = false;
-  // (kx, ky) is the cyclic successor pair of kz, swapped when the direction along kz is negative.
-  switch (r.kz * 2 + (r.kx == (r.kz + 1) % 3 ? 0 : 1)) {
-    case 0:
-      hit = traverse_nodes<kAnyHit, 1, 2, 0>(nodes, tris, r, start, back, &best_t, &best);
-      break;
-    case 1:
-      hit = traverse_nodes<kAnyHit, 2, 1, 0>(nodes, tris, r, start, back, &best_t, &best);
-      break;
-    case 2:
-      hit = traverse_nodes<kAnyHit, 2, 0, 1>(nodes, tris, r, start, back, &best_t, &best);
-      break;
-    case 3:
-      hit = traverse_nodes<kAnyHit, 0, 2, 1>(nodes, tris, r, start, back, &best_t, &best);
-      break;
-    case 4:
-      hit = traverse_nodes<kAnyHit, 0, 1, 2>(nodes, tris, r, start, back, &best_t, &best);
-      break;
-    default:
-      hit = traverse_nodes<kAnyHit, 1, 0, 2>(nodes, tris, r, start, back, &best_t, &best);
-      break;
-  }
+  const bool hit = detail::with_ray_axes(r, [&](auto kx, auto ky, auto kz) {
+    return traverse_nodes<kAnyHit, decltype(kx)::value, decltype(ky)::value, decltype(kz)::value>(
+        nodes, tris, r, start, back, &best_t, &best);
+  });
   if (!hit || kAnyHit) return hit;
   const LeafTriangle& tri = triangles_[best];
-  out_hit->distance = best_t;
-  out_hit->point = r.origin + best_t * r.direction;
-  // In double: the cross product of a huge (but valid) triangle would overflow in float.
-  const glm::dvec3 normal =
-      glm::cross(glm::dvec3(tri.b) - glm::dvec3(tri.a), glm::dvec3(tri.c) - glm::dvec3(tri.a));
-  out_hit->normal = glm::vec3(normal / glm::length(normal));
-  out_hit->triangle = triangle_ids_[best];
+  detail::make_hit(r, best_t, tri.a, tri.b, tri.c, triangle_ids_[best], out_hit);
   return true;
 }
 

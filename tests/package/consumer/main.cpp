@@ -10,7 +10,7 @@ int main() {
 
   // A 64 m square of seeded hills, and the collider the legs ray-cast against.
   const physics::Heightfield terrain(physics::TerrainDesc::hills(/*seed=*/7));
-  const physics::MeshCollider ground(terrain.to_mesh());
+  const physics::MeshCollider ground(terrain);
 
   anim::Spider spider(anim::default_spider_config(), ground, glm::vec3(0.0f));
   spider.set_input(anim::SpiderInput{.forward = 1.0f});  // W held down: walk towards +Z

@@ -38,7 +38,6 @@ struct TwoBoneIkJob {
   glm::vec3 end_position{0.0f};     ///< foot
   glm::vec3 upper_direction{0.0f};  ///< unit, hip -> knee
   glm::vec3 lower_direction{0.0f};  ///< unit, knee -> foot
-  float knee_angle = 0.0f;          ///< interior angle at the knee in radians (pi = straight)
   /// True when |target - root| lies in [|l1 - l2|, l1 + l2]. Out of range the foot stops on the
   /// root->target line at full (softened) extension, or at the closest the folded leg can get.
   bool reachable = false;
@@ -50,6 +49,10 @@ struct TwoBoneIkJob {
   bool Validate() const;
   /// Solves; returns false (writing nothing) when Validate() fails.
   bool Run();
+
+  /// The interior angle at the knee of the last solve, in radians (pi = straight), from the two
+  /// directions: asked for, not computed in Run(), since the legs never need it.
+  float knee_angle() const;
 };
 
 }  // namespace skitter::anim

@@ -4,6 +4,8 @@
 /// quaternion exponential and logarithm maps (rotation vector <-> unit quaternion) used to work
 /// with rotations on SO(3) without leaving the unit sphere.
 
+#include <cmath>
+
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec2.hpp>
@@ -13,16 +15,35 @@ namespace skitter::core {
 
 inline constexpr float kPi = 3.14159265358979323846f;
 
-bool is_finite(float v);
-bool is_finite(const glm::vec2& v);
-bool is_finite(const glm::vec3& v);
-bool is_finite(const glm::quat& q);
+// Inline: the per-step code calls these for every leg and every ray.
+inline bool is_finite(float v) {
+  return std::isfinite(v);
+}
+inline bool is_finite(const glm::vec2& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y);
+}
+inline bool is_finite(const glm::vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+inline bool is_finite(const glm::quat& q) {
+  return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+}
 
 /// v / |v|, or fallback when v is zero, tiny or not finite.
-glm::vec3 normalize_or(const glm::vec3& v, const glm::vec3& fallback);
+inline glm::vec3 normalize_or(const glm::vec3& v, const glm::vec3& fallback) {
+  if (!is_finite(v)) return fallback;
+  const float len = glm::length(v);
+  if (!(len > 1e-20f) || !std::isfinite(len)) return fallback;
+  return v / len;
+}
 
 /// q / |q|, or identity when q is zero or not finite.
-glm::quat normalize_or_identity(const glm::quat& q);
+inline glm::quat normalize_or_identity(const glm::quat& q) {
+  if (!is_finite(q)) return glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
+  const float len = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+  if (!(len > 1e-20f) || !std::isfinite(len)) return glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
+  return glm::quat(q.w / len, q.x / len, q.y / len, q.z / len);
+}
 
 /// The unit quaternion rotating by |v| radians about v / |v| (exact near zero).
 glm::quat quat_from_rotation_vector(const glm::vec3& v);
