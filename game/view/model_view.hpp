@@ -1,9 +1,8 @@
 #pragma once
-// The bridge from a loaded glTF model (skitter::assets) to the renderer (skitter::render): uploads
-// every triangle primitive, texture and material once, then adds the model's mesh instances to a
-// Scene for any pose. Static meshes are placed by their node's global transform; skinned meshes
-// get identity and the joint matrices global(joint) * IBM (the skinned node's own transform is
-// ignored, as glTF says).
+// The bridge from a loaded glTF model (skitter::assets) to the renderer (skitter::render): converts
+// the model without a device (convert_model, model_upload.hpp, where the checks and fallbacks are
+// documented), uploads every mesh, texture and material once, then adds the model's mesh instances
+// to a Scene for any pose (pose_instances.hpp).
 
 #include <span>
 #include <string>
@@ -11,25 +10,25 @@
 
 #include <glm/mat4x4.hpp>
 
+#include "model_upload.hpp"
+#include "pose_instances.hpp"
 #include "skitter/assets/model.hpp"
 #include "skitter/render/renderer.hpp"
 #include "skitter/render/scene.hpp"
 
 namespace skitter::view {
 
-// An assets primitive as renderer input: normals are computed (area-weighted, smooth) when the
-// file has none. Throws std::invalid_argument for a primitive that is not a triangle list.
-render::MeshData to_mesh_data(const assets::Primitive& primitive);
-
 class ModelView {
  public:
-  // Uploads the model. Primitives that are not triangle lists (points, lines, strips, fans) are
-  // skipped and named in skipped(). `placement` is applied to every instance (e.g. to put a model
-  // somewhere in a world).
+  // Converts and uploads the model (which must outlive the view). Throws ModelUploadError for a
+  // model that cannot be converted; what is not drawn as the file says is named in skipped().
   ModelView(render::Renderer& renderer, const assets::Model& model);
+  // Uploads an already converted model (convert_model(model)).
+  ModelView(render::Renderer& renderer, const assets::Model& model, const ModelUpload& upload);
 
   // Adds every mesh instance of the model's scene for the pose whose node global transforms are
-  // given (assets::compute_global_transforms). Allocates only until its scratch has grown.
+  // given (assets::compute_global_transforms). `placement` is applied to every instance (e.g. to
+  // put a model somewhere in a world). Allocates only until its scratch has grown.
   void add_to_scene(render::Scene& scene, std::span<const glm::mat4> globals,
                     const glm::mat4& placement = glm::mat4(1.0f));
 
@@ -39,21 +38,20 @@ class ModelView {
   void add_to_scene_with_joints(render::Scene& scene, std::span<const glm::mat4> joint_matrices,
                                 const glm::mat4& placement = glm::mat4(1.0f));
 
-  std::size_t primitive_count() const { return draws_.size(); }
-  const std::vector<std::string>& skipped() const { return skipped_; }
+  std::size_t primitive_count() const { return upload_.draws.size(); }
+  const std::vector<std::string>& skipped() const { return upload_.skipped; }
 
  private:
-  struct Draw {
-    render::MeshHandle mesh;
-    render::MaterialHandle material;
-    int node;
-    int skin;  // -1: static
-  };
+  void upload(render::Renderer& renderer);
+  void add_instances(render::Scene& scene) const;
+
   const assets::Model* model_;
-  std::vector<Draw> draws_;
-  std::vector<std::string> skipped_;
-  std::vector<glm::mat4> joint_scratch_;
-  std::vector<glm::mat4> rest_globals_;
+  // Kept without its pixel and vertex data (dropped once uploaded): the draws, rest pose and notes.
+  ModelUpload upload_;
+  std::vector<render::MeshHandle> meshes_;
+  std::vector<render::MaterialHandle> materials_;
+  render::MaterialHandle default_material_;
+  PoseInstances instances_;
 };
 
 }  // namespace skitter::view
