@@ -16,6 +16,7 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "model_view.hpp"
@@ -140,6 +141,14 @@ int run(const Options& o) {
     std::cerr << "skitter-view: " << e.what() << "\n";
     return 3;
   }
+  // Converted before any device starts: a model the bridge refuses could not be loaded (exit 3).
+  view::ModelUpload upload;
+  try {
+    upload = view::convert_model(model);
+  } catch (const view::ModelUploadError& e) {
+    std::cerr << "skitter-view: " << model.source_name << ": " << e.what() << "\n";
+    return 3;
+  }
   render::ValidationCounter validation;
   std::optional<render::Device> device;
   try {
@@ -151,7 +160,7 @@ int run(const Options& o) {
   int status = 0;
   {
     render::Renderer renderer(*device);
-    view::ModelView view(renderer, model);
+    view::ModelView view(renderer, model, std::move(upload));
     for (const std::string& s : view.skipped()) std::cerr << "skitter-view: skipped " << s << "\n";
     render::OffscreenTarget target(*device, o.width, o.height);
     render::Scene scene;

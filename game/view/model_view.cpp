@@ -1,5 +1,7 @@
 #include "model_view.hpp"
 
+#include <utility>
+
 namespace skitter::view {
 
 ModelView::ModelView(render::Renderer& renderer, const assets::Model& model)
@@ -7,9 +9,8 @@ ModelView::ModelView(render::Renderer& renderer, const assets::Model& model)
   upload(renderer);
 }
 
-ModelView::ModelView(render::Renderer& renderer, const assets::Model& model,
-                     const ModelUpload& upload)
-    : model_(&model), upload_(upload) {
+ModelView::ModelView(render::Renderer& renderer, const assets::Model& model, ModelUpload upload)
+    : model_(&model), upload_(std::move(upload)) {
   this->upload(renderer);
 }
 

@@ -23,8 +23,9 @@ class ModelView {
   // Converts and uploads the model (which must outlive the view). Throws ModelUploadError for a
   // model that cannot be converted; what is not drawn as the file says is named in skipped().
   ModelView(render::Renderer& renderer, const assets::Model& model);
-  // Uploads an already converted model (convert_model(model)).
-  ModelView(render::Renderer& renderer, const assets::Model& model, const ModelUpload& upload);
+  // Uploads an already converted model (convert_model(model)); its pixels and vertices are
+  // released once on the GPU.
+  ModelView(render::Renderer& renderer, const assets::Model& model, ModelUpload upload);
 
   // Adds every mesh instance of the model's scene for the pose whose node global transforms are
   // given (assets::compute_global_transforms). `placement` is applied to every instance (e.g. to
