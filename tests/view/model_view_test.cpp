@@ -1,6 +1,7 @@
 // The glTF bridge against real models made by other tools (../shared/testdata/models): GPU
 // skinning equals the CPU reference skinning vertex for vertex, and CesiumMan and Fox render as
-// their goldens at fixed animation times.
+// their goldens at fixed animation times. Files with features the renderer lacks (issue 9) render
+// with their documented fallback and no validation message.
 
 #include "model_view.hpp"
 
@@ -115,6 +116,58 @@ TEST_F(ModelViewTest, FoxMatchesGolden) {
   make(256, 256);
   const assets::Model model = assets::load_gltf(model_path("Fox.glb"));
   EXPECT_TRUE(matches_golden(render_model(model, 1.0f), driver(), "fox_t1.0"));
+}
+
+// The regression seeds (tests/assets/fuzz/make_seeds.py): a quad facing +z with base colour
+// factor (0.2, 0.8, 0.2) and a pure red texture, so a textured centre is red and an untextured
+// one green.
+assets::Model load_seed(const char* name) {
+  return assets::load_gltf(std::string(SKITTER_FUZZ_SEEDS_DIR) + "/" + name);
+}
+
+class ModelViewFallbackTest : public render::testing::RenderTest {
+ protected:
+  // The quad head-on under a light from the camera; returns the centre pixel.
+  glm::u8vec4 centre_of(const assets::Model& model, std::size_t expect_skipped) {
+    ModelView view(*renderer, model);
+    EXPECT_EQ(view.skipped().size(), expect_skipped);
+    render::Scene scene;
+    scene.camera = render::Camera::perspective(glm::vec3(0, 0, 3), glm::vec3(0), glm::vec3(0, 1, 0),
+                                               0.7f, 1.0f, 0.5f, 10.0f);
+    scene.ambient = glm::vec3(0.3f);
+    scene.clear_color = glm::vec4(0, 0, 0, 1);
+    scene.add_light(render::DirectionalLight{glm::vec3(0, 0, -1), glm::vec3(0.7f)});
+    view.add_to_scene(scene, globals_at_rest(model));
+    const render::RgbaImage image = render(scene);
+    return image.at(image.width / 2, image.height / 2);
+  }
+
+  static std::vector<glm::mat4> globals_at_rest(const assets::Model& model) {
+    return assets::compute_global_transforms(model, model.default_scene,
+                                             assets::make_rest_pose(model));
+  }
+};
+
+// texCoord 1 with only TEXCOORD_0 loaded: drawn without the texture, in its base colour.
+TEST_F(ModelViewFallbackTest, TexCoord1TextureIsDroppedAndTheFactorShows) {
+  const auto c = centre_of(load_seed("texcoord1.gltf"), 1);
+  EXPECT_GT(c[1], 100) << int(c[0]) << "," << int(c[1]) << "," << int(c[2]);
+  EXPECT_LT(c[0], c[1] / 2);
+}
+
+// Used to index images[-1] (SIGSEGV or bad_alloc): now no texture, the factor alone.
+TEST_F(ModelViewFallbackTest, TextureWithoutSourceIsNoTexture) {
+  const auto c = centre_of(load_seed("texture_no_source.gltf"), 1);
+  EXPECT_GT(c[1], 100) << int(c[0]) << "," << int(c[1]) << "," << int(c[2]);
+  EXPECT_LT(c[0], c[1] / 2);
+}
+
+// The texture is kept, read through the default sampler: red times the factor's red.
+TEST_F(ModelViewFallbackTest, TextureWithUnresolvedSamplerUsesTheDefaultSampler) {
+  const auto c = centre_of(load_seed("texture_unresolved_sampler.gltf"), 0);
+  // (The specular highlight adds the same grey to every channel.)
+  EXPECT_GT(c[0], 2 * c[1]) << int(c[0]) << "," << int(c[1]) << "," << int(c[2]);
+  EXPECT_EQ(c[1], c[2]);
 }
 
 TEST(ModelViewMeshData, ComputesSmoothNormalsWhenTheFileHasNone) {
