@@ -14,14 +14,24 @@ target_include_directories(skitter_assets_tests PRIVATE ${SKITTER_STB_INCLUDE_DI
 
 # libFuzzer target (clang only): cmake -DCMAKE_CXX_COMPILER=clang++ -DSKITTER_BUILD_FUZZERS=ON.
 # The library is rebuilt with the sanitizers from its sources so the loader itself is instrumented.
+# It also fuzzes the view bridge's device-free conversion (game/view, skitter::model_upload), built
+# here from its sources with render's Vulkan-free input types (mesh_data.cpp), so no Vulkan, GPU or
+# tools build is needed.
 option(SKITTER_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 if(SKITTER_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   find_package(TinyGLTF REQUIRED)
   get_target_property(assets_sources skitter_assets SOURCES)
   get_target_property(assets_source_dir skitter_assets SOURCE_DIR)
   list(TRANSFORM assets_sources PREPEND "${assets_source_dir}/")
-  add_executable(skitter_assets_fuzz fuzz/gltf_loader_fuzz.cpp ${assets_sources})
-  target_include_directories(skitter_assets_fuzz PRIVATE ${assets_source_dir}/include)
+  set(bridge_dir ${PROJECT_SOURCE_DIR}/game/view)
+  set(render_dir ${PROJECT_SOURCE_DIR}/engine/render)
+  set(bridge_sources
+    ${bridge_dir}/model_upload.cpp
+    ${bridge_dir}/pose_instances.cpp
+    ${render_dir}/src/mesh_data.cpp)
+  add_executable(skitter_assets_fuzz fuzz/gltf_loader_fuzz.cpp ${assets_sources} ${bridge_sources})
+  target_include_directories(skitter_assets_fuzz PRIVATE ${assets_source_dir}/include
+                                                         ${bridge_dir} ${render_dir}/include)
   target_link_libraries(skitter_assets_fuzz PRIVATE glm::glm TinyGLTF::TinyGLTF ${SKITTER_STB_LIBRARY})
   target_include_directories(skitter_assets_fuzz PRIVATE ${SKITTER_STB_INCLUDE_DIR})
   target_compile_options(skitter_assets_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -g)
@@ -30,7 +40,17 @@ if(SKITTER_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   # finds there). The real models are left out on purpose: at 0.6 MB each they slow runs ~100x.
   set(fuzz_corpus ${CMAKE_CURRENT_BINARY_DIR}/fuzz_corpus)
   file(MAKE_DIRECTORY ${fuzz_corpus})
-  set(fuzz_seeds fuzz/seeds/skin_anim.gltf fuzz/seeds/triangle.gltf)
+  # make_seeds.py writes all but the first two: models that use every material, texture and sampler
+  # feature, and the bridge's regression files (also the view tests' fixtures).
+  set(fuzz_seeds
+    fuzz/seeds/skin_anim.gltf
+    fuzz/seeds/triangle.gltf
+    fuzz/seeds/image_in_buffer.glb
+    fuzz/seeds/materials.gltf
+    fuzz/seeds/morph_skin_anim.gltf
+    fuzz/seeds/texcoord1.gltf
+    fuzz/seeds/texture_no_source.gltf
+    fuzz/seeds/texture_unresolved_sampler.gltf)
   list(TRANSFORM fuzz_seeds PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
   file(COPY ${fuzz_seeds} DESTINATION ${fuzz_corpus})
   set(SKITTER_FUZZ_SECONDS 30 CACHE STRING "Seconds the assets_fuzz_smoke test fuzzes for")
