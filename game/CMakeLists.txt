@@ -1,3 +1,4 @@
+add_subdirectory(cli)
 add_subdirectory(sim)
 add_subdirectory(skitter)
 if(SKITTER_BUILD_ASSETS)

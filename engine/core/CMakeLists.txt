@@ -3,6 +3,7 @@ find_package(Threads REQUIRED)
 
 skitter_add_module(core
   SOURCES
+    src/atomic_file.cpp
     src/fixed_step_clock.cpp
     src/math.cpp
     src/registry.cpp
@@ -11,6 +12,7 @@ skitter_add_module(core
     src/worker_pool.cpp
   HEADERS
     include/skitter/core.hpp
+    include/skitter/core/atomic_file.hpp
     include/skitter/core/component_storage.hpp
     include/skitter/core/entity.hpp
     include/skitter/core/fixed_step_clock.hpp

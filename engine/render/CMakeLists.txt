@@ -104,7 +104,7 @@ skitter_add_module(render
     include/skitter/render/validation_counter.hpp
     include/skitter/render/window.hpp
   PACKAGES glm Vulkan glfw3
-  DEPENDS glm::glm)
+  DEPENDS skitter::core glm::glm)
 target_include_directories(skitter_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(skitter_render PRIVATE Vulkan::Vulkan glfw ${SKITTER_STB_LIBRARY})
 target_include_directories(skitter_render PRIVATE ${SKITTER_STB_INCLUDE_DIR})

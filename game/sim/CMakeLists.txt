@@ -1,6 +1,5 @@
 # The walk course, metrics and CLI plumbing as a library, so tests can exercise them directly.
 add_library(skitter_sim_lib STATIC
-  cli_args.cpp
   creature_args.cpp
   crowd_command.cpp
   response_command.cpp
@@ -9,7 +8,7 @@ add_library(skitter_sim_lib STATIC
   walk_metrics.cpp
   walk_path.cpp)
 target_include_directories(skitter_sim_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(skitter_sim_lib PUBLIC skitter_game_lib skitter::anim skitter::physics skitter::core)
+target_link_libraries(skitter_sim_lib PUBLIC skitter::cli skitter_game_lib skitter::anim skitter::physics skitter::core)
 skitter_set_warnings(skitter_sim_lib)
 
 add_executable(skitter-sim main.cpp)

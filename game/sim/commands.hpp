@@ -1,12 +1,24 @@
 #pragma once
-// The skitter-sim subcommands. Each takes the arguments after its name, writes its result to out,
-// and returns the process exit code; bad arguments throw CliError.
+// The skitter-sim subcommands. Each takes the arguments after its name, writes its result to out
+// (its usage, for --help), and returns the process exit code; bad arguments throw
+// cli::UsageError, a failed write core::WriteError.
 
 #include <ostream>
 #include <string>
 #include <vector>
 
 namespace skitter::sim {
+
+inline constexpr const char* kUsage =
+    "usage: skitter-sim response --f F --zeta Z --r R --dt T --duration D --input "
+    "step|ramp-stop|sine\n"
+    "                            [--method seed|exact] [--svg FILE]\n"
+    "       skitter-sim walk [--legs 4|6|8 | --creature FILE] --terrain flat|hills|steps|world\n"
+    "                        --path line|square|circle|demo --seconds S --hz H --seed K --json\n"
+    "                        [--trace FILE.csv]\n"
+    "       (world is the game's ground, demo the game's course steered by its autopilot)\n"
+    "       skitter-sim crowd --count N [--legs 4|6|8 | --creature FILE] --seconds S --hz H\n"
+    "                         [--threads T] [--terrain hills|world] [--seed K] --json\n";
 
 int run_response(const std::vector<std::string>& args, std::ostream& out);
 int run_walk(const std::vector<std::string>& args, std::ostream& out);

@@ -4,14 +4,15 @@
 
 namespace skitter::sim {
 
-anim::CreatureHandle creature_from_args(const CliArgs& cli) {
+anim::CreatureHandle creature_from_args(const cli::Args& cli) {
   if (cli.has("creature")) {
-    if (cli.has("legs")) throw CliError("give --legs or --creature, not both");
+    if (cli.has("legs")) throw cli::UsageError("give --legs or --creature, not both");
     return anim::load_creature_file(cli.required_text("creature"));
   }
-  const long long legs = cli.integer("legs", 4);
+  const long long legs = cli.integer("legs", 4, 4, 8);
   if (legs != 4 && legs != 6 && legs != 8) {
-    throw CliError("--legs must be 4, 6 or 8 (the built-in spider; use --creature for others)");
+    throw cli::UsageError(
+        "--legs must be 4, 6 or 8 (the built-in spider; use --creature for others)");
   }
   return anim::make_creature(anim::default_spider_config(static_cast<int>(legs)),
                              "spider" + std::to_string(legs));

@@ -16,11 +16,13 @@
 #include <optional>
 #include <vector>
 
-#include "cli_args.hpp"
 #include "commands.hpp"
 #include "creature_args.hpp"
 #include "json_number.hpp"
 #include "skitter/anim/locomotion_systems.hpp"
+#include "skitter/cli/args.hpp"
+#include "skitter/cli/limits.hpp"
+#include "skitter/cli/quote.hpp"
 #include "skitter/core/state_hash.hpp"
 #include "skitter/core/system_schedule.hpp"
 #include "skitter/core/worker_pool.hpp"
@@ -62,27 +64,28 @@ double percentile(std::vector<double> values, double p) {
 }  // namespace
 
 int run_crowd(const std::vector<std::string>& args, std::ostream& out) {
-  const CliArgs cli(
+  const cli::Args cli(
       args, {"count", "legs", "creature", "seconds", "hz", "threads", "terrain", "seed"}, {"json"});
-  const long long count = cli.integer("count", 64);
-  if (count < 1 || count > 1000000) throw CliError("--count must be in [1, 1000000]");
-  const double seconds = cli.number("seconds", 5.0);
-  if (!(seconds > 0.0 && seconds <= 3600.0)) throw CliError("--seconds must be in (0, 3600]");
-  const double hz = cli.number("hz", 50.0);
-  if (!(hz >= 10.0 && hz <= 2000.0)) throw CliError("--hz must be in [10, 2000]");
-  const long long threads = cli.integer("threads", 0);
-  if (threads < 0 || threads > core::WorkerPool::kMaxThreads) {
-    throw CliError("--threads must be in [0, " + std::to_string(core::WorkerPool::kMaxThreads) +
-                   "] (0: one per hardware thread)");
+  if (cli.help()) {
+    out << kUsage;
+    return 0;
   }
+  const long long count = cli.integer("count", 64, 1, 1000000);
+  const double seconds = cli.number("seconds", 5.0);
+  if (!(seconds > 0.0 && seconds <= 3600.0))
+    throw cli::UsageError("--seconds must be in (0, 3600]");
+  const double hz = cli.number("hz", 50.0);
+  if (!(hz >= 10.0 && hz <= 2000.0)) throw cli::UsageError("--hz must be in [10, 2000]");
+  // 0: one per hardware thread.
+  const long long threads = cli.integer("threads", 0, 0, core::WorkerPool::kMaxThreads);
   const std::string terrain_name = cli.text("terrain", "hills");
   if (terrain_name != "hills" && terrain_name != "world") {
-    throw CliError("--terrain must be hills or world (got '" + terrain_name + "')");
+    throw cli::UsageError("--terrain must be hills or world (got " + cli::quote(terrain_name) +
+                          ")");
   }
-  const long long seed = cli.integer("seed", 1);
-  if (seed < 0) throw CliError("--seed must be >= 0");
+  const long long seed = cli.integer("seed", 1, 0, cli::kMaxSeed);
   const auto total_steps = static_cast<std::uint64_t>(std::llround(seconds * hz));
-  if (total_steps < 1) throw CliError("--seconds * --hz must give at least one step");
+  if (total_steps < 1) throw cli::UsageError("--seconds * --hz must give at least one step");
   const anim::CreatureHandle creature = creature_from_args(cli);
 
   const auto useed = static_cast<std::uint64_t>(seed);

@@ -5,49 +5,53 @@
 #include <string>
 #include <vector>
 
-#include "cli_args.hpp"
 #include "commands.hpp"
-#include "exit_codes.hpp"
 #include "skitter/anim/creature_file.hpp"
+#include "skitter/cli/args.hpp"
+#include "skitter/cli/exit_codes.hpp"
+#include "skitter/cli/quote.hpp"
+#include "skitter/cli/tool.hpp"
+#include "skitter/core/atomic_file.hpp"
 
 namespace {
-constexpr const char* kUsage =
-    "usage: skitter-sim response --f F --zeta Z --r R --dt T --duration D --input "
-    "step|ramp-stop|sine\n"
-    "                            [--method seed|exact] [--svg FILE]\n"
-    "       skitter-sim walk [--legs 4|6|8 | --creature FILE] --terrain flat|hills|steps|world\n"
-    "                        --path line|square|circle|demo --seconds S --hz H --seed K --json\n"
-    "                        [--trace FILE.csv]\n"
-    "       (world is the game's ground, demo the game's course steered by its autopilot)\n"
-    "       skitter-sim crowd --count N [--legs 4|6|8 | --creature FILE] --seconds S --hz H\n"
-    "                         [--threads T] [--terrain hills|world] [--seed K] --json\n";
-}  // namespace
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
+  using namespace skitter;
   if (argc < 2) {
-    std::cerr << kUsage;
-    return skitter::game::kExitUsage;
+    std::cerr << sim::kUsage;
+    return cli::kExitUsage;
   }
   const std::string command = argv[1];
   const std::vector<std::string> args(argv + 2, argv + argc);
   try {
-    if (command == "response") return skitter::sim::run_response(args, std::cout);
-    if (command == "walk") return skitter::sim::run_walk(args, std::cout);
-    if (command == "crowd") return skitter::sim::run_crowd(args, std::cout);
+    if (command == "response") return sim::run_response(args, std::cout);
+    if (command == "walk") return sim::run_walk(args, std::cout);
+    if (command == "crowd") return sim::run_crowd(args, std::cout);
     if (command == "--help" || command == "-h") {
-      std::cout << kUsage;
-      return 0;
+      std::cout << sim::kUsage;
+      return cli::kExitOk;
     }
-    std::cerr << "skitter-sim: unknown command '" << command << "'\n" << kUsage;
-    return 2;
-  } catch (const skitter::sim::CliError& e) {
+    std::cerr << "skitter-sim: unknown command " << cli::quote(command) << "\n" << sim::kUsage;
+    return cli::kExitUsage;
+  } catch (const cli::UsageError& e) {
     std::cerr << "skitter-sim " << command << ": " << e.what() << "\n";
-    return skitter::game::kExitUsage;
-  } catch (const skitter::anim::CreatureFileError& e) {
+    return cli::kExitUsage;
+  } catch (const anim::CreatureFileError& e) {
     std::cerr << "skitter-sim " << command << ": " << e.what() << "\n";
-    return skitter::game::kExitBadInput;
+    return cli::kExitBadInput;
+  } catch (const core::WriteError& e) {
+    std::cerr << "skitter-sim " << command << ": " << e.what() << "\n";
+    return cli::kExitWriteFailed;
   } catch (const std::exception& e) {
     std::cerr << "skitter-sim " << command << ": error: " << e.what() << "\n";
-    return skitter::game::kExitFailure;
+    return cli::kExitFailure;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  skitter::cli::start_tool();
+  const int code = run(argc, argv);
+  return skitter::cli::finish_stdout("skitter-sim", code);
 }

@@ -4,16 +4,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <numbers>
+#include <optional>
 #include <ostream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "cli_args.hpp"
 #include "commands.hpp"
 #include "skitter/anim/second_order_dynamics.hpp"
+#include "skitter/cli/args.hpp"
+#include "skitter/cli/quote.hpp"
+#include "skitter/core/atomic_file.hpp"
 #include "svg_plot.hpp"
 
 namespace skitter::sim {
@@ -28,7 +29,8 @@ InputShape parse_input(const std::string& name) {
   if (name == "step") return InputShape::kStep;
   if (name == "ramp-stop") return InputShape::kRampStop;
   if (name == "sine") return InputShape::kSine;
-  throw CliError("option --input: unknown input '" + name + "' (expected step, ramp-stop or sine)");
+  throw cli::UsageError("option --input: unknown input " + cli::quote(name) +
+                        " (expected step, ramp-stop or sine)");
 }
 
 double input_at(InputShape shape, double t) {
@@ -46,7 +48,8 @@ double input_at(InputShape shape, double t) {
 anim::DynamicsMethod parse_method(const std::string& name) {
   if (name == "exact") return anim::DynamicsMethod::kExact;
   if (name == "seed") return anim::DynamicsMethod::kSeed;
-  throw CliError("option --method: unknown method '" + name + "' (expected seed or exact)");
+  throw cli::UsageError("option --method: unknown method " + cli::quote(name) +
+                        " (expected seed or exact)");
 }
 
 // Times: up to 10 significant digits (i * dt, so mostly short decimals).
@@ -72,7 +75,11 @@ std::string short_format(double v) {
 }  // namespace
 
 int run_response(const std::vector<std::string>& args, std::ostream& out) {
-  const CliArgs cli(args, {"f", "zeta", "r", "dt", "duration", "input", "method", "svg"}, {});
+  const cli::Args cli(args, {"f", "zeta", "r", "dt", "duration", "input", "method", "svg"}, {});
+  if (cli.help()) {
+    out << kUsage;
+    return 0;
+  }
 
   // Everything is checked before the first line is written: a bad argument prints no CSV.
   anim::DynamicsParams params;
@@ -85,33 +92,35 @@ int run_response(const std::vector<std::string>& args, std::ostream& out) {
   const anim::DynamicsMethod method = parse_method(cli.text("method", "exact"));
   // The dynamics run in float: a value outside float range is as invalid as a negative one.
   if (!(params.frequency_hz > 0.0f) || !std::isfinite(params.frequency_hz)) {
-    throw CliError("option --f must be > 0 and within float range (got " + cli.required_text("f") +
-                   ")");
+    throw cli::UsageError("option --f must be > 0 and within float range (got " +
+                          cli.required_text("f") + ")");
   }
   if (!(params.damping >= 0.0f) || !std::isfinite(params.damping)) {
-    throw CliError("option --zeta must be >= 0 and within float range (got " +
-                   cli.required_text("zeta") + ")");
+    throw cli::UsageError("option --zeta must be >= 0 and within float range (got " +
+                          cli.required_text("zeta") + ")");
   }
   if (!std::isfinite(params.response)) {
-    throw CliError("option --r must be within float range (got " + cli.required_text("r") + ")");
+    throw cli::UsageError("option --r must be within float range (got " + cli.required_text("r") +
+                          ")");
   }
-  if (!(dt > 0.0)) throw CliError("option --dt must be > 0 (got " + cli.required_text("dt") + ")");
+  if (!(dt > 0.0))
+    throw cli::UsageError("option --dt must be > 0 (got " + cli.required_text("dt") + ")");
   if (!(static_cast<float>(dt) > 0.0f) || !std::isfinite(static_cast<float>(dt))) {
-    throw CliError("option --dt must be within float range (got " + cli.required_text("dt") + ")");
+    throw cli::UsageError("option --dt must be within float range (got " + cli.required_text("dt") +
+                          ")");
   }
   if (!(duration >= 0.0)) {
-    throw CliError("option --duration must be >= 0 (got " + cli.required_text("duration") + ")");
+    throw cli::UsageError("option --duration must be >= 0 (got " + cli.required_text("duration") +
+                          ")");
   }
   // floor(D/T) steps; the small allowance keeps D = 4, T = 0.02 at 200 despite rounding.
   const double steps = std::floor(duration / dt * (1.0 + 1e-12));
   if (steps + 1.0 > kMaxRows) {
-    throw CliError("--duration / --dt gives more than 1e7 rows; use a larger --dt");
+    throw cli::UsageError("--duration / --dt gives more than 1e7 rows; use a larger --dt");
   }
-  std::ofstream svg_file;
-  if (cli.has("svg")) {
-    svg_file.open(cli.text("svg", ""), std::ios::out | std::ios::trunc);
-    if (!svg_file) throw CliError("option --svg: cannot write '" + cli.text("svg", "") + "'");
-  }
+  // Created before the CSV, so an unwritable folder fails before any output.
+  std::optional<core::AtomicFile> svg_file;
+  if (cli.has("svg")) svg_file.emplace(cli.required_text("svg"));
 
   const auto rows = static_cast<std::size_t>(steps) + 1;
   std::vector<double> times(rows), inputs(rows), outputs(rows);
@@ -130,7 +139,7 @@ int run_response(const std::vector<std::string>& args, std::ostream& out) {
         << '\n';
   }
 
-  if (svg_file.is_open()) {
+  if (svg_file) {
     SvgPlot plot;
     plot.title = std::string("Response to ") + cli.required_text("input") +
                  ": f = " + short_format(params.frequency_hz) +
@@ -142,10 +151,10 @@ int run_response(const std::vector<std::string>& args, std::ostream& out) {
     plot.x = times;
     plot.series.push_back({"input x", "#1f77b4", inputs});
     plot.series.push_back({"output y", "#d62728", outputs});
-    write_svg_plot(svg_file, plot);
-    if (!svg_file) throw std::runtime_error("writing the SVG file failed");
+    write_svg_plot(svg_file->stream(), plot);
+    svg_file->commit();
   }
-  return out ? 0 : 1;
+  return 0;
 }
 
 }  // namespace skitter::sim

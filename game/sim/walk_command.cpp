@@ -3,18 +3,20 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iomanip>
 #include <optional>
 #include <sstream>
 #include <string>
 
 #include "autopilot.hpp"
-#include "cli_args.hpp"
 #include "commands.hpp"
 #include "creature_args.hpp"
 #include "json_number.hpp"
 #include "skitter/anim/spider.hpp"
+#include "skitter/cli/args.hpp"
+#include "skitter/cli/limits.hpp"
+#include "skitter/cli/quote.hpp"
+#include "skitter/core/atomic_file.hpp"
 #include "skitter/core/state_hash.hpp"
 #include "skitter/physics/mesh_collider.hpp"
 #include "skitter/physics/terrain.hpp"
@@ -60,29 +62,35 @@ void write_trace_row(std::ostream& trace, double t, const anim::Spider& spider) 
 }  // namespace
 
 int run_walk(const std::vector<std::string>& args, std::ostream& out) {
-  const CliArgs cli(args, {"legs", "creature", "terrain", "path", "seconds", "hz", "seed", "trace"},
-                    {"json"});
+  const cli::Args cli(
+      args, {"legs", "creature", "terrain", "path", "seconds", "hz", "seed", "trace"}, {"json"});
+  if (cli.help()) {
+    out << kUsage;
+    return 0;
+  }
   const anim::CreatureHandle creature = creature_from_args(cli);
   const int legs = creature->config.leg_count;
   const std::string terrain_name = cli.text("terrain", "flat");
   if (terrain_name != "flat" && terrain_name != "hills" && terrain_name != "steps" &&
       terrain_name != "world") {
-    throw CliError("--terrain must be flat, hills, steps or world (got '" + terrain_name + "')");
+    throw cli::UsageError("--terrain must be flat, hills, steps or world (got " +
+                          cli::quote(terrain_name) + ")");
   }
   const PathShape shape = path_shape_from_name(cli.text("path", "line"));
   const double seconds = cli.number("seconds", 20.0);
-  if (!(seconds > 0.0 && seconds <= 3600.0)) throw CliError("--seconds must be in (0, 3600]");
+  if (!(seconds > 0.0 && seconds <= 3600.0))
+    throw cli::UsageError("--seconds must be in (0, 3600]");
   const double hz = cli.number("hz", 50.0);
-  if (!(hz >= 10.0 && hz <= 2000.0)) throw CliError("--hz must be in [10, 2000]");
-  const long long seed = cli.integer("seed", 1);
-  if (seed < 0) throw CliError("--seed must be >= 0");
+  if (!(hz >= 10.0 && hz <= 2000.0)) throw cli::UsageError("--hz must be in [10, 2000]");
+  const long long seed = cli.integer("seed", 1, 0, cli::kMaxSeed);
+  const auto total_steps = static_cast<std::uint64_t>(std::llround(seconds * hz));
+  if (total_steps < 1) throw cli::UsageError("--seconds * --hz must give at least one step");
 
-  std::ofstream trace;
+  // Created before the walk, so an unwritable folder fails at once, before any output.
+  std::optional<core::AtomicFile> trace_file;
   if (cli.has("trace")) {
-    const std::string path = cli.text("trace", "");
-    trace.open(path);
-    if (!trace) throw CliError("cannot write --trace file '" + path + "'");
-    trace << std::setprecision(9);
+    trace_file.emplace(cli.required_text("trace"));
+    trace_file->stream() << std::setprecision(9);
   }
 
   const auto useed = static_cast<std::uint64_t>(seed);
@@ -108,13 +116,12 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   WalkMetricsRecorder recorder(spider, ground);
 
   const double step_seconds = 1.0 / hz;
-  const auto total_steps = static_cast<std::uint64_t>(std::llround(seconds * hz));
   const float dt = static_cast<float>(step_seconds);
   float yaw = start.heading;
   float last_heading = start.heading;
-  if (trace.is_open()) {
-    write_trace_header(trace, legs);
-    write_trace_row(trace, 0.0, spider);
+  if (trace_file) {
+    write_trace_header(trace_file->stream(), legs);
+    write_trace_row(trace_file->stream(), 0.0, spider);
   }
   for (std::uint64_t i = 1; i <= total_steps; ++i) {
     const double t = static_cast<double>(i) * step_seconds;
@@ -129,8 +136,9 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
     spider.step(dt);
     const glm::vec3 body = spider.pose().body_position;
     recorder.record(spider, path.distance_to(glm::vec2(body.x, body.z)));
-    if (trace.is_open()) write_trace_row(trace, t, spider);
+    if (trace_file) write_trace_row(trace_file->stream(), t, spider);
   }
+  if (trace_file) trace_file->commit();
 
   core::StateHash hash;
   spider.hash_state(hash);

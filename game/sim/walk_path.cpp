@@ -7,7 +7,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "cli_args.hpp"
+#include "skitter/cli/args.hpp"
+#include "skitter/cli/quote.hpp"
 
 namespace skitter::sim {
 
@@ -41,7 +42,8 @@ PathShape path_shape_from_name(std::string_view name) {
   if (name == "square") return PathShape::kSquare;
   if (name == "circle") return PathShape::kCircle;
   if (name == "demo") return PathShape::kDemo;
-  throw CliError("--path must be line, square, circle or demo (got '" + std::string(name) + "')");
+  throw cli::UsageError("--path must be line, square, circle or demo (got " + cli::quote(name) +
+                        ")");
 }
 
 WalkPath::WalkPath(PathShape shape, float speed) : shape_(shape), speed_(speed) {}

@@ -13,7 +13,7 @@ namespace skitter::sim {
 // kDemo is the game's demo course, driven by its autopilot rather than sampled (see walk_command).
 enum class PathShape { kLine, kSquare, kCircle, kDemo };
 
-// Throws CliError for anything but "line", "square", "circle" or "demo".
+// Throws cli::UsageError for anything but "line", "square", "circle" or "demo".
 PathShape path_shape_from_name(std::string_view name);
 
 struct PathSample {

@@ -8,7 +8,7 @@ add_library(skitter_game_lib STATIC
   input_state.cpp
   world_geometry.cpp)
 target_include_directories(skitter_game_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(skitter_game_lib PUBLIC skitter::anim skitter::physics skitter::core)
+target_link_libraries(skitter_game_lib PUBLIC skitter::cli skitter::anim skitter::physics skitter::core)
 skitter_set_warnings(skitter_game_lib)
 
 # The rendering side of the game, and the game itself.

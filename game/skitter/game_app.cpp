@@ -13,6 +13,8 @@
 #include "game_session.hpp"
 #include "input_script.hpp"
 #include "overlay.hpp"
+#include "skitter/cli/exit_codes.hpp"
+#include "skitter/cli/limits.hpp"
 #include "skitter/render/device.hpp"
 #include "skitter/render/error.hpp"
 #include "skitter/render/frame_target.hpp"
@@ -21,6 +23,8 @@
 #include "skitter/render/window.hpp"
 
 namespace skitter::game {
+
+static_assert(cli::kMaxImageSide <= render::OffscreenTarget::kMaxSize);
 
 namespace {
 
@@ -41,7 +45,7 @@ int finish_validation(const GameOptions& o, const render::ValidationCounter& cou
   std::cout << counter.summary() << "\n";
   if (counter.errors() + counter.warnings() > 0) {
     for (const std::string& p : counter.problems()) std::cerr << "skitter: " << p << "\n";
-    return status == 0 ? 5 : status;
+    return status == 0 ? cli::kExitValidation : status;
   }
   return status;
 }
@@ -89,7 +93,7 @@ int run_headless(const GameOptions& o, const std::filesystem::path& asset_dir) {
     device.emplace(render::DeviceDesc{.validation = o.validate, .validation_counter = &validation});
   } catch (const render::VulkanUnavailableError& e) {
     std::cerr << "skitter: " << e.what() << "\n";
-    return 4;
+    return cli::kExitNoDevice;
   }
   const int frames = o.frames.value_or(kDefaultHeadlessFrames);
   std::filesystem::create_directories(o.out_dir);
@@ -247,7 +251,7 @@ int run_windowed(const GameOptions& o, const std::filesystem::path& asset_dir) {
     window.emplace(render::WindowDesc{"Skitter", o.width, o.height, true});
   } catch (const render::VulkanUnavailableError& e) {
     std::cerr << "skitter: " << e.what() << "\n";
-    return 4;
+    return cli::kExitNoDevice;
   }
   {
     render::Renderer renderer(*device);

@@ -2,22 +2,18 @@
 // The command line of `skitter`:
 //   skitter [--headless] [--frames N] [--size WxH] [--out-dir DIR] [--demo] [--script FILE]
 //           [--legs N] [--seed K] [--validate] [--overlay] [--assets DIR]
-//           [--creature FILE] [--crowd N] [--threads T]
+//           [--creature FILE] [--crowd N] [--threads T] [--help]
 
 #include <cstdint>
 #include <filesystem>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace skitter::game {
 
-struct OptionsError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
 struct GameOptions {
+  bool help = false;  // --help: print the usage, nothing else
   bool headless = false;
   std::optional<int> frames;  // headless: how many to render; windowed: quit after
   std::uint32_t width = 1280, height = 720;
@@ -34,7 +30,7 @@ struct GameOptions {
   int threads = 0;                                // locomotion worker threads, 0: the hardware's
 };
 
-// Throws OptionsError naming the bad argument.
+// Throws cli::UsageError naming the bad argument.
 GameOptions parse_game_options(const std::vector<std::string>& args);
 
 inline constexpr int kDefaultHeadlessFrames = 240;

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "skitter/cli/quote.hpp"
+
 namespace skitter::game {
 
 namespace {
@@ -25,16 +27,6 @@ std::vector<std::string_view> split_words(std::string_view line) {
   return words;
 }
 
-// 'text' in quotes. Built by appending: GCC 12 warns falsely (-Wrestrict) on "'" + string + "'".
-std::string quoted(std::string_view text) {
-  std::string q;
-  q.reserve(text.size() + 2);
-  q.push_back('\'');
-  q.append(text);
-  q.push_back('\'');
-  return q;
-}
-
 bool parse_double(std::string_view text, double& out) {
   // std::from_chars for double is in GCC 11+; it rejects "nan"/"inf" only by our finiteness check.
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
@@ -47,8 +39,7 @@ Key key_from_name(std::string_view name) {
   for (std::size_t i = 0; i < kKeyNames.size(); ++i) {
     if (name == kKeyNames[i]) return static_cast<Key>(i);
   }
-  throw std::invalid_argument("unknown key '" + std::string(name) +
-                              "' (W A S D Q E Shift F1 F2 Esc)");
+  throw std::invalid_argument("unknown key " + cli::quote(name) + " (W A S D Q E Shift F1 F2 Esc)");
 }
 
 const char* key_name(Key key) {
@@ -74,7 +65,7 @@ std::vector<InputEvent> parse_input_script(std::string_view text, const std::str
     };
     InputEvent event;
     if (!parse_double(words[0], event.time) || event.time < 0.0) {
-      fail(quoted(words[0]) + " is not a time in seconds (a finite number >= 0)");
+      fail(cli::quote(words[0]) + " is not a time in seconds (a finite number >= 0)");
     }
     if (event.time < last_time) fail("time goes backwards");
     last_time = event.time;
@@ -82,12 +73,12 @@ std::vector<InputEvent> parse_input_script(std::string_view text, const std::str
     const std::string_view kind = words[1];
     auto expect_args = [&](std::size_t n) {
       if (words.size() != 2 + n) {
-        fail(quoted(kind) + " takes " + std::to_string(n) + " argument" + (n == 1 ? "" : "s"));
+        fail(cli::quote(kind) + " takes " + std::to_string(n) + " argument" + (n == 1 ? "" : "s"));
       }
     };
     auto number = [&](std::string_view w) {
       double v = 0.0;
-      if (!parse_double(w, v) || std::abs(v) > 1e6) fail(quoted(w) + " is not a number");
+      if (!parse_double(w, v) || std::abs(v) > 1e6) fail(cli::quote(w) + " is not a number");
       return static_cast<float>(v);
     };
     if (kind == "down" || kind == "up" || kind == "tap") {
@@ -113,7 +104,7 @@ std::vector<InputEvent> parse_input_script(std::string_view text, const std::str
       expect_args(0);
       event.type = InputEventType::kQuit;
     } else {
-      fail("unknown event '" + std::string(kind) + "' (down, up, tap, drag, wheel, quit)");
+      fail("unknown event " + cli::quote(kind) + " (down, up, tap, drag, wheel, quit)");
     }
     events.push_back(event);
     if (end == text.size()) break;

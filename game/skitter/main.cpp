@@ -1,7 +1,7 @@
 // skitter: the game. A robot spider the player steers over uneven ground, in a window or headless.
 //   skitter [--headless] [--frames N] [--size WxH] [--out-dir DIR] [--demo] [--script FILE]
 //           [--legs N] [--seed K] [--validate] [--overlay] [--assets DIR]
-//           [--creature FILE] [--crowd N] [--threads T]
+//           [--creature FILE] [--crowd N] [--threads T] [--help]
 // With no display and no flags it says so and renders the demo headless.
 
 #include <cstdlib>
@@ -10,12 +10,15 @@
 #include <string>
 #include <vector>
 
-#include "exit_codes.hpp"
 #include "game_app.hpp"
 #include "game_options.hpp"
 #include "game_session.hpp"
 #include "input_script.hpp"
 #include "skitter/anim/creature_file.hpp"
+#include "skitter/cli/args.hpp"
+#include "skitter/cli/exit_codes.hpp"
+#include "skitter/cli/tool.hpp"
+#include "skitter/core/atomic_file.hpp"
 
 namespace {
 
@@ -23,7 +26,7 @@ constexpr const char* kUsage =
     "usage: skitter [--headless] [--frames N] [--size WxH] [--out-dir DIR] [--demo] [--script "
     "FILE]\n"
     "               [--legs 4|6|8] [--seed K] [--validate] [--overlay] [--assets DIR]\n"
-    "               [--creature FILE] [--crowd 0..4096] [--threads T]\n";
+    "               [--creature FILE] [--crowd 0..4096] [--threads T] [--help]\n";
 
 bool have_display() {
   const char* x = std::getenv("DISPLAY");
@@ -31,17 +34,20 @@ bool have_display() {
   return (x && *x) || (wayland && *wayland);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   using namespace skitter::game;
+  using namespace skitter::cli;
   const std::vector<std::string> args(argv + 1, argv + argc);
   GameOptions options;
   try {
     options = parse_game_options(args);
-  } catch (const OptionsError& e) {
+  } catch (const UsageError& e) {
     std::cerr << "skitter: " << e.what() << "\n" << kUsage;
-    return 2;
+    return kExitUsage;
+  }
+  if (options.help) {
+    std::cout << kUsage;
+    return kExitOk;
   }
   try {
     const std::filesystem::path assets = options.asset_dir.value_or(default_asset_dir());
@@ -49,7 +55,7 @@ int main(int argc, char** argv) {
       if (!args.empty()) {
         std::cerr
             << "skitter: no display (neither DISPLAY nor WAYLAND_DISPLAY is set); use --headless\n";
-        return 4;
+        return kExitNoDevice;
       }
       options.headless = true;
       options.demo = true;
@@ -59,15 +65,26 @@ int main(int argc, char** argv) {
     return options.headless ? run_headless(options, assets) : run_windowed(options, assets);
   } catch (const ScriptError& e) {
     std::cerr << "skitter: " << e.what() << "\n";
-    return 3;
+    return kExitBadInput;
   } catch (const AssetError& e) {
     std::cerr << "skitter: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const skitter::anim::CreatureFileError& e) {
     std::cerr << "skitter: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const skitter::core::WriteError& e) {
+    std::cerr << "skitter: " << e.what() << "\n";
+    return kExitWriteFailed;
   } catch (const std::exception& e) {
     std::cerr << "skitter: " << e.what() << "\n";
-    return 1;
+    return kExitFailure;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  skitter::cli::start_tool();
+  const int code = run(argc, argv);
+  return skitter::cli::finish_stdout("skitter", code);
 }

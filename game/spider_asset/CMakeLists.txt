@@ -9,5 +9,5 @@ target_include_directories(skitter_spider_asset PRIVATE ${SKITTER_STB_INCLUDE_DI
 skitter_set_warnings(skitter_spider_asset)
 
 add_executable(skitter-spider-gen main.cpp)
-target_link_libraries(skitter-spider-gen PRIVATE skitter_spider_asset)
+target_link_libraries(skitter-spider-gen PRIVATE skitter_spider_asset skitter::cli skitter::core)
 skitter_set_warnings(skitter-spider-gen)

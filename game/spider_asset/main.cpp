@@ -2,62 +2,56 @@
 //   skitter-spider-gen [--legs 4|6|8] --out FILE.glb
 
 #include <cstdio>
-#include <cstdlib>
 #include <exception>
-#include <fstream>
 #include <string>
 
+#include "skitter/cli/args.hpp"
+#include "skitter/cli/exit_codes.hpp"
+#include "skitter/cli/tool.hpp"
+#include "skitter/core/atomic_file.hpp"
 #include "spider_gltf.hpp"
 
 namespace {
 
-int usage(const char* message) {
-  std::fprintf(stderr,
-               "skitter-spider-gen: %s\nusage: skitter-spider-gen [--legs 4|6|8] --out FILE.glb\n",
-               message);
-  return 2;
+using namespace skitter;
+
+constexpr const char* kUsage = "usage: skitter-spider-gen [--legs 4|6|8] --out FILE.glb [--help]\n";
+
+int run(int argc, char** argv) {
+  int legs = 4;
+  std::string out;
+  try {
+    const cli::Args args(std::vector<std::string>(argv + 1, argv + argc), {"legs", "out"}, {});
+    if (args.help()) {
+      std::fputs(kUsage, stdout);
+      return cli::kExitOk;
+    }
+    legs = static_cast<int>(args.integer("legs", 4, 4, 8));
+    if (legs % 2 != 0) throw cli::UsageError("--legs must be 4, 6 or 8");
+    out = args.required_text("out");
+  } catch (const cli::UsageError& e) {
+    std::fprintf(stderr, "skitter-spider-gen: %s\n%s", e.what(), kUsage);
+    return cli::kExitUsage;
+  }
+  try {
+    const auto bytes = spider_asset::generate_spider_glb(legs);
+    core::write_file_atomically(out, bytes);
+    std::printf("skitter-spider-gen: wrote %s (%d legs, %zu bytes)\n", out.c_str(), legs,
+                bytes.size());
+  } catch (const core::WriteError& e) {
+    std::fprintf(stderr, "skitter-spider-gen: %s\n", e.what());
+    return cli::kExitWriteFailed;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "skitter-spider-gen: %s\n", e.what());
+    return cli::kExitFailure;
+  }
+  return cli::kExitOk;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  int legs = 4;
-  std::string out;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      std::printf("usage: skitter-spider-gen [--legs 4|6|8] --out FILE.glb\n");
-      return 0;
-    }
-    if (i + 1 >= argc) return usage(("missing value after " + arg).c_str());
-    const std::string value = argv[++i];
-    if (arg == "--legs") {
-      if (value != "4" && value != "6" && value != "8") {
-        return usage(("--legs must be 4, 6 or 8 (got '" + value + "')").c_str());
-      }
-      legs = std::atoi(value.c_str());
-    } else if (arg == "--out") {
-      out = value;
-    } else {
-      return usage(("unknown option " + arg).c_str());
-    }
-  }
-  if (out.empty()) return usage("--out FILE.glb is required");
-  try {
-    const auto bytes = skitter::spider_asset::generate_spider_glb(legs);
-    std::ofstream file(out, std::ios::binary | std::ios::trunc);
-    file.write(reinterpret_cast<const char*>(bytes.data()),
-               static_cast<std::streamsize>(bytes.size()));
-    file.close();
-    if (!file) {
-      std::fprintf(stderr, "skitter-spider-gen: cannot write %s\n", out.c_str());
-      return 1;
-    }
-    std::printf("skitter-spider-gen: wrote %s (%d legs, %zu bytes)\n", out.c_str(), legs,
-                bytes.size());
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "skitter-spider-gen: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+  cli::start_tool();
+  const int code = run(argc, argv);
+  return cli::finish_stdout("skitter-spider-gen", code);
 }

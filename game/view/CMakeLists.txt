@@ -5,6 +5,6 @@ target_link_libraries(skitter_model_view PUBLIC skitter::assets skitter::render)
 skitter_set_warnings(skitter_model_view)
 
 add_executable(skitter-view main.cpp)
-target_link_libraries(skitter-view PRIVATE skitter_model_view)
+target_link_libraries(skitter-view PRIVATE skitter_model_view skitter::cli)
 skitter_set_warnings(skitter-view)
 install(TARGETS skitter-view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -3,14 +3,13 @@
 // Frames a glTF model automatically (camera from its bounds), samples its first animation and
 // writes PNGs, on any Vulkan device (lavapipe included).
 //
-// Exit codes: 0 success; 2 bad arguments; 3 the model could not be loaded; 4 no usable Vulkan;
-// 5 validation reported warnings or errors; 1 anything else. One line on stderr says what failed.
+// Exit codes (skitter/cli/exit_codes.hpp): 0 success, also for --help; 2 bad arguments; 3 the
+// model could not be loaded; 4 no usable Vulkan; 5 validation reported warnings or errors; 1 a
+// failed write or anything else. One line on stderr says what failed.
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -23,6 +22,11 @@
 #include "skitter/assets/bounds.hpp"
 #include "skitter/assets/gltf_loader.hpp"
 #include "skitter/assets/scene_pose.hpp"
+#include "skitter/cli/args.hpp"
+#include "skitter/cli/exit_codes.hpp"
+#include "skitter/cli/limits.hpp"
+#include "skitter/cli/tool.hpp"
+#include "skitter/core/atomic_file.hpp"
 #include "skitter/render/device.hpp"
 #include "skitter/render/error.hpp"
 #include "skitter/render/frame_target.hpp"
@@ -32,15 +36,14 @@ namespace {
 
 using namespace skitter;
 
+static_assert(cli::kMaxImageSide <= render::OffscreenTarget::kMaxSize);
+
 constexpr const char* kUsage =
     "usage: skitter-view MODEL [--time T] [--size WxH] [--out FILE.png]\n"
-    "                    [--frames N --fps F --out-dir DIR] [--validate]\n";
-
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+    "                    [--frames N --fps F --out-dir DIR] [--validate] [--help]\n";
 
 struct Options {
+  bool help = false;
   std::string model;
   double time = 0.0;
   std::uint32_t width = 512, height = 512;
@@ -51,61 +54,28 @@ struct Options {
   bool validate = false;
 };
 
-double parse_number(const std::string& name, const std::string& text) {
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
-    throw UsageError(name + ": '" + text + "' is not a finite number");
-  }
-  return v;
-}
-
 Options parse(int argc, char** argv) {
+  const cli::Args a(std::vector<std::string>(argv + 1, argv + argc),
+                    {"time", "size", "out", "frames", "fps", "out-dir"}, {"validate"}, 1);
   Options o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError(a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--time") {
-      o.time = parse_number(a, value());
-    } else if (a == "--size") {
-      const std::string v = value();
-      unsigned w = 0, h = 0;
-      char tail = 0;
-      if (std::sscanf(v.c_str(), "%ux%u%c", &w, &h, &tail) != 2 || w == 0 || h == 0 ||
-          w > render::OffscreenTarget::kMaxSize || h > render::OffscreenTarget::kMaxSize) {
-        throw UsageError("--size: '" + v + "' is not WxH with both in 1..8192");
-      }
-      o.width = w;
-      o.height = h;
-    } else if (a == "--out") {
-      o.out = value();
-    } else if (a == "--frames") {
-      const double n = parse_number(a, value());
-      if (n < 1 || n > 100000 || n != std::floor(n))
-        throw UsageError("--frames must be a whole number in 1..100000");
-      o.frames = static_cast<int>(n);
-    } else if (a == "--fps") {
-      o.fps = parse_number(a, value());
-      if (!(o.fps > 0.0 && o.fps <= 1000.0)) throw UsageError("--fps must be in (0, 1000]");
-    } else if (a == "--out-dir") {
-      o.out_dir = value();
-    } else if (a == "--validate") {
-      o.validate = true;
-    } else if (a.rfind("--", 0) == 0) {
-      throw UsageError("unknown option '" + a + "'");
-    } else if (o.model.empty()) {
-      o.model = a;
-    } else {
-      throw UsageError("unexpected argument '" + a + "'");
-    }
+  if (a.help()) {
+    o.help = true;
+    return o;
   }
-  if (o.model.empty()) throw UsageError("no MODEL given");
-  if (o.frames > 0 && o.out_dir.empty()) throw UsageError("--frames needs --out-dir");
-  if (o.frames == 0 && !o.out_dir.empty()) throw UsageError("--out-dir needs --frames");
+  if (a.positionals().empty()) throw cli::UsageError("no MODEL given");
+  o.model = a.positionals().front();
+  o.time = a.number("time", o.time);
+  const cli::ImageSize size = a.image_size("size", {o.width, o.height});
+  o.width = size.width;
+  o.height = size.height;
+  o.out = a.text("out", "");
+  o.frames = static_cast<int>(a.integer("frames", 0, 1, cli::kMaxFrames));
+  o.fps = a.number("fps", o.fps);
+  if (!(o.fps > 0.0 && o.fps <= 1000.0)) throw cli::UsageError("--fps must be in (0, 1000]");
+  o.out_dir = a.text("out-dir", "");
+  o.validate = a.has("validate");
+  if (o.frames > 0 && o.out_dir.empty()) throw cli::UsageError("--frames needs --out-dir");
+  if (o.frames == 0 && !o.out_dir.empty()) throw cli::UsageError("--out-dir needs --frames");
   if (o.frames == 0 && o.out.empty()) {
     o.out = std::filesystem::path(o.model).stem().string() + ".png";
   }
@@ -138,7 +108,7 @@ int run(const Options& o) {
     model = assets::load_gltf(o.model);
   } catch (const assets::LoadError& e) {
     std::cerr << "skitter-view: " << e.what() << "\n";
-    return 3;
+    return cli::kExitBadInput;
   }
   render::ValidationCounter validation;
   std::optional<render::Device> device;
@@ -146,9 +116,9 @@ int run(const Options& o) {
     device.emplace(render::DeviceDesc{.validation = o.validate, .validation_counter = &validation});
   } catch (const render::VulkanUnavailableError& e) {
     std::cerr << "skitter-view: " << e.what() << "\n";
-    return 4;
+    return cli::kExitNoDevice;
   }
-  int status = 0;
+  int status = cli::kExitOk;
   {
     render::Renderer renderer(*device);
     view::ModelView view(renderer, model);
@@ -193,7 +163,7 @@ int run(const Options& o) {
     std::cout << validation.summary() << "\n";
     if (validation.errors() + validation.warnings() > 0) {
       for (const std::string& p : validation.problems()) std::cerr << "skitter-view: " << p << "\n";
-      status = 5;
+      status = cli::kExitValidation;
     }
   }
   return status;
@@ -202,17 +172,27 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  cli::start_tool();
   Options options;
   try {
     options = parse(argc, argv);
-  } catch (const UsageError& e) {
+  } catch (const cli::UsageError& e) {
     std::cerr << "skitter-view: " << e.what() << "\n" << kUsage;
-    return 2;
+    return cli::kExitUsage;
   }
+  if (options.help) {
+    std::cout << kUsage;
+    return cli::finish_stdout("skitter-view", cli::kExitOk);
+  }
+  int code = cli::kExitFailure;
   try {
-    return run(options);
+    code = run(options);
+  } catch (const core::WriteError& e) {
+    std::cerr << "skitter-view: " << e.what() << "\n";
+    code = cli::kExitWriteFailed;
   } catch (const std::exception& e) {
     std::cerr << "skitter-view: " << e.what() << "\n";
-    return 1;
+    code = cli::kExitFailure;
   }
+  return cli::finish_stdout("skitter-view", code);
 }

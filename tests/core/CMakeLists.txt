@@ -1,5 +1,6 @@
 skitter_add_test(skitter_core_tests
   SOURCES
+    atomic_file_test.cpp
     component_storage_test.cpp
     entity_test.cpp
     fixed_step_clock_test.cpp

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "skitter/cli/args.hpp"
+
 namespace skitter::game {
 namespace {
 
@@ -39,7 +41,7 @@ TEST(GameOptions, ParsesCreatureCrowdAndThreads) {
                                              {"--threads", "257"},
                                              {"--creature"},
                                              {"--creature", ""}}) {
-    EXPECT_THROW(parse_game_options(args), OptionsError) << args[0];
+    EXPECT_THROW(parse_game_options(args), cli::UsageError) << args[0];
   }
 }
 
@@ -49,11 +51,11 @@ TEST(GameOptions, RejectsBadArgumentsNamingThem) {
       {"--legs", "5"},   {"--legs", "10"},           {"--seed", "-1"},    {"--frames"},
       {"--bogus"},       {"--demo", "--script", "s"}};
   for (const auto& args : bad) {
-    EXPECT_THROW(parse_game_options(args), OptionsError) << args[0];
+    EXPECT_THROW(parse_game_options(args), cli::UsageError) << args[0];
   }
   try {
     parse_game_options({"--legs", "5"});
-  } catch (const OptionsError& e) {
+  } catch (const cli::UsageError& e) {
     EXPECT_NE(std::string(e.what()).find("--legs"), std::string::npos);
   }
 }

@@ -1,6 +1,7 @@
 skitter_add_test(skitter_sim_tests
   SOURCES
     crowd_command_test.cpp
+    sim_outputs_test.cpp
     response_command_test.cpp
     walk_command_test.cpp
     walk_path_test.cpp

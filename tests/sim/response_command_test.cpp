@@ -256,7 +256,8 @@ TEST(ResponseCommand, BadArgumentsFailWithOneClearLineAndNoCsv) {
       {"response --f 1 --zeta 0.5 --r 1 --duration 1 --input step", "--dt"},
       {"response --f 1 --zeta 0.5 --r 1 --dt 0.01 --input step", "--duration"},
       {"response --f 1" + good, "--input"},
-      {"response --f 1" + good + " --input step --svg /nonexistent-dir/plot.svg", "--svg"},
+      {"response --f 1" + good + " --input step --svg /nonexistent-dir/plot.svg",
+       "cannot write /nonexistent-dir/plot.svg"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.args);

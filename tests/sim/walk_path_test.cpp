@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "cli_args.hpp"
+#include "skitter/cli/args.hpp"
 
 namespace skitter::sim {
 namespace {
@@ -53,7 +53,7 @@ TEST(WalkPath, CircleKeepsItsRadiusAndFacesAlongTheTangent) {
 
 TEST(WalkPath, UnknownShapeNamesAreRejected) {
   EXPECT_EQ(path_shape_from_name("circle"), PathShape::kCircle);
-  EXPECT_THROW(path_shape_from_name("zigzag"), CliError);
+  EXPECT_THROW(path_shape_from_name("zigzag"), cli::UsageError);
 }
 
 }  // namespace

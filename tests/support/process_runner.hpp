@@ -51,6 +51,14 @@ inline ProcessResult run_command(const std::string& command_line) {
   return result;
 }
 
+// Runs a shell command line under a file-size limit of `blocks` 512-byte blocks (`ulimit -f` in
+// sh), so a write past it fails (with EFBIG, in a tool that ignores SIGXFSZ).
+inline ProcessResult run_with_file_size_limit(int blocks, const std::string& command_line) {
+  std::string command = "sh -c 'ulimit -f ";
+  command.append(std::to_string(blocks)).append(" && exec \"$@\"' sh ").append(command_line);
+  return run_command(command);
+}
+
 #ifdef SKITTER_BIN_DIR
 // Runs one of the project's executables from the build's bin folder.
 inline ProcessResult run_tool(const std::string& tool, const std::string& args) {

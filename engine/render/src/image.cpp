@@ -2,6 +2,9 @@
 
 #include <cstring>
 #include <stdexcept>
+#include <string_view>
+
+#include "skitter/core/atomic_file.hpp"
 
 // Debian's libstb.so holds the implementations (shared with skitter::assets): no
 // STB_*_IMPLEMENTATION here, or a second, differently configured copy would shadow it.
@@ -15,10 +18,18 @@ void write_png(const std::string& path, const RgbaImage& image) {
       image.pixels.size() != std::size_t(image.width) * image.height * 4) {
     throw std::runtime_error("write_png: " + path + ": image has no pixels or a wrong byte count");
   }
-  if (!stbi_write_png(path.c_str(), int(image.width), int(image.height), 4, image.pixels.data(),
-                      int(image.width * 4))) {
-    throw std::runtime_error("write_png: cannot write " + path);
+  // Encoded in memory (stbi_write_png to a file name does not report a failed write), then
+  // written whole or not at all.
+  std::string png;
+  const auto append = [](void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+                                               static_cast<std::size_t>(size));
+  };
+  if (!stbi_write_png_to_func(append, &png, int(image.width), int(image.height), 4,
+                              image.pixels.data(), int(image.width * 4))) {
+    throw std::runtime_error("write_png: " + path + ": cannot encode the image");
   }
+  core::write_file_atomically(path, png);
 }
 
 RgbaImage read_png(const std::string& path) {

@@ -2,11 +2,12 @@
 /// @file
 /// Everything in skitter::core, the module every other one builds on: the ECS (entities,
 /// sparse-set component storage, views, the registry, the system schedule), the fixed-step clock,
-/// math helpers, the state hash used for determinism checks and the worker pool for
-/// data-parallel passes. Link `skitter::core`.
+/// math helpers, the state hash used for determinism checks, the worker pool for
+/// data-parallel passes and output files written whole or not at all. Link `skitter::core`.
 
 #include "skitter/version.hpp"
 
+#include "skitter/core/atomic_file.hpp"
 #include "skitter/core/component_storage.hpp"
 #include "skitter/core/entity.hpp"
 #include "skitter/core/fixed_step_clock.hpp"

@@ -20,7 +20,8 @@ struct RgbaImage {
   }
 };
 
-// Throws std::runtime_error naming the path when the file cannot be written or read.
+// Throws std::runtime_error naming the path when the file cannot be written or read; a failed
+// write is a core::WriteError ("cannot write PATH: reason") and leaves no partial file.
 void write_png(const std::string& path, const RgbaImage& image);
 RgbaImage read_png(const std::string& path);
 

@@ -1,0 +1,7 @@
+# The command-line conventions every tool shares: the argument parser, the exit codes, the limits
+# on common arguments, quoting echoed input, and reporting a failed stdout.
+add_library(skitter_cli STATIC src/args.cpp src/quote.cpp src/tool.cpp)
+add_library(skitter::cli ALIAS skitter_cli)
+target_include_directories(skitter_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(skitter_cli PUBLIC cxx_std_20)
+skitter_set_warnings(skitter_cli)
