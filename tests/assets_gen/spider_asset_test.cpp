@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <set>
@@ -21,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "process_runner.hpp"
 #include "skitter/anim/leg_chain.hpp"
 #include "skitter/anim/spider_rig.hpp"
 #include "spider_gltf.hpp"
@@ -175,7 +177,8 @@ TEST_P(SpiderMeshTest, SkinningABentKneeMovesOnlyThatLeg) {
     if (v.joints[0] >= anim::rig_leg_joint(1, anim::LegJoint::coxa) || v.joints[0] < 2) {
       EXPECT_NEAR(glm::length(p - v.position), 0.0f, 1e-6f);
     } else if (v.joints[0] == tibia && v.weights[0] == 1.0f) {
-      EXPECT_NEAR(glm::length(p - pose.legs[0].joints[2]), glm::length(v.position - bind_knee), 1e-5f);
+      EXPECT_NEAR(glm::length(p - pose.legs[0].joints[2]), glm::length(v.position - bind_knee),
+                  1e-5f);
       if (glm::length(p - v.position) > 0.05f) ++moved_tibia;
     }
   }
@@ -285,6 +288,40 @@ TEST(SpiderGlb, GeneratorCliRejectsBadArguments) {
   EXPECT_EQ(WEXITSTATUS(std::system((gen + " --bogus 1 --out /dev/null 2>/dev/null").c_str())), 2);
   EXPECT_EQ(
       WEXITSTATUS(std::system((gen + " --out /nonexistent/dir/x.glb >/dev/null 2>&1").c_str())), 1);
+}
+
+TEST(SpiderGlb, GeneratorKeepsTheOldFileWhenTheWriteFails) {
+  const std::filesystem::path dir = skitter::testing::temp_path("spider_gen_limit");
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path out = dir / "spider.glb";
+  std::ofstream(out) << "old";
+  const std::string gen = std::string("'") + SKITTER_BIN_DIR + "/skitter-spider-gen'";
+  const skitter::testing::ProcessResult r =
+      skitter::testing::run_with_file_size_limit(2, gen + " --legs 4 --out '" + out.string() + "'");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("cannot write " + out.string() + ": File too large"), std::string::npos)
+      << r.err;
+  std::ifstream in(out);
+  const std::string kept((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(kept, "old");
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1) << "no temporary file";
+  const skitter::testing::ProcessResult full =
+      skitter::testing::run_command(gen + " --legs 4 --out /dev/full");
+  EXPECT_EQ(full.exit_code, 1) << full.err;
+  EXPECT_NE(full.err.find("cannot write /dev/full: No space left on device"), std::string::npos)
+      << full.err;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SpiderGlb, GeneratorHelpExitsZeroAndOptionLikeValuesAreRefused) {
+  const std::string gen = std::string("'") + SKITTER_BIN_DIR + "/skitter-spider-gen'";
+  const skitter::testing::ProcessResult help = skitter::testing::run_command(gen + " --help");
+  EXPECT_EQ(help.exit_code, 0) << help.err;
+  EXPECT_EQ(help.out.rfind("usage: skitter-spider-gen", 0), 0u) << help.out;
+  const skitter::testing::ProcessResult bad =
+      skitter::testing::run_command(gen + " --out --legs 6");
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("--out needs a value"), std::string::npos) << bad.err;
 }
 
 // The committed asset is what generate_spider_glb writes (the byte-identity ctest checks all three

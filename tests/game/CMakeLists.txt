@@ -33,7 +33,8 @@ target_compile_definitions(skitter_game_no_allocation_tests PRIVATE
   SKITTER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 
 # The game binary run as a user would.
-skitter_add_test(skitter_game_cli_tests SOURCES skitter_game_test.cpp DEPENDS skitter::render)
+skitter_add_test(skitter_game_cli_tests SOURCES skitter_game_test.cpp skitter_game_outputs_test.cpp
+  DEPENDS skitter::render)
 target_include_directories(skitter_game_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
 target_compile_definitions(skitter_game_cli_tests PRIVATE
   SKITTER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"

@@ -68,6 +68,25 @@ TEST(InputScript, RejectsMalformedLinesNamingFileLineAndReason) {
   }
 }
 
+TEST(InputScript, EchoedWordsAreCutAndEscaped) {
+  // A 500 KB word with terminal escape bytes, as event, key, time and number.
+  const std::string word = std::string(500000, 'x') + "\x1b[2J";
+  const std::string escape = "\x1b]0;title\x07";
+  for (const std::string& text :
+       {"0 " + word + "\n", "0 down " + word + "\n", word + " down W\n", "0 wheel " + word + "\n",
+        "0 " + escape + "\n", "0 down " + escape + "\n"}) {
+    try {
+      parse_input_script(text, "bad.script");
+      ADD_FAILURE() << "accepted";
+    } catch (const ScriptError& e) {
+      const std::string message = e.what();
+      EXPECT_LT(message.size(), 200u) << message.substr(0, 200);
+      EXPECT_EQ(message.find('\x1b'), std::string::npos) << message.substr(0, 200);
+      EXPECT_EQ(message.find('\x07'), std::string::npos) << message.substr(0, 200);
+    }
+  }
+}
+
 TEST(InputScript, LoadsFilesAndRejectsMissingOnes) {
   const auto path = std::filesystem::temp_directory_path() / "skitter_input_script_test.script";
   {

@@ -2,6 +2,7 @@ skitter_add_test(skitter_view_tests
   SOURCES
     model_view_test.cpp
     skitter_view_test.cpp
+    skitter_view_outputs_test.cpp
   DEPENDS skitter_model_view)
 target_include_directories(skitter_view_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/render ${PROJECT_SOURCE_DIR}/tests/sim)
 target_compile_definitions(skitter_view_tests PRIVATE
