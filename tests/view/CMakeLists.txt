@@ -3,6 +3,7 @@ skitter_add_test(skitter_view_tests
     model_upload_test.cpp
     model_view_test.cpp
     skitter_view_test.cpp
+    skitter_view_outputs_test.cpp
   DEPENDS skitter_model_view skitter::model_upload)
 target_include_directories(skitter_view_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/render ${PROJECT_SOURCE_DIR}/tests/sim)
 target_compile_definitions(skitter_view_tests PRIVATE
