@@ -4,10 +4,12 @@ skitter_add_module(assets
   SOURCES
     src/animation_sampling.cpp
     src/bounds.cpp
+    src/gltf_json_checks.cpp
     src/gltf_loader.cpp
     src/model.cpp
     src/scene_pose.cpp
     src/skinning.cpp
+    src/uri_resolver.cpp
   HEADERS
     include/skitter/assets.hpp
     include/skitter/assets/animation_sampling.hpp

@@ -3,6 +3,9 @@ skitter_add_test(skitter_assets_tests
     animation_sampling_test.cpp
     bounds_test.cpp
     gltf_loader_bad_input_test.cpp
+    gltf_loader_index_test.cpp
+    gltf_loader_limits_test.cpp
+    gltf_loader_paths_test.cpp
     gltf_loader_test.cpp
     model_test.cpp
     scene_pose_test.cpp

@@ -250,7 +250,7 @@ std::vector<BadCase> bad_cases() {
          return std::string(
              R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":12,"uri":"nowhere.bin"}]})");
        },
-       "/buffers/0/uri", "missing"},
+       "/buffers/0/uri", "no folder"},
       {"bogus_data_uri",
        [] {
          return std::string(
@@ -289,7 +289,7 @@ std::vector<BadCase> bad_cases() {
        "/images/0", "outside"},
       {"missing_image_file",
        [] { return GltfBuilder().json(R"("images":[{"uri":"nowhere.png"}])"); }, "/images/0/uri",
-       "missing"},
+       "no folder"},
       {"skin_joint_out_of_range",
        [] { return GltfBuilder().json(R"("nodes":[{}],"skins":[{"joints":[0,3]}])"); },
        "/skins/0/joints/1", "does not exist"},

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <span>
 #include <string>
 #include <vector>
@@ -124,6 +125,26 @@ inline std::string make_glb(std::string json, std::vector<std::uint8_t> bin) {
     out.append(reinterpret_cast<const char*>(bin.data()), bin.size());
   }
   return out;
+}
+
+// The first 33 bytes of a PNG (signature and IHDR, RGBA, zero CRC) declaring width x height: enough
+// for a header check, nothing to decode.
+inline std::vector<std::uint8_t> png_header(std::uint32_t width, std::uint32_t height) {
+  std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n',
+                                   0,    0,   0,   13,  'I',  'H',  'D',  'R'};
+  for (const std::uint32_t v : {width, height})
+    for (int shift = 24; shift >= 0; shift -= 8)
+      png.push_back(static_cast<std::uint8_t>(v >> shift));
+  png.insert(png.end(), {8, 6, 0, 0, 0, 0, 0, 0, 0});
+  return png;
+}
+
+// A fresh, empty folder under the system temp folder, named after the running test.
+inline std::filesystem::path fresh_temp_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("skitter_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
 }
 
 inline std::string shared_models_dir() {

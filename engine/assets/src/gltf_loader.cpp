@@ -1,5 +1,9 @@
 #include "skitter/assets/gltf_loader.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <climits>
 #include <cmath>
@@ -7,6 +11,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <system_error>
@@ -16,7 +21,9 @@
 #include <stb_image.h>
 #include <tiny_gltf.h>
 
+#include "gltf_json_checks.hpp"
 #include "skitter/assets/scene_pose.hpp"
+#include "uri_resolver.hpp"
 
 namespace skitter::assets {
 
@@ -38,7 +45,7 @@ std::string ptr(std::string_view array, std::size_t index) {
 
 struct Context {
   std::string file;
-  std::filesystem::path base_dir;
+  detail::ModelFolder folder;
   LoadLimits limits;
 
   [[noreturn]] void fail(const std::string& pointer, const std::string& reason) const {
@@ -103,8 +110,11 @@ Container split_container(std::span<const std::byte> bytes, const Context& ctx) 
   return c;
 }
 
-// tinygltf converts `extras` and `extensions` recursively: bound the nesting before it runs.
-void check_json_depth(std::string_view json, const Context& ctx) {
+// tinygltf converts `extras` and `extensions` recursively: bound the nesting before it runs. The
+// values are bounded too, before any parse tree is built: each costs ~50 bytes or more there, in
+// ours and again in tinygltf's. A value starts at '[' or '{' or follows a ',' (or is the first).
+void check_json_structure(std::string_view json, const Context& ctx) {
+  std::size_t values = 1;
   int depth = 0;
   bool in_string = false;
   bool escaped = false;
@@ -121,7 +131,11 @@ void check_json_depth(std::string_view json, const Context& ctx) {
     }
     if (ch == '"') {
       in_string = true;
-    } else if (ch == '[' || ch == '{') {
+    } else if (ch == ',' || ch == '[' || ch == '{') {
+      if (++values > ctx.limits.max_json_values)
+        ctx.fail("/", "the JSON has more than " + std::to_string(ctx.limits.max_json_values) +
+                          " values");
+      if (ch == ',') continue;
       if (++depth > ctx.limits.max_json_depth)
         ctx.fail("/",
                  "JSON nests deeper than " + std::to_string(ctx.limits.max_json_depth) + " levels");
@@ -135,25 +149,6 @@ void check_json_depth(std::string_view json, const Context& ctx) {
 
 bool is_data_uri(std::string_view uri) {
   return uri.rfind("data:", 0) == 0;
-}
-
-std::string url_decode(std::string_view s) {
-  auto hex = [](char c) -> int {
-    if (c >= '0' && c <= '9') return c - '0';
-    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-    return -1;
-  };
-  std::string out;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s[i] == '%' && i + 2 < s.size() && hex(s[i + 1]) >= 0 && hex(s[i + 2]) >= 0) {
-      out += static_cast<char>(hex(s[i + 1]) * 16 + hex(s[i + 2]));
-      i += 2;
-    } else {
-      out += s[i];
-    }
-  }
-  return out;
 }
 
 // Decoded size of a base64 data URI, or an error reason.
@@ -188,27 +183,6 @@ bool data_uri_size(std::string_view uri, std::size_t& out_size, std::string& rea
   return true;
 }
 
-std::filesystem::path resolve_uri(const Context& ctx, std::string_view uri) {
-  return ctx.base_dir / url_decode(uri);
-}
-
-// Size of a regular file, or an error reason.
-bool external_file_size(const std::filesystem::path& path, std::size_t& out_size,
-                        std::string& reason) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    reason = "file '" + path.string() + "' is missing or not a regular file";
-    return false;
-  }
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec) {
-    reason = "cannot read the size of '" + path.string() + "'";
-    return false;
-  }
-  out_size = static_cast<std::size_t>(size);
-  return true;
-}
-
 // tinygltf skips top-level members of the wrong JSON type silently; a model must not lose its
 // nodes that way, so the shape is checked here.
 void precheck_shape(const nlohmann::json& doc, const Context& ctx) {
@@ -225,25 +199,71 @@ void precheck_shape(const nlohmann::json& doc, const Context& ctx) {
   }
 }
 
-// The size of the data a buffer's or image's uri names (a data URI or a file beside the model),
-// failing at `where`/uri when it is not a string, malformed, missing or over the size limit.
+// --- External files: checked here, then read only through tinygltf's file-system callbacks ------
+
+// A file a uri was allowed to name: its resolved path and its size when it was checked.
+struct AllowedFile {
+  std::filesystem::path path;
+  std::size_t size = 0;
+};
+
+// The files tinygltf may read, keyed by the name it will ask for (detail::tinygltf_file_name).
+struct FsState {
+  std::map<std::string, AllowedFile> files;
+};
+
+bool regular_file_size(const std::filesystem::path& path, std::size_t& size) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return false;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (ec) return false;
+  size = static_cast<std::size_t>(bytes);
+  return true;
+}
+
+// The size of the data a buffer's or image's uri names (a data URI or a file inside the model's
+// folder), failing at `where`/uri when it is not a string, malformed, outside the folder, missing
+// or over the size limit. An allowed file is recorded in `fs` for the callbacks.
 std::size_t checked_uri_size(const nlohmann::json& uri_json, const std::string& where,
-                             const char* kind, const Context& ctx) {
+                             const char* kind, const Context& ctx, FsState& fs) {
   if (!uri_json.is_string()) ctx.fail(where + "/uri", "uri is not a string");
   const auto& uri = uri_json.get_ref<const std::string&>();
   std::size_t size = 0;
   std::string reason;
   if (is_data_uri(uri)) {
     if (!data_uri_size(uri, size, reason)) ctx.fail(where + "/uri", reason);
-  } else if (!external_file_size(resolve_uri(ctx, uri), size, reason)) {
-    ctx.fail(where + "/uri", std::string("missing ") + kind + ": " + reason);
-  } else if (size > ctx.limits.max_file_bytes) {
-    ctx.fail(where + "/uri", std::string(kind) + " file is larger than the limit");
+    return size;
   }
+  std::filesystem::path path;
+  if (!ctx.folder.resolve(uri, path, reason))
+    ctx.fail(where + "/uri", std::string(kind) + " " + reason);
+  const std::string quoted = "'" + detail::printable(uri, detail::kMaxQuotedUriChars) + "'";
+  if (!regular_file_size(path, size))
+    ctx.fail(where + "/uri",
+             std::string("missing ") + kind + ": " + quoted + " is missing or not a regular file");
+  if (size > ctx.limits.max_file_bytes)
+    ctx.fail(where + "/uri", std::string(kind) + " file " + quoted + " has " +
+                                 std::to_string(size) + " bytes, more than the limit of " +
+                                 std::to_string(ctx.limits.max_file_bytes) + " per file");
+  const auto [it, added] =
+      fs.files.try_emplace(detail::tinygltf_file_name(uri), AllowedFile{path, size});
+  if (!added && it->second.path != path)
+    ctx.fail(where + "/uri", std::string(kind) + " uri " + quoted +
+                                 " reads to tinygltf as the same file name as an earlier uri " +
+                                 "that names another file (write spaces as %20, '+' as %2B)");
   return size;
 }
 
-void precheck_uris(const nlohmann::json& doc, const Container& c, const Context& ctx) {
+void precheck_uris(const nlohmann::json& doc, const Container& c, const Context& ctx, FsState& fs) {
+  // Buffers by their byteLength (before any file is looked at), images by their file size.
+  std::size_t total = 0;
+  const auto add_to_total = [&](std::size_t bytes, const std::string& where) {
+    total += bytes;  // each is at most max_file_bytes: no overflow
+    if (total > ctx.limits.max_total_data_bytes)
+      ctx.fail(where, "this brings the buffers and images to " + std::to_string(total) +
+                          " bytes, more than the limit of " +
+                          std::to_string(ctx.limits.max_total_data_bytes) + " per model");
+  };
   if (auto it = doc.find("buffers"); it != doc.end() && it->is_array()) {
     for (std::size_t i = 0; i < it->size(); ++i) {
       const auto& b = (*it)[i];
@@ -253,6 +273,11 @@ void precheck_uris(const nlohmann::json& doc, const Container& c, const Context&
       if (length_it == b.end() || !length_it->is_number_integer() || length_it->get<double>() < 1)
         ctx.fail(where + "/byteLength", "byteLength is missing or not a positive integer");
       const auto byte_length = length_it->get<std::uint64_t>();
+      if (byte_length > ctx.limits.max_file_bytes)
+        ctx.fail(where + "/byteLength",
+                 "byteLength " + std::to_string(byte_length) + " is more than the limit of " +
+                     std::to_string(ctx.limits.max_file_bytes) + " per file");
+      add_to_total(static_cast<std::size_t>(byte_length), where + "/byteLength");
       const auto uri_it = b.find("uri");
       if (uri_it == b.end()) {
         if (!c.is_glb || i != 0) ctx.fail(where, "buffer has no uri (only a GLB's buffer 0 may)");
@@ -263,7 +288,7 @@ void precheck_uris(const nlohmann::json& doc, const Container& c, const Context&
                                               std::to_string(c.bin_size) + " bytes)");
         continue;
       }
-      const std::size_t size = checked_uri_size(*uri_it, where, "buffer", ctx);
+      const std::size_t size = checked_uri_size(*uri_it, where, "buffer", ctx, fs);
       if (size != byte_length)
         ctx.fail(where + "/byteLength", "byteLength " + std::to_string(byte_length) +
                                             " differs from the data size " + std::to_string(size));
@@ -276,43 +301,53 @@ void precheck_uris(const nlohmann::json& doc, const Container& c, const Context&
       if (!image.is_object()) ctx.fail(where, "image is not a JSON object");
       const auto uri_it = image.find("uri");
       if (uri_it == image.end()) continue;  // bufferView images are checked after parsing
-      checked_uri_size(*uri_it, where, "image", ctx);
+      add_to_total(checked_uri_size(*uri_it, where, "image", ctx, fs), where + "/uri");
     }
   }
 }
 
-// --- tinygltf callbacks: files only below base_dir, bounded size; image bytes kept raw --------
+// --- tinygltf callbacks: only the allowed files, each at its checked size; image bytes kept raw -
 
-struct FsState {
-  std::string base_prefix;  // base_dir + "/", or empty when no external files may be read
-  std::size_t max_bytes = 0;
-};
-
-bool fs_file_exists(const std::string& path, void* user) {
-  const auto* fs = static_cast<const FsState*>(user);
-  if (fs->base_prefix.empty() || path.rfind(fs->base_prefix, 0) != 0) return false;
-  std::error_code ec;
-  return std::filesystem::is_regular_file(path, ec);
+bool fs_file_exists(const std::string& name, void* user) {
+  return static_cast<const FsState*>(user)->files.count(name) > 0;
 }
 
 std::string fs_expand(const std::string& path, void*) {
   return path;
 }
 
-bool fs_read(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+// Reads exactly `expected` bytes of a regular file. The path has no symlinks left (it was
+// resolved), so O_NOFOLLOW only refuses one swapped in since; O_NONBLOCK keeps a FIFO swapped in
+// from blocking the open.
+bool read_exactly(const std::filesystem::path& path, std::size_t expected,
+                  std::vector<unsigned char>& out) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK);
+  if (fd < 0) return false;
+  struct stat st {};
+  bool ok = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) &&
+            static_cast<std::uintmax_t>(st.st_size) == expected;
+  if (ok) {
+    out.resize(expected);
+    std::size_t done = 0;
+    while (ok && done < expected) {
+      const ssize_t n = ::read(fd, out.data() + done, expected - done);
+      if (n > 0) {
+        done += static_cast<std::size_t>(n);
+      } else if (!(n < 0 && errno == EINTR)) {
+        ok = false;
+      }
+    }
+  }
+  ::close(fd);
+  return ok;
+}
+
+bool fs_read(std::vector<unsigned char>* out, std::string* err, const std::string& name,
              void* user) {
   const auto* fs = static_cast<const FsState*>(user);
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec || size > fs->max_bytes || !fs_file_exists(path, user)) {
-    if (err) *err += "cannot read " + path + "\n";
-    return false;
-  }
-  std::ifstream in(path, std::ios::binary);
-  out->resize(static_cast<std::size_t>(size));
-  if (size > 0) in.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(size));
-  if (!in) {
-    if (err) *err += "cannot read " + path + "\n";
+  const auto it = fs->files.find(name);
+  if (it == fs->files.end() || !read_exactly(it->second.path, it->second.size, *out)) {
+    if (err) *err += "cannot read the file, or it changed since it was checked\n";
     return false;
   }
   return true;
@@ -532,12 +567,27 @@ class Converter {
   void convert_skins(Model& m);
   void check_skinned_nodes(const Model& m);
   void convert_animations(Model& m);
+  // Adds `n` to a model-wide `total` before the conversion allocates for it: accessors can be
+  // shared, so a small file could otherwise make the loader build millions of elements.
+  void spend(std::size_t& total, std::size_t n, std::size_t limit, const std::string& where,
+             const char* what) const;
 
   const tinygltf::Model& g_;
   const Context& ctx_;
   const CapturedImages& captured_;
   std::size_t bin_size_;
+  std::size_t total_vertices_ = 0;
+  std::size_t total_indices_ = 0;
+  std::size_t total_keyframes_ = 0;
 };
+
+void Converter::spend(std::size_t& total, std::size_t n, std::size_t limit,
+                      const std::string& where, const char* what) const {
+  total += n;  // n is an accessor count, at most the element limit or a buffer's bytes
+  if (total > limit)
+    ctx_.fail(where, "this brings the model to " + std::to_string(total) + " " + what +
+                         ", more than the limit of " + std::to_string(limit));
+}
 
 AccessorView Converter::view(int accessor_index, const std::string& referrer,
                              const std::string& usage, std::initializer_list<int> types,
@@ -754,6 +804,14 @@ void Converter::convert_scenes(Model& m) {
 }
 
 void Converter::convert_images(Model& m) {
+  // First every image's bytes and header, so that the pixel budget is spent before anything is
+  // decoded: a 2 MB PNG can declare gigabytes of pixels.
+  struct Encoded {
+    const unsigned char* data = nullptr;
+    std::size_t size = 0;
+  };
+  std::vector<Encoded> encoded(g_.images.size());
+  std::size_t total_pixels = 0;
   for (std::size_t i = 0; i < g_.images.size(); ++i) {
     const auto& src = g_.images[i];
     const std::string where = ptr("images", i);
@@ -782,12 +840,27 @@ void Converter::convert_images(Model& m) {
     if (w < 1 || h < 1 || w > ctx_.limits.max_image_side || h > ctx_.limits.max_image_side)
       ctx_.fail(where, "image size " + std::to_string(w) + "x" + std::to_string(h) +
                            " is outside 1.." + std::to_string(ctx_.limits.max_image_side));
-    unsigned char* pixels =
-        stbi_load_from_memory(data, static_cast<int>(size), &w, &h, &channels, 4);
+    const std::size_t pixels = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+    if (pixels > ctx_.limits.max_image_pixels)
+      ctx_.fail(where, "image is " + std::to_string(w) + "x" + std::to_string(h) + " = " +
+                           std::to_string(pixels) + " pixels, more than the limit of " +
+                           std::to_string(ctx_.limits.max_image_pixels) + " per image");
+    total_pixels += pixels;
+    if (total_pixels > ctx_.limits.max_total_image_pixels)
+      ctx_.fail(where, "this brings the images to " + std::to_string(total_pixels) +
+                           " pixels, more than the limit of " +
+                           std::to_string(ctx_.limits.max_total_image_pixels) + " per model");
+    encoded[i] = Encoded{data, size};
+  }
+  for (std::size_t i = 0; i < g_.images.size(); ++i) {
+    const std::string where = ptr("images", i);
+    int w = 0, h = 0, channels = 0;
+    unsigned char* pixels = stbi_load_from_memory(
+        encoded[i].data, static_cast<int>(encoded[i].size), &w, &h, &channels, 4);
     if (pixels == nullptr)
       ctx_.fail(where, std::string("cannot decode image: ") + stbi_failure_reason());
     Image image;
-    image.name = src.name;
+    image.name = g_.images[i].name;
     image.width = w;
     image.height = h;
     image.rgba.assign(pixels,
@@ -853,6 +926,7 @@ void Converter::convert_meshes(Model& m) {
       const AccessorView pos =
           view(position_index, attr_where + "POSITION", "POSITION", {TINYGLTF_TYPE_VEC3}, {kFloat});
       const std::size_t n = pos.count;
+      spend(total_vertices_, n, ctx_.limits.max_total_vertices, where, "vertices");
       p.positions.resize(n);
       for (std::size_t i = 0; i < n; ++i) {
         p.positions[i] = glm::vec3(pos.component(i, 0), pos.component(i, 1), pos.component(i, 2));
@@ -935,6 +1009,8 @@ void Converter::convert_meshes(Model& m) {
       if (src.indices >= 0) {
         const AccessorView idx = view(src.indices, where + "/indices", "indices",
                                       {TINYGLTF_TYPE_SCALAR}, {kUbyte, kUshort, kUint});
+        spend(total_indices_, idx.count, ctx_.limits.max_total_indices, where + "/indices",
+              "indices");
         p.indices.resize(idx.count);
         for (std::size_t i = 0; i < idx.count; ++i) {
           const std::uint32_t value = idx.unsigned_component(i, 0);
@@ -946,6 +1022,7 @@ void Converter::convert_meshes(Model& m) {
           p.indices[i] = value;
         }
       } else {
+        spend(total_indices_, n, ctx_.limits.max_total_indices, where, "indices");
         p.indices.resize(n);
         for (std::size_t i = 0; i < n; ++i) p.indices[i] = static_cast<std::uint32_t>(i);
       }
@@ -1069,6 +1146,8 @@ void Converter::convert_animations(Model& m) {
       }
       const AccessorView input =
           view(s.input, s_where + "/input", "animation input", {TINYGLTF_TYPE_SCALAR}, {kFloat});
+      spend(total_keyframes_, input.count, ctx_.limits.max_total_keyframes, s_where + "/input",
+            "keyframes");
       out.times.resize(input.count);
       for (std::size_t k = 0; k < input.count; ++k) {
         const float t = input.component(k, 0);
@@ -1144,22 +1223,28 @@ Model Converter::run() {
 
 Model load(std::span<const std::byte> bytes, const Context& ctx) {
   if (bytes.empty()) ctx.fail("/", "the file is empty");
-  if (bytes.size() > ctx.limits.max_file_bytes) ctx.fail("/", "the file is larger than the limit");
+  if (bytes.size() > ctx.limits.max_file_bytes)
+    ctx.fail("/", "the file has " + std::to_string(bytes.size()) +
+                      " bytes, more than the limit of " +
+                      std::to_string(ctx.limits.max_file_bytes));
   const Container container = split_container(bytes, ctx);
-  check_json_depth(container.json, ctx);
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(container.json.begin(), container.json.end());
-  } catch (const nlohmann::json::exception& e) {
-    ctx.fail("/", std::string("invalid JSON: ") + e.what());
-  }
-  if (!doc.is_object()) ctx.fail("/", "the JSON document is not an object");
-  precheck_shape(doc, ctx);
-  precheck_uris(doc, container, ctx);
-
+  check_json_structure(container.json, ctx);
   FsState fs_state;
-  if (!ctx.base_dir.empty()) fs_state.base_prefix = (ctx.base_dir / "").string();
-  fs_state.max_bytes = ctx.limits.max_file_bytes;
+  {
+    // Our parse tree is dropped before tinygltf builds its own.
+    nlohmann::json doc;
+    try {
+      doc = nlohmann::json::parse(container.json.begin(), container.json.end());
+    } catch (const nlohmann::json::exception& e) {
+      ctx.fail("/", std::string("invalid JSON: ") + e.what());
+    }
+    if (!doc.is_object()) ctx.fail("/", "the JSON document is not an object");
+    precheck_shape(doc, ctx);
+    detail::check_object_counts(doc, ctx.file, ctx.limits);
+    detail::check_indices(doc, ctx.file);
+    precheck_uris(doc, container, ctx, fs_state);
+  }
+
   tinygltf::FsCallbacks fs{};
   fs.FileExists = &fs_file_exists;
   fs.ExpandFilePath = &fs_expand;
@@ -1175,7 +1260,9 @@ Model load(std::span<const std::byte> bytes, const Context& ctx) {
   tinygltf::Model gltf;
   std::string err;
   std::string warn;
-  const std::string base = ctx.base_dir.empty() ? std::string() : ctx.base_dir.string();
+  // No base folder: tinygltf asks the callbacks for the decoded uri itself, which is the key of
+  // the file checked for it (see FsState).
+  const std::string base;
   bool ok = false;
   if (container.is_glb) {
     ok = loader.LoadBinaryFromMemory(&gltf, &err, &warn,
@@ -1193,18 +1280,22 @@ Model load(std::span<const std::byte> bytes, const Context& ctx) {
 
 Model load_gltf_from_memory(std::span<const std::byte> bytes, std::string_view name_for_errors,
                             const std::filesystem::path& base_dir, const LoadLimits& limits) {
-  const Context ctx{std::string(name_for_errors), base_dir, limits};
+  const Context ctx{std::string(name_for_errors), detail::ModelFolder(base_dir), limits};
   return load(bytes, ctx);
 }
 
 Model load_gltf(const std::filesystem::path& path, const LoadLimits& limits) {
-  const Context ctx{path.string(), path.parent_path().empty() ? "." : path.parent_path(), limits};
+  const Context ctx{path.string(),
+                    detail::ModelFolder(path.parent_path().empty() ? "." : path.parent_path()),
+                    limits};
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     ctx.fail("/", "the file does not exist or is not a regular file");
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) ctx.fail("/", "cannot read the file size");
-  if (size > limits.max_file_bytes) ctx.fail("/", "the file is larger than the limit");
+  if (size > limits.max_file_bytes)
+    ctx.fail("/", "the file has " + std::to_string(size) + " bytes, more than the limit of " +
+                      std::to_string(limits.max_file_bytes));
   std::vector<std::byte> bytes(static_cast<std::size_t>(size));
   std::ifstream in(path, std::ios::binary);
   if (size > 0) in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size));

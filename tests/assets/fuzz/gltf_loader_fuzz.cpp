@@ -13,7 +13,12 @@ namespace {
 skitter::assets::LoadLimits fuzz_limits() {
   skitter::assets::LoadLimits limits;
   limits.max_image_side = 1024;  // keep a single run's decode small
+  limits.max_image_pixels = std::size_t{1} << 20;
+  limits.max_total_image_pixels = std::size_t{1} << 21;
   limits.max_accessor_elements = std::size_t{1} << 20;
+  limits.max_total_vertices = std::size_t{1} << 20;
+  limits.max_total_indices = std::size_t{1} << 20;
+  limits.max_total_keyframes = std::size_t{1} << 20;
   return limits;
 }
 
