@@ -49,19 +49,17 @@ TEST(ModelUpload, TextureWithoutSourceIsNoTexture) {
   EXPECT_EQ(upload.draws.size(), 1u);
 }
 
-TEST(ModelUpload, TextureWithUnresolvedSamplerKeepsItsImageWithTheDefaultSampler) {
-  const ModelUpload upload = convert_model(load_seed("texture_unresolved_sampler.gltf"));
-  ASSERT_EQ(upload.materials.size(), 1u);
-  ASSERT_EQ(upload.textures.size(), 1u);
-  EXPECT_EQ(upload.materials[0].base_color_texture, 0);
-  EXPECT_EQ(upload.materials[0].desc.filter, render::TextureFilter::kTrilinear);
-  EXPECT_EQ(upload.textures[0].image, 0);
-  EXPECT_EQ(upload.textures[0].data.width, 2u);
-  EXPECT_EQ(upload.textures[0].data.height, 2u);
-  ASSERT_EQ(upload.textures[0].data.rgba.size(), 16u);
-  EXPECT_EQ(upload.textures[0].data.rgba[0], 255);  // red
-  EXPECT_EQ(upload.textures[0].data.rgba[1], 0);
-  EXPECT_TRUE(upload.skipped.empty());
+// A sampler index past the file's samplers is not a minor issue but an invalid index (the Khronos
+// validator reports it as an error): the loader refuses it, naming it, before the bridge sees it.
+TEST(ModelUpload, TextureWithUnresolvedSamplerIsRefusedByTheLoaderNamingIt) {
+  try {
+    (void)load_seed("texture_unresolved_sampler.gltf");
+    FAIL() << "loaded a texture whose sampler does not exist";
+  } catch (const assets::LoadError& e) {
+    EXPECT_NE(std::string(e.what()).find("/textures/0/sampler: 5 is not a valid index"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // A triangle under node 0 with material 0, texture 0 and image 0, for breaking one index at a time.

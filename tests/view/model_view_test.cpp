@@ -162,14 +162,6 @@ TEST_F(ModelViewFallbackTest, TextureWithoutSourceIsNoTexture) {
   EXPECT_LT(c[0], c[1] / 2);
 }
 
-// The texture is kept, read through the default sampler: red times the factor's red.
-TEST_F(ModelViewFallbackTest, TextureWithUnresolvedSamplerUsesTheDefaultSampler) {
-  const auto c = centre_of(load_seed("texture_unresolved_sampler.gltf"), 0);
-  // (The specular highlight adds the same grey to every channel.)
-  EXPECT_GT(c[0], 2 * c[1]) << int(c[0]) << "," << int(c[1]) << "," << int(c[2]);
-  EXPECT_EQ(c[1], c[2]);
-}
-
 TEST(ModelViewMeshData, ComputesSmoothNormalsWhenTheFileHasNone) {
   // Two triangles folded 90 degrees along the z axis (x-z floor and y-z wall): the shared edge's
   // normals average the two faces, (0,1,0) and (1,0,0), to (1,1,0)/sqrt(2).

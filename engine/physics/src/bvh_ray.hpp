@@ -37,7 +37,10 @@ struct PreparedRay {
 // Normalises the direction and precomputes the slab and watertight-test terms. False for a
 // disabled ray (ray.hpp: non-finite origin or direction, zero or tiny direction, NaN or negative
 // max_distance), which hits nothing.
+// Directions along a coordinate axis (the legs' vertical probes) take a short path with the same
+// bits as prepare_ray_general, the arithmetic for every direction.
 bool prepare_ray(const Ray& ray, PreparedRay* out);
+bool prepare_ray_general(const Ray& ray, PreparedRay* out);
 
 // Where a traversal starts: the node at `child` (count 0) or the leaf's triangles [child, child +
 // count), entered at distance t_near. The default is the root.
@@ -184,16 +187,21 @@ decltype(auto) with_ray_axes(const PreparedRay& r, F&& f) {
   }
 }
 
-// Fills *out with the hit at distance t on triangle (a, b, c), in place: callers write straight
-// into their result, so no copy of a just-written RayHit stalls on store forwarding.
-inline void make_hit(const PreparedRay& r, float t, const glm::vec3& a, const glm::vec3& b,
-                     const glm::vec3& c, std::uint32_t triangle, RayHit* out) {
-  out->distance = t;
-  out->point = r.origin + t * r.direction;
-  // In double: the cross product of a huge (but valid) triangle would overflow in float.
+// The unit front-face normal of triangle (a, b, c); in double, since the cross product of a huge
+// (but valid) triangle would overflow in float.
+inline glm::vec3 triangle_normal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
   const glm::dvec3 normal =
       glm::cross(glm::dvec3(b) - glm::dvec3(a), glm::dvec3(c) - glm::dvec3(a));
-  out->normal = glm::vec3(normal / glm::length(normal));
+  return glm::vec3(normal / glm::length(normal));
+}
+
+// Fills *out with the hit at distance t on a triangle, in place: callers write straight into their
+// result, so no copy of a just-written RayHit stalls on store forwarding.
+inline void make_hit(const PreparedRay& r, float t, const glm::vec3& normal, std::uint32_t triangle,
+                     RayHit* out) {
+  out->distance = t;
+  out->point = r.origin + t * r.direction;
+  out->normal = normal;
   out->triangle = triangle;
 }
 

@@ -31,7 +31,64 @@ constexpr float kMinInverseComponent = 1e-20f;
 
 }  // namespace
 
+namespace {
+
+// The watertight test's axis permutation: kz the dominant axis of the unit direction, (kx, ky) its
+// cyclic successors, swapped when the direction along kz is negative so the winding is kept and
+// det > 0 still means a front face.
+void set_axes(const glm::vec3& dir, detail::PreparedRay* out) {
+  const glm::vec3 a = glm::abs(dir);
+  int kz = (a.x > a.y) ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
+  int kx = (kz + 1) % 3;
+  int ky = (kx + 1) % 3;
+  if (dir[kz] < 0.0f) std::swap(kx, ky);
+  out->kx = kx;
+  out->ky = ky;
+  out->kz = kz;
+}
+
+// The one non-zero component of a direction along a coordinate axis, or -1. Zeros of either sign
+// count as zero.
+int single_axis(const glm::vec3& d) {
+  const bool zx = d.x == 0.0f;
+  const bool zy = d.y == 0.0f;
+  const bool zz = d.z == 0.0f;
+  if (zy && zz && !zx) return 0;
+  if (zx && zz && !zy) return 1;
+  if (zx && zy && !zz) return 2;
+  return -1;
+}
+
+}  // namespace
+
 bool detail::prepare_ray(const Ray& ray, PreparedRay* out) {
+  const int axis = single_axis(ray.direction);
+  if (axis < 0) return prepare_ray_general(ray, out);
+  if (!core::is_finite(ray.origin)) return false;
+  if (std::isnan(ray.max_distance) || ray.max_distance < 0.0f) return false;
+  const float c = ray.direction[axis];
+  if (!std::isfinite(c) || !(std::fabs(c) > kMinDirectionLength)) return false;
+  // What prepare_ray_general computes for such a direction, written out: the unit direction is
+  // +-1 and signed zeros, the reciprocals +-1 and +-1 / kMinInverseComponent, the shears signed
+  // zeros and +-1 (division by +-1 is exact, and IEEE division is symmetric in sign).
+  constexpr float kHugeInverse = 1.0f / kMinInverseComponent;
+  glm::vec3 dir(std::copysign(0.0f, ray.direction.x), std::copysign(0.0f, ray.direction.y),
+                std::copysign(0.0f, ray.direction.z));
+  dir[axis] = std::copysign(1.0f, c);
+  out->origin = ray.origin;
+  out->direction = dir;
+  out->max_distance = ray.max_distance;
+  for (int i = 0; i < 3; ++i) {
+    out->inverse_direction[i] = i == axis ? dir[i] : std::copysign(kHugeInverse, dir[i]);
+  }
+  set_axes(dir, out);
+  out->shear_x = dir[out->kx] * dir[axis];
+  out->shear_y = dir[out->ky] * dir[axis];
+  out->shear_z = dir[axis];
+  return true;
+}
+
+bool detail::prepare_ray_general(const Ray& ray, PreparedRay* out) {
   if (!core::is_finite(ray.origin)) return false;
   if (std::isnan(ray.max_distance) || ray.max_distance < 0.0f) return false;
   // Scale by the largest component first, so huge finite directions normalise too.
@@ -48,17 +105,10 @@ bool detail::prepare_ray(const Ray& ray, PreparedRay* out) {
                         : dir[axis];
     out->inverse_direction[axis] = 1.0f / d;
   }
-  const glm::vec3 a = glm::abs(dir);
-  int kz = (a.x > a.y) ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
-  int kx = (kz + 1) % 3;
-  int ky = (kx + 1) % 3;
-  if (dir[kz] < 0.0f) std::swap(kx, ky);  // keeps the winding, so det > 0 means a front face
-  out->kx = kx;
-  out->ky = ky;
-  out->kz = kz;
-  out->shear_x = dir[kx] / dir[kz];
-  out->shear_y = dir[ky] / dir[kz];
-  out->shear_z = 1.0f / dir[kz];
+  set_axes(dir, out);
+  out->shear_x = dir[out->kx] / dir[out->kz];
+  out->shear_y = dir[out->ky] / dir[out->kz];
+  out->shear_z = 1.0f / dir[out->kz];
   return true;
 }
 
@@ -154,7 +204,8 @@ bool Bvh::traverse(const PreparedRay& r, const RayCastOptions& options,
   });
   if (!hit || kAnyHit) return hit;
   const LeafTriangle& tri = triangles_[best];
-  detail::make_hit(r, best_t, tri.a, tri.b, tri.c, triangle_ids_[best], out_hit);
+  detail::make_hit(r, best_t, detail::triangle_normal(tri.a, tri.b, tri.c), triangle_ids_[best],
+                   out_hit);
   return true;
 }
 

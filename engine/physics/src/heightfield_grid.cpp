@@ -129,7 +129,8 @@ HeightfieldGrid::Cast HeightfieldGrid::cast(const detail::PreparedRay& r,
   });
   if (!hit) return Cast::kMiss;
   if constexpr (!kAnyHit) {
-    detail::make_hit(r, best_t, *best_abc[0], *best_abc[1], *best_abc[2], best, out_hit);
+    detail::make_hit(r, best_t, detail::triangle_normal(*best_abc[0], *best_abc[1], *best_abc[2]),
+                     best, out_hit);
   }
   return Cast::kHit;
 }
