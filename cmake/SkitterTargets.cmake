@@ -91,7 +91,9 @@ function(skitter_add_test name)
   target_compile_definitions(${name} PRIVATE
     SKITTER_SHARED_DIR="${SKITTER_SHARED_DIR}" SKITTER_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
   skitter_set_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${SKITTER_THREADS_TEST_FILTER}")
+  # Every test is labelled with its executable, so a job can pick whole test programs (ctest -L).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${SKITTER_THREADS_TEST_FILTER}"
+    PROPERTIES LABELS ${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${SKITTER_THREADS_TEST_FILTER}"
-    PROPERTIES LABELS threads TIMEOUT 120)
+    PROPERTIES LABELS "threads;${name}" TIMEOUT 120)
 endfunction()

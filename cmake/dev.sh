@@ -2,8 +2,8 @@
 # One entry point for a fresh Debian 12 machine: installs the apt packages Skitter needs,
 # configures and builds, then runs the requested job.
 #   cmake/dev.sh run    build, then run the main job: the game (headless demo without a display)
-#   cmake/dev.sh test   build, then run every test with ctest, then the tsan job, then the glTF
-#                       loader fuzzer (60 s)
+#   cmake/dev.sh test   build, then run every test with ctest, then the tsan job, the asan job,
+#                       then the glTF loader fuzzer (60 s)
 #   cmake/dev.sh build  install packages, configure and build only
 #   cmake/dev.sh tsan   the threaded tests under ThreadSanitizer: a g++ -fsanitize=thread
 #                       RelWithDebInfo build in its own dir (SKITTER_TSAN_BUILD_DIR, default
@@ -12,6 +12,14 @@
 #                       then `ctest -L threads`: the tests of every GoogleTest suite whose name
 #                       contains Threads or WorkerPool (cmake/SkitterTargets.cmake labels them).
 #                       TSAN_OPTIONS gets halt_on_error=1, so a data race fails its test.
+#   cmake/dev.sh asan   every test of the headless modules (core, physics, anim, assets, sim, cli)
+#                       and the view and game command-line tests under AddressSanitizer and
+#                       UndefinedBehaviorSanitizer: a g++ -fsanitize=address,undefined build in
+#                       its own dir (SKITTER_ASAN_BUILD_DIR, default build-asan) of only those test
+#                       programs and the tools they run (SKITTER_ASAN_TARGETS overrides the list),
+#                       then ctest on the tests labelled with those programs. Any report fails its
+#                       test (halt_on_error), leaks too, except in the programs that render through
+#                       Vulkan (see asan_vulkan_test_programs).
 #   cmake/dev.sh fuzz   build the glTF loader fuzzer with clang (separate build dir) and run it
 #                       for SKITTER_FUZZ_SECONDS (default 60) as the ctest assets_fuzz_smoke
 set -euo pipefail
@@ -79,6 +87,40 @@ run_tsan() {
     ctest --test-dir "$tsan_build" -L threads -j 2 --output-on-failure --timeout 300
 }
 
+# The headless modules' tests and the view and game command-line tests under ASan + UBSan, in their
+# own g++ build dir; ctest picks the tests by their program's label (cmake/SkitterTargets.cmake).
+asan_test_programs="skitter_core_tests skitter_core_no_allocation_tests skitter_physics_tests
+  skitter_anim_tests skitter_anim_no_allocation_tests skitter_assets_tests skitter_sim_tests
+  skitter_cli_tests skitter_game_tests"
+# These render through Vulkan: Mesa's lavapipe keeps a few allocations past its dlclose, which
+# LeakSanitizer can only attribute to "<unknown module>", so leak checking is off for them (memory
+# errors and undefined behaviour are still fatal).
+asan_vulkan_test_programs="skitter_view_tests skitter_game_cli_tests"
+asan_tools="skitter-sim skitter-view skitter skitter-spider-gen"
+run_asan() {
+  local asan_build=${SKITTER_ASAN_BUILD_DIR:-$root/build-asan}
+  local targets
+  read -r -a targets <<<"$(echo ${SKITTER_ASAN_TARGETS:-$asan_test_programs $asan_vulkan_test_programs $asan_tools})"
+  # -Wno-maybe-uninitialized: with the sanitizers g++ 12 warns falsely inside libstdc++ (std::regex,
+  # std::function); the Release build keeps the warning.
+  CXX=g++ cmake -S "$root" -B "$asan_build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -Wno-maybe-uninitialized" \
+    -DSKITTER_BUILD_BENCHMARKS=OFF
+  cmake --build "$asan_build" -j "$jobs" --target "${targets[@]}"
+  asan_ctest "$asan_build" "$asan_test_programs" 1
+  asan_ctest "$asan_build" "$asan_vulkan_test_programs" 0
+}
+# asan_ctest BUILD_DIR "PROGRAMS" DETECT_LEAKS: the tests labelled with those programs.
+asan_ctest() {
+  local programs labels
+  read -r -a programs <<<"$(echo $2)"
+  labels="^($(IFS='|'; echo "${programs[*]}"))\$"
+  ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}halt_on_error=1:detect_leaks=$3" \
+    LSAN_OPTIONS="suppressions=$root/cmake/lsan.supp:print_suppressions=0" \
+    UBSAN_OPTIONS="${UBSAN_OPTIONS:+$UBSAN_OPTIONS:}halt_on_error=1:print_stacktrace=1" \
+    ctest --test-dir "$1" -L "$labels" -j 2 --output-on-failure --timeout 600
+}
+
 # The glTF loader's libFuzzer target, in its own clang build dir so the main build keeps its
 # compiler; runs for SKITTER_FUZZ_SECONDS (default 60) as the ctest assets_fuzz_smoke.
 run_fuzz_smoke() {
@@ -101,6 +143,7 @@ case "${1:-}" in
     install_gltf_validator
     SKITTER_REQUIRE_GLTF_VALIDATOR=1 ctest --test-dir "$build" -j 2 --output-on-failure --timeout 300
     run_tsan
+    run_asan
     run_fuzz_smoke
     ;;
   run)
@@ -115,12 +158,16 @@ case "${1:-}" in
     install_packages
     run_tsan
     ;;
+  asan)
+    install_packages
+    run_asan
+    ;;
   fuzz)
     install_packages
     run_fuzz_smoke
     ;;
   *)
-    echo "usage: cmake/dev.sh run|test|build|tsan|fuzz" >&2
+    echo "usage: cmake/dev.sh run|test|build|tsan|asan|fuzz" >&2
     exit 2
     ;;
 esac
