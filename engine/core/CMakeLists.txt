@@ -6,6 +6,7 @@ skitter_add_module(core
     src/atomic_file.cpp
     src/fixed_step_clock.cpp
     src/math.cpp
+    src/quote.cpp
     src/registry.cpp
     src/state_hash.cpp
     src/system_schedule.cpp
@@ -15,8 +16,10 @@ skitter_add_module(core
     include/skitter/core/atomic_file.hpp
     include/skitter/core/component_storage.hpp
     include/skitter/core/entity.hpp
+    include/skitter/core/error.hpp
     include/skitter/core/fixed_step_clock.hpp
     include/skitter/core/math.hpp
+    include/skitter/core/quote.hpp
     include/skitter/core/registry.hpp
     include/skitter/core/state_hash.hpp
     include/skitter/core/system_schedule.hpp

@@ -1,1 +1,1 @@
-skitter_add_test(skitter_cli_tests SOURCES args_test.cpp quote_test.cpp DEPENDS skitter::cli)
+skitter_add_test(skitter_cli_tests SOURCES args_test.cpp DEPENDS skitter::cli)

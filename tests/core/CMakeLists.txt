@@ -5,6 +5,7 @@ skitter_add_test(skitter_core_tests
     entity_test.cpp
     fixed_step_clock_test.cpp
     math_test.cpp
+    quote_test.cpp
     registry_test.cpp
     state_hash_test.cpp
     system_schedule_test.cpp

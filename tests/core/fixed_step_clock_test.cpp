@@ -50,10 +50,10 @@ TEST(FixedStepClock, BadFrameTimesCountAsZero) {
 }
 
 TEST(FixedStepClock, RejectsInvalidConfig) {
-  EXPECT_THROW(FixedStepClock(FixedStepConfig{0.0, 8}), std::invalid_argument);
-  EXPECT_THROW(FixedStepClock(FixedStepConfig{-0.01, 8}), std::invalid_argument);
-  EXPECT_THROW(FixedStepClock(FixedStepConfig{std::nan(""), 8}), std::invalid_argument);
-  EXPECT_THROW(FixedStepClock(FixedStepConfig{0.02, 0}), std::invalid_argument);
+  EXPECT_THROW(FixedStepClock(FixedStepConfig{0.0, 8}), core::Error);
+  EXPECT_THROW(FixedStepClock(FixedStepConfig{-0.01, 8}), core::Error);
+  EXPECT_THROW(FixedStepClock(FixedStepConfig{std::nan(""), 8}), core::Error);
+  EXPECT_THROW(FixedStepClock(FixedStepConfig{0.02, 0}), core::Error);
 }
 
 }  // namespace

@@ -35,7 +35,7 @@ TEST(Registry, StaleHandleIsDetectedAfterIndexReuse) {
   EXPECT_FALSE(registry.has<Health>(reused));  // components did not leak to the new owner
   EXPECT_FALSE(registry.has<Health>(old));
   EXPECT_EQ(registry.try_get<Health>(old), nullptr);
-  EXPECT_THROW(registry.emplace<Health>(old, 1), std::invalid_argument);
+  EXPECT_THROW(registry.emplace<Health>(old, 1), std::logic_error);
   registry.destroy(old);  // destroying a stale handle is a no-op
   EXPECT_TRUE(registry.alive(reused));
 }
@@ -44,7 +44,7 @@ TEST(Registry, NullEntityIsNeverAlive) {
   Registry registry;
   registry.create();
   EXPECT_FALSE(registry.alive(kNullEntity));
-  EXPECT_THROW(registry.emplace<Health>(kNullEntity, 1), std::invalid_argument);
+  EXPECT_THROW(registry.emplace<Health>(kNullEntity, 1), std::logic_error);
 }
 
 TEST(Registry, GetThrowsWhenMissing) {

@@ -43,9 +43,9 @@ TEST(SystemSchedule, LaterSystemSeesEarlierSystemsDeferredChanges) {
 
 TEST(SystemSchedule, RejectsEmptyAndDuplicateSystems) {
   SystemSchedule schedule;
-  EXPECT_THROW(schedule.add("empty", {}), std::invalid_argument);
+  EXPECT_THROW(schedule.add("empty", {}), core::Error);
   schedule.add("a", [](Registry&, double) {});
-  EXPECT_THROW(schedule.add("a", [](Registry&, double) {}), std::invalid_argument);
+  EXPECT_THROW(schedule.add("a", [](Registry&, double) {}), core::Error);
 }
 
 }  // namespace

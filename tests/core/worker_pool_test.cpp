@@ -332,9 +332,9 @@ TEST(WorkerPool, DefaultsToHardwareConcurrency) {
 }
 
 TEST(WorkerPool, InvalidThreadCountsThrow) {
-  EXPECT_THROW(WorkerPool(-1), std::invalid_argument);
-  EXPECT_THROW(WorkerPool(WorkerPool::kMaxThreads + 1), std::invalid_argument);
-  EXPECT_THROW(WorkerPool(1 << 20), std::invalid_argument);
+  EXPECT_THROW(WorkerPool(-1), core::Error);
+  EXPECT_THROW(WorkerPool(WorkerPool::kMaxThreads + 1), core::Error);
+  EXPECT_THROW(WorkerPool(1 << 20), core::Error);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "skitter/core/error.hpp"
+
 namespace skitter::core {
 
 bool FixedStepConfig::valid() const {
@@ -12,7 +14,7 @@ bool FixedStepConfig::valid() const {
 
 FixedStepClock::FixedStepClock(FixedStepConfig config) : config_(config) {
   if (!config_.valid()) {
-    throw std::invalid_argument(
+    throw Error(
         "skitter::core::FixedStepClock: step_seconds must be finite and > 0 and "
         "max_steps_per_frame >= 1");
   }

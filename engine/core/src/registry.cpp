@@ -4,6 +4,8 @@
 #include <limits>
 #include <string>
 
+#include "skitter/core/error.hpp"
+
 namespace skitter::core {
 
 namespace detail {
@@ -28,7 +30,7 @@ Entity Registry::create() {
   }
   if (generations_.size() >= Entity::kInvalidIndex) {
     --alive_count_;
-    throw std::length_error("skitter::core::Registry::create: out of entity indices");
+    throw Error("skitter::core::Registry::create: out of entity indices");
   }
   generations_.push_back(0);
   return Entity{static_cast<std::uint32_t>(generations_.size() - 1), 0};
@@ -71,8 +73,8 @@ void Registry::require_structural_change_allowed(const char* what) const {
 
 void Registry::require_alive(Entity entity, const char* what) const {
   if (!alive(entity)) {
-    throw std::invalid_argument(std::string("skitter::core::Registry::") + what +
-                                ": entity handle is stale or null");
+    throw std::logic_error(std::string("skitter::core::Registry::") + what +
+                           ": entity handle is stale or null");
   }
 }
 

@@ -2,15 +2,15 @@
 
 #include <stdexcept>
 
+#include "skitter/core/error.hpp"
+
 namespace skitter::core {
 
 void SystemSchedule::add(std::string name, SystemFn fn) {
-  if (!fn)
-    throw std::invalid_argument("skitter::core::SystemSchedule::add: empty system '" + name + "'");
+  if (!fn) throw Error("skitter::core::SystemSchedule::add: empty system '" + name + "'");
   for (const System& s : systems_) {
     if (s.name == name) {
-      throw std::invalid_argument("skitter::core::SystemSchedule::add: duplicate system '" + name +
-                                  "'");
+      throw Error("skitter::core::SystemSchedule::add: duplicate system '" + name + "'");
     }
   }
   systems_.push_back(System{std::move(name), std::move(fn)});

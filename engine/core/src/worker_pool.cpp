@@ -11,6 +11,8 @@
 #include <string>
 #include <thread>
 
+#include "skitter/core/error.hpp"
+
 namespace skitter::core {
 namespace {
 
@@ -68,9 +70,8 @@ constexpr std::uint64_t claim_word(std::uint64_t job, std::size_t ranges, std::s
 
 int resolve_thread_count(int threads) {
   if (threads < 0 || threads > WorkerPool::kMaxThreads) {
-    throw std::invalid_argument("skitter::core::WorkerPool: thread count " +
-                                std::to_string(threads) + " is not in [0, " +
-                                std::to_string(WorkerPool::kMaxThreads) + "]");
+    throw Error("skitter::core::WorkerPool: thread count " + std::to_string(threads) +
+                " is not in [0, " + std::to_string(WorkerPool::kMaxThreads) + "]");
   }
   if (threads > 0) return threads;
   const unsigned hardware = std::thread::hardware_concurrency();

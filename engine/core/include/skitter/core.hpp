@@ -3,15 +3,18 @@
 /// Everything in skitter::core, the module every other one builds on: the ECS (entities,
 /// sparse-set component storage, views, the registry, the system schedule), the fixed-step clock,
 /// math helpers, the state hash used for determinism checks, the worker pool for
-/// data-parallel passes and output files written whole or not at all. Link `skitter::core`.
+/// data-parallel passes, output files written whole or not at all, the root error type and
+/// the quoting of echoed input. Link `skitter::core`.
 
 #include "skitter/version.hpp"
 
 #include "skitter/core/atomic_file.hpp"
 #include "skitter/core/component_storage.hpp"
 #include "skitter/core/entity.hpp"
+#include "skitter/core/error.hpp"
 #include "skitter/core/fixed_step_clock.hpp"
 #include "skitter/core/math.hpp"
+#include "skitter/core/quote.hpp"
 #include "skitter/core/registry.hpp"
 #include "skitter/core/state_hash.hpp"
 #include "skitter/core/system_schedule.hpp"

@@ -11,15 +11,16 @@
 #include <memory>
 #include <ostream>
 #include <span>
-#include <stdexcept>
 #include <string>
 #include <string_view>
+
+#include "skitter/core/error.hpp"
 
 namespace skitter::core {
 
 /// A failed write. what() is "cannot write FILE: reason", FILE as the caller named it.
-struct WriteError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct WriteError : Error {
+  using Error::Error;
 };
 
 /// One output file. Write through stream(), then commit(); destroyed uncommitted, it removes its

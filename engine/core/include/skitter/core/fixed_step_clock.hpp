@@ -7,6 +7,8 @@
 
 #include <cstdint>
 
+#include "skitter/core/error.hpp"
+
 namespace skitter::core {
 
 /// The step length and the cap on steps per frame of a FixedStepClock.
@@ -21,7 +23,7 @@ struct FixedStepConfig {
 /// Turns frame time into whole fixed steps plus an interpolation fraction.
 class FixedStepClock {
  public:
-  /// Throws std::invalid_argument for an invalid config.
+  /// Throws core::Error for an invalid config.
   explicit FixedStepClock(FixedStepConfig config = {});
 
   /// Adds a frame's duration and returns how many fixed steps to run now (0..max_steps_per_frame).

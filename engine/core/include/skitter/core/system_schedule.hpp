@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "skitter/core/error.hpp"
 #include "skitter/core/registry.hpp"
 
 namespace skitter::core {
@@ -22,7 +23,7 @@ class SystemSchedule {
     SystemFn run;
   };
 
-  /// Throws std::invalid_argument for an empty function or a name already in the schedule.
+  /// Throws core::Error for an empty function or a name already in the schedule.
   void add(std::string name, SystemFn fn);
   void run(Registry& registry, double step_seconds) const;
   std::span<const System> systems() const { return systems_; }

@@ -11,6 +11,8 @@
 #include <type_traits>
 #include <utility>
 
+#include "skitter/core/error.hpp"
+
 namespace skitter::core {
 
 /// A fixed pool of worker threads running data-parallel passes.
@@ -24,7 +26,7 @@ class WorkerPool {
  public:
   /// threads == 0 means std::thread::hardware_concurrency() (at least 1, at most kMaxThreads).
   /// Starts threads - 1 worker threads; the thread calling parallel_for is the last one, so
-  /// threads == 1 starts none and runs every pass inline. Throws std::invalid_argument for a
+  /// threads == 1 starts none and runs every pass inline. Throws core::Error for a
   /// negative count or more than kMaxThreads, std::system_error when a thread cannot be started.
   explicit WorkerPool(int threads = 0);
   /// Wakes and joins the workers. No parallel_for may be running.
