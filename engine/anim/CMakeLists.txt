@@ -36,6 +36,7 @@ skitter_add_module(anim
     include/skitter/anim/dynamics_batch.hpp
     include/skitter/anim/dynamics_coefficients.hpp
     include/skitter/anim/dynamics_params.hpp
+    include/skitter/anim/error.hpp
     include/skitter/anim/fabrik.hpp
     include/skitter/anim/gait.hpp
     include/skitter/anim/landing_prediction.hpp

@@ -11,6 +11,7 @@ skitter_add_module(physics
   HEADERS
     include/skitter/physics.hpp
     include/skitter/physics/bvh.hpp
+    include/skitter/physics/error.hpp
     include/skitter/physics/heightfield_grid.hpp
     include/skitter/physics/mesh_collider.hpp
     include/skitter/physics/ray.hpp

@@ -22,7 +22,7 @@
 #include "skitter/anim/locomotion_systems.hpp"
 #include "skitter/cli/args.hpp"
 #include "skitter/cli/limits.hpp"
-#include "skitter/cli/quote.hpp"
+#include "skitter/core/quote.hpp"
 #include "skitter/core/state_hash.hpp"
 #include "skitter/core/system_schedule.hpp"
 #include "skitter/core/worker_pool.hpp"
@@ -80,8 +80,8 @@ int run_crowd(const std::vector<std::string>& args, std::ostream& out) {
   const long long threads = cli.integer("threads", 0, 0, core::WorkerPool::kMaxThreads);
   const std::string terrain_name = cli.text("terrain", "hills");
   if (terrain_name != "hills" && terrain_name != "world") {
-    throw cli::UsageError("--terrain must be hills or world (got " + cli::quote(terrain_name) +
-                          ")");
+    throw cli::UsageError("--terrain must be hills or world (got " +
+                          core::quoted_excerpt(terrain_name) + ")");
   }
   const long long seed = cli.integer("seed", 1, 0, cli::kMaxSeed);
   const auto total_steps = static_cast<std::uint64_t>(std::llround(seconds * hz));

@@ -9,9 +9,9 @@
 #include "skitter/anim/creature_file.hpp"
 #include "skitter/cli/args.hpp"
 #include "skitter/cli/exit_codes.hpp"
-#include "skitter/cli/quote.hpp"
 #include "skitter/cli/tool.hpp"
 #include "skitter/core/atomic_file.hpp"
+#include "skitter/core/quote.hpp"
 
 namespace {
 
@@ -31,7 +31,8 @@ int run(int argc, char** argv) {
       std::cout << sim::kUsage;
       return cli::kExitOk;
     }
-    std::cerr << "skitter-sim: unknown command " << cli::quote(command) << "\n" << sim::kUsage;
+    std::cerr << "skitter-sim: unknown command " << core::quoted_excerpt(command) << "\n"
+              << sim::kUsage;
     return cli::kExitUsage;
   } catch (const cli::UsageError& e) {
     std::cerr << "skitter-sim " << command << ": " << e.what() << "\n";

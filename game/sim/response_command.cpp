@@ -13,8 +13,8 @@
 #include "commands.hpp"
 #include "skitter/anim/second_order_dynamics.hpp"
 #include "skitter/cli/args.hpp"
-#include "skitter/cli/quote.hpp"
 #include "skitter/core/atomic_file.hpp"
+#include "skitter/core/quote.hpp"
 #include "svg_plot.hpp"
 
 namespace skitter::sim {
@@ -29,7 +29,7 @@ InputShape parse_input(const std::string& name) {
   if (name == "step") return InputShape::kStep;
   if (name == "ramp-stop") return InputShape::kRampStop;
   if (name == "sine") return InputShape::kSine;
-  throw cli::UsageError("option --input: unknown input " + cli::quote(name) +
+  throw cli::UsageError("option --input: unknown input " + core::quoted_excerpt(name) +
                         " (expected step, ramp-stop or sine)");
 }
 
@@ -48,7 +48,7 @@ double input_at(InputShape shape, double t) {
 anim::DynamicsMethod parse_method(const std::string& name) {
   if (name == "exact") return anim::DynamicsMethod::kExact;
   if (name == "seed") return anim::DynamicsMethod::kSeed;
-  throw cli::UsageError("option --method: unknown method " + cli::quote(name) +
+  throw cli::UsageError("option --method: unknown method " + core::quoted_excerpt(name) +
                         " (expected seed or exact)");
 }
 

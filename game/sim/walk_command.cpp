@@ -15,8 +15,8 @@
 #include "skitter/anim/spider.hpp"
 #include "skitter/cli/args.hpp"
 #include "skitter/cli/limits.hpp"
-#include "skitter/cli/quote.hpp"
 #include "skitter/core/atomic_file.hpp"
+#include "skitter/core/quote.hpp"
 #include "skitter/core/state_hash.hpp"
 #include "skitter/physics/mesh_collider.hpp"
 #include "skitter/physics/terrain.hpp"
@@ -74,7 +74,7 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   if (terrain_name != "flat" && terrain_name != "hills" && terrain_name != "steps" &&
       terrain_name != "world") {
     throw cli::UsageError("--terrain must be flat, hills, steps or world (got " +
-                          cli::quote(terrain_name) + ")");
+                          core::quoted_excerpt(terrain_name) + ")");
   }
   const PathShape shape = path_shape_from_name(cli.text("path", "line"));
   const double seconds = cli.number("seconds", 20.0);

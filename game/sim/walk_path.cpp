@@ -8,7 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "skitter/cli/args.hpp"
-#include "skitter/cli/quote.hpp"
+#include "skitter/core/quote.hpp"
 
 namespace skitter::sim {
 
@@ -42,8 +42,8 @@ PathShape path_shape_from_name(std::string_view name) {
   if (name == "square") return PathShape::kSquare;
   if (name == "circle") return PathShape::kCircle;
   if (name == "demo") return PathShape::kDemo;
-  throw cli::UsageError("--path must be line, square, circle or demo (got " + cli::quote(name) +
-                        ")");
+  throw cli::UsageError("--path must be line, square, circle or demo (got " +
+                        core::quoted_excerpt(name) + ")");
 }
 
 WalkPath::WalkPath(PathShape shape, float speed) : shape_(shape), speed_(speed) {}

@@ -1,6 +1,7 @@
 #include "game_session.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstddef>
 #include <iostream>
@@ -179,7 +180,7 @@ GameSession::Drawing GameSession::make_drawing(const anim::SpiderConfig& config)
       std::unique_ptr<anim::SpiderRig> rig;
       try {
         rig = std::make_unique<anim::SpiderRig>(stand_in);
-      } catch (const std::invalid_argument&) {
+      } catch (const anim::Error&) {
         stand_in = anim::default_spider_config(4);
         rig = std::make_unique<anim::SpiderRig>(stand_in);
       }
@@ -187,9 +188,7 @@ GameSession::Drawing GameSession::make_drawing(const anim::SpiderConfig& config)
           std::make_unique<assets::Model>(generate_model(stand_in, *rig, "generated body mesh"));
       keep_body_only(*generated.model);
     }
-  } catch (const assets::LoadError& e) {
-    throw AssetError(std::string("generated creature mesh: ") + e.what());
-  } catch (const std::invalid_argument& e) {
+  } catch (const core::Error& e) {  // anim's or assets' error: the config or the mesh
     throw AssetError(std::string("generated creature mesh: ") + e.what());
   }
   generated.view = std::make_unique<view::ModelView>(*renderer_, *generated.model);
@@ -365,8 +364,11 @@ int GameSession::update(double frame_seconds, InputState& input) {
 void GameSession::add_creature(render::Scene& scene, const Drawing& drawing,
                                const anim::CreaturePose& pose) {
   if (drawing.rig) {
+    // A pose that cannot be drawn (non-finite) keeps the last frame's matrices.
     if (anim::compute_joint_globals(*drawing.rig, pose, globals_)) {
-      anim::compute_skin_matrices(*drawing.rig, globals_, skin_);
+      [[maybe_unused]] const bool skinned =
+          anim::compute_skin_matrices(*drawing.rig, globals_, skin_);
+      assert(skinned);  // both arrays hold kMaxRigJoints
     }
     drawing.view->add_to_scene_with_joints(
         scene, std::span<const glm::mat4>(skin_.data(),

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "skitter/cli/quote.hpp"
+#include "skitter/core/quote.hpp"
 
 namespace skitter::game {
 
@@ -39,7 +39,8 @@ Key key_from_name(std::string_view name) {
   for (std::size_t i = 0; i < kKeyNames.size(); ++i) {
     if (name == kKeyNames[i]) return static_cast<Key>(i);
   }
-  throw std::invalid_argument("unknown key " + cli::quote(name) + " (W A S D Q E Shift F1 F2 Esc)");
+  throw std::invalid_argument("unknown key " + core::quoted_excerpt(name) +
+                              " (W A S D Q E Shift F1 F2 Esc)");
 }
 
 const char* key_name(Key key) {
@@ -65,7 +66,7 @@ std::vector<InputEvent> parse_input_script(std::string_view text, const std::str
     };
     InputEvent event;
     if (!parse_double(words[0], event.time) || event.time < 0.0) {
-      fail(cli::quote(words[0]) + " is not a time in seconds (a finite number >= 0)");
+      fail(core::quoted_excerpt(words[0]) + " is not a time in seconds (a finite number >= 0)");
     }
     if (event.time < last_time) fail("time goes backwards");
     last_time = event.time;
@@ -73,12 +74,14 @@ std::vector<InputEvent> parse_input_script(std::string_view text, const std::str
     const std::string_view kind = words[1];
     auto expect_args = [&](std::size_t n) {
       if (words.size() != 2 + n) {
-        fail(cli::quote(kind) + " takes " + std::to_string(n) + " argument" + (n == 1 ? "" : "s"));
+        fail(core::quoted_excerpt(kind) + " takes " + std::to_string(n) + " argument" +
+             (n == 1 ? "" : "s"));
       }
     };
     auto number = [&](std::string_view w) {
       double v = 0.0;
-      if (!parse_double(w, v) || std::abs(v) > 1e6) fail(cli::quote(w) + " is not a number");
+      if (!parse_double(w, v) || std::abs(v) > 1e6)
+        fail(core::quoted_excerpt(w) + " is not a number");
       return static_cast<float>(v);
     };
     if (kind == "down" || kind == "up" || kind == "tap") {
@@ -104,7 +107,7 @@ std::vector<InputEvent> parse_input_script(std::string_view text, const std::str
       expect_args(0);
       event.type = InputEventType::kQuit;
     } else {
-      fail("unknown event " + cli::quote(kind) + " (down, up, tap, drag, wheel, quit)");
+      fail("unknown event " + core::quoted_excerpt(kind) + " (down, up, tap, drag, wheel, quit)");
     }
     events.push_back(event);
     if (end == text.size()) break;

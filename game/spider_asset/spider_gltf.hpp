@@ -16,7 +16,7 @@ namespace skitter::spider_asset {
 std::vector<std::uint8_t> write_spider_glb(const anim::SpiderRig& rig, const SpiderMesh& mesh);
 
 // Builds rig and mesh from the default config with `leg_count` legs and returns the .glb bytes.
-// Throws std::invalid_argument for an unsupported leg count.
+// Throws anim::Error for an unsupported leg count.
 std::vector<std::uint8_t> generate_spider_glb(int leg_count);
 
 }  // namespace skitter::spider_asset

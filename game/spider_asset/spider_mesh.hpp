@@ -50,7 +50,7 @@ inline constexpr glm::vec3 kHeadCentreOffset{0.0f, -0.05f, 0.2f};
 // +Y, u = 0.5 facing +Z.
 glm::vec3 sphere_direction(float u, float v);
 
-// Throws std::invalid_argument (from the rig) for an invalid config.
+// Throws anim::Error (from the rig) for an invalid config.
 SpiderMesh build_spider_mesh(const anim::SpiderConfig& config, const anim::SpiderRig& rig);
 
 }  // namespace skitter::spider_asset

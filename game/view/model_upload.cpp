@@ -86,7 +86,7 @@ render::MeshData to_mesh_data(const assets::Primitive& primitive) {
   // Before the normals are summed: that reads positions through the indices.
   try {
     mesh.validate();
-  } catch (const std::invalid_argument& e) {
+  } catch (const render::Error& e) {
     throw ModelUploadError(e.what());
   }
   if (compute_normals) {
@@ -122,7 +122,7 @@ ModelUpload convert_model(const assets::Model& model) {
     material.desc.double_sided = m.double_sided;
     try {
       material.desc.validate();
-    } catch (const std::invalid_argument& e) {
+    } catch (const render::Error& e) {
       throw ModelUploadError(where + ": " + e.what());
     }
     if (present(m.base_color_texture, model.textures.size(), where + " base colour", "texture")) {
@@ -146,7 +146,7 @@ ModelUpload convert_model(const assets::Model& model) {
           texture.data.rgba = source.rgba;
           try {
             texture.data.validate();
-          } catch (const std::invalid_argument& e) {
+          } catch (const render::Error& e) {
             throw ModelUploadError(label("image", static_cast<std::size_t>(image), source.name) +
                                    ": " + e.what());
           }
@@ -170,7 +170,7 @@ ModelUpload convert_model(const assets::Model& model) {
   try {
     out.rest_globals = assets::compute_global_transforms(model, model.default_scene,
                                                          assets::make_rest_pose(model));
-  } catch (const std::invalid_argument& e) {
+  } catch (const assets::Error& e) {
     throw ModelUploadError(e.what());
   }
 
@@ -211,7 +211,7 @@ ModelUpload convert_model(const assets::Model& model) {
         render::MeshData data;
         try {
           data = to_mesh_data(primitive);
-        } catch (const std::invalid_argument& e) {
+        } catch (const ModelUploadError& e) {
           throw ModelUploadError(where + ": " + e.what());
         }
         if (!skinned) {

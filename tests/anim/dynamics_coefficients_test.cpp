@@ -183,11 +183,11 @@ TEST(DynamicsCoefficients, NoTimePassesForZeroNegativeOrNaNStep) {
 }
 
 TEST(DynamicsCoefficients, InvalidParamsThrow) {
-  EXPECT_THROW(DynamicsCoefficients::exact({0.0f, 0.5f, 1.0f}, 0.01), std::invalid_argument);
-  EXPECT_THROW(DynamicsCoefficients::exact({1.0f, -1.0f, 1.0f}, 0.01), std::invalid_argument);
+  EXPECT_THROW(DynamicsCoefficients::exact({0.0f, 0.5f, 1.0f}, 0.01), anim::Error);
+  EXPECT_THROW(DynamicsCoefficients::exact({1.0f, -1.0f, 1.0f}, 0.01), anim::Error);
   EXPECT_THROW(
       DynamicsCoefficients::exact({1.0f, 0.5f, std::numeric_limits<float>::quiet_NaN()}, 0.01),
-      std::invalid_argument);
+      anim::Error);
 }
 
 }  // namespace

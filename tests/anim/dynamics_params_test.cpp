@@ -66,7 +66,7 @@ TEST(DynamicsParams, EachInvalidFieldIsRejectedByName) {
     try {
       c.params.validate();
       ADD_FAILURE() << "validate() did not throw";
-    } catch (const std::invalid_argument& e) {
+    } catch (const anim::Error& e) {
       EXPECT_NE(std::string(e.what()).find(c.field), std::string::npos) << e.what();
     }
   }

@@ -403,15 +403,15 @@ WalkResult random_walk(const GaitTopology& t, const Model& m, std::uint32_t seed
   return result;
 }
 
-// Expects `f` to throw std::invalid_argument with a message naming the library.
+// Expects `f` to throw anim::Error with a message naming the library.
 void expect_invalid(const std::function<void()>& f, const std::string& what) {
   try {
     f();
     ADD_FAILURE() << what << ": no exception";
-  } catch (const std::invalid_argument& e) {
+  } catch (const anim::Error& e) {
     EXPECT_THAT(e.what(), StartsWith("skitter::anim::")) << what;
   } catch (...) {
-    ADD_FAILURE() << what << ": not std::invalid_argument";
+    ADD_FAILURE() << what << ": not anim::Error";
   }
 }
 

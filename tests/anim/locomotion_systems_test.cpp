@@ -38,10 +38,44 @@ TEST(LocomotionSystems, ContextWithoutGroundThrows) {
 
 TEST(LocomotionSystems, SpawnRejectsNullDefinitionAndNonFiniteStart) {
   core::Registry registry;
-  EXPECT_THROW(spawn_creature(registry, nullptr, hills(), glm::vec3(0.0f)), std::invalid_argument);
+  EXPECT_THROW(spawn_creature(registry, nullptr, hills(), glm::vec3(0.0f)), anim::Error);
   EXPECT_THROW(spawn_creature(registry, make_creature(default_spider_config(4)), hills(),
                               glm::vec3(NAN, 0.0f, 0.0f)),
-               std::invalid_argument);
+               anim::Error);
+}
+
+// The error contract (README, "Errors"): a failed IK run is reported, not dropped. A NaN foot
+// target leaves that leg with its previous joints, marks it unsolved and counts it; the other legs
+// are solved as before, and the next finite target is solved again.
+TEST(LocomotionSystems, FailedIkRunIsReportedAndKeepsThePreviousJoints) {
+#ifndef NDEBUG
+  GTEST_SKIP() << "debug builds stop at the assertion on a failed IK run";
+#endif
+  Spider spider(default_spider_config(4), hills(), glm::vec3(0.0f));
+  spider.solve_legs();
+  const SpiderPose& pose = spider.pose();
+  EXPECT_EQ(pose.ik_failures, 0u);
+  for (int i = 0; i < 4; ++i) EXPECT_TRUE(pose.solved[static_cast<std::size_t>(i)]) << i;
+
+  CreatureLegs& legs = spider.registry().get<CreatureLegs>(spider.entity());
+  const glm::vec3 foot = legs.legs[2].foot;
+  const LegChainPose before = pose.legs[2];
+  legs.legs[2].foot.x = NAN;
+  spider.solve_legs();
+  EXPECT_EQ(pose.ik_failures, 1u);
+  EXPECT_FALSE(pose.solved[2]);
+  EXPECT_TRUE(pose.solved[0] && pose.solved[1] && pose.solved[3]);
+  EXPECT_EQ(pose.legs[2].joint_count, before.joint_count);
+  for (std::size_t j = 0; j < before.joints.size(); ++j) {
+    EXPECT_EQ(pose.legs[2].joints[j], before.joints[j]) << j;
+  }
+  spider.solve_legs();
+  EXPECT_EQ(pose.ik_failures, 2u);
+
+  legs.legs[2].foot = foot;
+  spider.solve_legs();
+  EXPECT_EQ(pose.ik_failures, 2u);
+  EXPECT_TRUE(pose.solved[2]);
 }
 
 struct Crowd {

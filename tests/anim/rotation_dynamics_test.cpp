@@ -206,17 +206,16 @@ TEST(RotationDynamics, ResetTeleportsAndNormalises) {
 
 TEST(RotationDynamics, InvalidArgumentsThrow) {
   const glm::quat identity(1.0f, 0.0f, 0.0f, 0.0f);
-  EXPECT_THROW(RotationDynamics({0.0f, 0.5f, 1.0f}, identity), std::invalid_argument);
-  EXPECT_THROW(RotationDynamics({1.0f, -1.0f, 1.0f}, identity), std::invalid_argument);
-  EXPECT_THROW(RotationDynamics({1.0f, 0.5f, kNaN}, identity), std::invalid_argument);
-  EXPECT_THROW(RotationDynamics({}, glm::quat(0, 0, 0, 0)), std::invalid_argument);
-  EXPECT_THROW(RotationDynamics({}, glm::quat(kNaN, 0, 0, 0)), std::invalid_argument);
-  EXPECT_THROW(RotationDynamics({}, identity, static_cast<DynamicsMethod>(9)),
-               std::invalid_argument);
+  EXPECT_THROW(RotationDynamics({0.0f, 0.5f, 1.0f}, identity), anim::Error);
+  EXPECT_THROW(RotationDynamics({1.0f, -1.0f, 1.0f}, identity), anim::Error);
+  EXPECT_THROW(RotationDynamics({1.0f, 0.5f, kNaN}, identity), anim::Error);
+  EXPECT_THROW(RotationDynamics({}, glm::quat(0, 0, 0, 0)), anim::Error);
+  EXPECT_THROW(RotationDynamics({}, glm::quat(kNaN, 0, 0, 0)), anim::Error);
+  EXPECT_THROW(RotationDynamics({}, identity, static_cast<DynamicsMethod>(9)), anim::Error);
   RotationDynamics r({1.0f, 0.5f, 1.0f}, identity);
-  EXPECT_THROW(r.set_params({-2.0f, 0.5f, 1.0f}), std::invalid_argument);
+  EXPECT_THROW(r.set_params({-2.0f, 0.5f, 1.0f}), anim::Error);
   EXPECT_EQ(r.params().frequency_hz, 1.0f);
-  EXPECT_THROW(r.reset(glm::quat(0, 0, 0, 0)), std::invalid_argument);
+  EXPECT_THROW(r.reset(glm::quat(0, 0, 0, 0)), anim::Error);
   EXPECT_EQ(r.value(), identity);
 }
 

@@ -472,10 +472,10 @@ TEST(SecondOrderDynamics, InvalidParamsThrowAtConstructionAndSetParams) {
                                 {kInf, 0.5f, 1.0f}, {1.0f, -0.5f, 1.0f}, {1.0f, kNaN, 1.0f},
                                 {1.0f, 0.5f, kNaN}, {1.0f, 0.5f, kInf}};
   for (const DynamicsParams& p : bad) {
-    EXPECT_THROW(ScalarDynamics(p, 0.0f), std::invalid_argument);
-    EXPECT_THROW(Vec3Dynamics(p, glm::vec3(0.0f)), std::invalid_argument);
+    EXPECT_THROW(ScalarDynamics(p, 0.0f), anim::Error);
+    EXPECT_THROW(Vec3Dynamics(p, glm::vec3(0.0f)), anim::Error);
     ScalarDynamics d({1.0f, 0.5f, 1.0f}, 0.0f);
-    EXPECT_THROW(d.set_params(p), std::invalid_argument);
+    EXPECT_THROW(d.set_params(p), anim::Error);
     EXPECT_EQ(d.params().frequency_hz, 1.0f);  // the old params stay
     EXPECT_EQ(d.params().damping, 0.5f);
     EXPECT_EQ(d.params().response, 1.0f);
@@ -483,15 +483,15 @@ TEST(SecondOrderDynamics, InvalidParamsThrowAtConstructionAndSetParams) {
 }
 
 TEST(SecondOrderDynamics, NonFiniteInitialOrResetThrows) {
-  EXPECT_THROW(ScalarDynamics({}, kNaN), std::invalid_argument);
-  EXPECT_THROW(Vec2Dynamics({}, glm::vec2(0.0f, kInf)), std::invalid_argument);
+  EXPECT_THROW(ScalarDynamics({}, kNaN), anim::Error);
+  EXPECT_THROW(Vec2Dynamics({}, glm::vec2(0.0f, kInf)), anim::Error);
   ScalarDynamics d({}, 1.0f);
-  EXPECT_THROW(d.reset(kNaN), std::invalid_argument);
+  EXPECT_THROW(d.reset(kNaN), anim::Error);
   EXPECT_EQ(d.value(), 1.0f);
 }
 
 TEST(SecondOrderDynamics, UnknownMethodThrows) {
-  EXPECT_THROW(ScalarDynamics({}, 0.0f, static_cast<DynamicsMethod>(7)), std::invalid_argument);
+  EXPECT_THROW(ScalarDynamics({}, 0.0f, static_cast<DynamicsMethod>(7)), anim::Error);
 }
 
 }  // namespace

@@ -43,16 +43,16 @@ TEST(SpiderConfig, AboutOneMetreAcrossWithFeetAtRestHeightBelowTheBody) {
 }
 
 TEST(SpiderConfig, RejectsBadValuesNamingTheField) {
-  EXPECT_THROW(default_spider_config(3), std::invalid_argument);
-  EXPECT_THROW(default_spider_config(10), std::invalid_argument);
-  EXPECT_THROW(default_spider_config(0), std::invalid_argument);
+  EXPECT_THROW(default_spider_config(3), anim::Error);
+  EXPECT_THROW(default_spider_config(10), anim::Error);
+  EXPECT_THROW(default_spider_config(0), anim::Error);
   auto expect_bad = [](auto mutate, const char* field) {
     SpiderConfig c = default_spider_config(4);
     mutate(c);
     try {
       c.validate();
       ADD_FAILURE() << "accepted a bad " << field;
-    } catch (const std::invalid_argument& e) {
+    } catch (const anim::Error& e) {
       EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
     }
   };

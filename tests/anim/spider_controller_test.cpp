@@ -69,7 +69,7 @@ TEST(SpiderController, BadInputIsIgnored) {
 
 TEST(SpiderController, RejectsNonFiniteStart) {
   EXPECT_THROW(SpiderController(default_spider_config(4), glm::vec3(std::nanf(""), 0, 0), 0.0f),
-               std::invalid_argument);
+               anim::Error);
 }
 
 // With r = 0 the body is the classic second-order system x = y + k1 y' + k2 y''. A unit step of the

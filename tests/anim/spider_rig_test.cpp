@@ -57,7 +57,7 @@ Matrices Skin(const SpiderRig& rig, const SpiderPose& pose) {
   Matrices globals{};
   Matrices skin{};
   EXPECT_TRUE(compute_joint_globals(rig, pose, globals));
-  compute_skin_matrices(rig, globals, skin);
+  EXPECT_TRUE(compute_skin_matrices(rig, globals, skin));
   return skin;
 }
 
@@ -116,7 +116,7 @@ TEST(SpiderRig, RestPoseGivesIdentityJointMatrices) {
   Matrices globals{};
   ASSERT_TRUE(compute_joint_globals(rig, rest_pose(config), globals));
   Matrices skin{};
-  compute_skin_matrices(rig, globals, skin);
+  ASSERT_TRUE(compute_skin_matrices(rig, globals, skin));
   for (int j = 0; j < rig.joint_count; ++j) {
     ExpectMatNear(globals[j], rig.bind_globals[j], 1e-6f, rig.joint_name(j) + " global");
     ExpectMatNear(skin[j], glm::mat4(1.0f), 1e-6f, rig.joint_name(j) + " skin");
@@ -232,7 +232,8 @@ TEST(SpiderRig, BonesPointAlongThePoseAndBendInTheLegPlane) {
   const glm::vec3 up = pose.body_orientation * glm::vec3(0, 1, 0);
   for (int leg = 0; leg < 8; ++leg) {
     const LegChainPose& chain = pose.legs[leg];
-    const glm::vec3 plane_normal = glm::normalize(glm::cross(chain.joints[1] - chain.joints[0], up));
+    const glm::vec3 plane_normal =
+        glm::normalize(glm::cross(chain.joints[1] - chain.joints[0], up));
     for (int k = 0; k < 4; ++k) {
       const int j = rig_leg_joint(leg, static_cast<LegJoint>(k));
       const glm::mat3 rotation(globals[j]);
@@ -269,14 +270,14 @@ TEST(SpiderRig, HeadFollowsTheBodyRigidly) {
 TEST(SpiderRig, InvalidConfigThrows) {
   SpiderConfig config = default_spider_config(4);
   config.leg_count = 17;
-  EXPECT_THROW(SpiderRig{config}, std::invalid_argument);
-  EXPECT_THROW(rest_pose(config), std::invalid_argument);
+  EXPECT_THROW(SpiderRig{config}, anim::Error);
+  EXPECT_THROW(rest_pose(config), anim::Error);
   // The generated mesh's rig has coxa, femur and tibia: a 4-bone leg is refused.
   SpiderConfig four_bones = default_spider_config(4);
   four_bones.legs[2].bone_count = 4;
   four_bones.legs[2].bone_lengths[3] = 0.1f;
   EXPECT_NO_THROW(rest_pose(four_bones));
-  EXPECT_THROW(SpiderRig{four_bones}, std::invalid_argument);
+  EXPECT_THROW(SpiderRig{four_bones}, anim::Error);
 }
 
 TEST(SpiderRig, JointNameOutsideTheRigThrows) {
@@ -285,22 +286,24 @@ TEST(SpiderRig, JointNameOutsideTheRigThrows) {
   EXPECT_THROW(rig.joint_name(18), std::out_of_range);
 }
 
-TEST(SpiderRig, ShortOutputSpanThrows) {
+// Per-frame calls never throw: a span too short for the rig is reported by false, and nothing is
+// written.
+TEST(SpiderRig, ShortOutputSpanIsRefusedUntouched) {
   const SpiderConfig config = default_spider_config(4);
   const SpiderRig rig(config);
   std::array<glm::mat4, 17> short_out{};
-  EXPECT_THROW(compute_joint_globals(rig, rest_pose(config), short_out), std::invalid_argument);
+  short_out.fill(glm::mat4(2.0f));
+  EXPECT_FALSE(compute_joint_globals(rig, rest_pose(config), short_out));
   Matrices globals{};
-  EXPECT_THROW(compute_skin_matrices(rig, std::span<const glm::mat4>(globals.data(), 17), globals),
-               std::invalid_argument);
-  EXPECT_THROW(compute_skin_matrices(rig, globals, short_out), std::invalid_argument);
+  EXPECT_FALSE(compute_skin_matrices(rig, std::span<const glm::mat4>(globals.data(), 17), globals));
+  EXPECT_FALSE(compute_skin_matrices(rig, globals, short_out));
+  for (const glm::mat4& m : short_out) ExpectMatNear(m, glm::mat4(2.0f), 0.0f, "untouched");
 }
 
-TEST(SpiderRig, PoseWithAnotherLegCountThrows) {
+TEST(SpiderRig, PoseWithAnotherLegCountIsRefused) {
   const SpiderRig rig(default_spider_config(4));
   Matrices out{};
-  EXPECT_THROW(compute_joint_globals(rig, rest_pose(default_spider_config(6)), out),
-               std::invalid_argument);
+  EXPECT_FALSE(compute_joint_globals(rig, rest_pose(default_spider_config(6)), out));
 }
 
 TEST(SpiderRig, NonFinitePoseLeavesTheOutputUntouched) {

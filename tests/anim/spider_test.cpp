@@ -206,10 +206,10 @@ TEST(Spider, BadStepsAndInputsLeaveAFiniteState) {
   for (int i = 0; i < 50; ++i) spider.step(0.02f);
   EXPECT_TRUE(spider.finite());
   EXPECT_THROW(spider.set_dynamics(DynamicsParams{-1, 0.5f, 1}, DynamicsParams{}, DynamicsParams{}),
-               std::invalid_argument);
+               anim::Error);
   StepSettings bad = spider.config().step;
   bad.threshold = nan;
-  EXPECT_THROW(spider.set_step_settings(bad), std::invalid_argument);
+  EXPECT_THROW(spider.set_step_settings(bad), anim::Error);
   EXPECT_TRUE(std::isfinite(spider.config().step.threshold));
 }
 

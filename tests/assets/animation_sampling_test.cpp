@@ -113,9 +113,9 @@ TEST(AnimationSampling, SampleAnimationWritesTheTargetedPathsOfALoadedClip) {
 TEST(AnimationSampling, BadArgumentsThrow) {
   const Model m = test::load_text(GltfBuilder().json(R"("nodes":[{}])"));
   Pose pose = make_rest_pose(m);
-  EXPECT_THROW(sample_animation(m, 0, 0.0f, pose), std::invalid_argument);
+  EXPECT_THROW(sample_animation(m, 0, 0.0f, pose), assets::Error);
   const auto empty = sampler({}, {}, Interpolation::kLinear);
-  EXPECT_THROW(sample_channel(empty, AnimationPath::kScale, 0.0f), std::invalid_argument);
+  EXPECT_THROW(sample_channel(empty, AnimationPath::kScale, 0.0f), assets::Error);
 }
 
 TEST(AnimationSampling, CesiumManClipMovesJointsWithinItsRange) {

@@ -32,8 +32,8 @@ TEST(Bounds, EmptySceneGivesAnEmptyBox) {
 TEST(Bounds, BadArgumentsThrow) {
   const Model m =
       test::load_text(test::GltfBuilder().json(R"("scenes":[{"nodes":[0]}],"nodes":[{}])"));
-  EXPECT_THROW(compute_bounds(m, 1, std::vector<glm::mat4>(1)), std::invalid_argument);
-  EXPECT_THROW(compute_bounds(m, 0, std::vector<glm::mat4>(3)), std::invalid_argument);
+  EXPECT_THROW(compute_bounds(m, 1, std::vector<glm::mat4>(1)), assets::Error);
+  EXPECT_THROW(compute_bounds(m, 0, std::vector<glm::mat4>(3)), assets::Error);
 }
 
 TEST(Bounds, CesiumManIsAboutOneAndAHalfMetresTall) {

@@ -384,9 +384,15 @@ TEST(GltfLoaderBadFile, MissingFileNamesThePath) {
   }
 }
 
-TEST(GltfLoaderBadFile, LoadErrorIsARuntimeError) {
+// The error contract (README, "Errors"): LoadError is assets' error type, a Skitter error and a
+// std::runtime_error.
+TEST(GltfLoaderBadFile, LoadErrorIsTheModuleErrorAndARuntimeError) {
   const LoadError e("a.gltf", "/nodes/1", "reason");
+  const Error& module = e;
+  const core::Error& skitter = e;
   const std::runtime_error& base = e;
+  EXPECT_STREQ(module.what(), "a.gltf: /nodes/1: reason");
+  EXPECT_STREQ(skitter.what(), "a.gltf: /nodes/1: reason");
   EXPECT_STREQ(base.what(), "a.gltf: /nodes/1: reason");
 }
 

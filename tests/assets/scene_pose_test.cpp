@@ -52,12 +52,12 @@ TEST(ScenePose, BadArgumentsThrow) {
   const Model m = test::load_text(test::GltfBuilder().json(kChain));
   const Pose pose = make_rest_pose(m);
   std::vector<glm::mat4> out(m.nodes.size());
-  EXPECT_THROW(compute_global_transforms(m, 1, pose, out), std::invalid_argument);
-  EXPECT_THROW(compute_global_transforms(m, -1, pose, out), std::invalid_argument);
+  EXPECT_THROW(compute_global_transforms(m, 1, pose, out), assets::Error);
+  EXPECT_THROW(compute_global_transforms(m, -1, pose, out), assets::Error);
   std::vector<glm::mat4> short_out(2);
-  EXPECT_THROW(compute_global_transforms(m, 0, pose, short_out), std::invalid_argument);
-  EXPECT_THROW(compute_global_transforms(m, 0, Pose{}, out), std::invalid_argument);
-  EXPECT_THROW(local_matrix(m, pose, 7), std::invalid_argument);
+  EXPECT_THROW(compute_global_transforms(m, 0, pose, short_out), assets::Error);
+  EXPECT_THROW(compute_global_transforms(m, 0, Pose{}, out), assets::Error);
+  EXPECT_THROW(local_matrix(m, pose, 7), assets::Error);
 }
 
 TEST(ScenePose, OrderSceneNodesRejectsANodeReachedTwice) {
@@ -65,7 +65,7 @@ TEST(ScenePose, OrderSceneNodesRejectsANodeReachedTwice) {
   m.nodes.resize(2);
   m.nodes[0].children = {1};
   m.scenes.push_back(Scene{"", {0, 1}, {}});
-  EXPECT_THROW(order_scene_nodes(m), std::invalid_argument);
+  EXPECT_THROW(order_scene_nodes(m), assets::Error);
 }
 
 }  // namespace

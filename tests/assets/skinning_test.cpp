@@ -126,16 +126,14 @@ TEST(Skinning, BadArgumentsThrow) {
   const Model m = two_bone_model(true);
   const auto global = compute_global_transforms(m, 0, make_rest_pose(m));
   std::vector<glm::mat4> one(1);
-  EXPECT_THROW(compute_joint_matrices(m, 0, global, one), std::invalid_argument);
-  EXPECT_THROW(compute_joint_matrices(m, 3, global), std::invalid_argument);
-  EXPECT_THROW(compute_joint_matrices(m, 0, std::vector<glm::mat4>(1)), std::invalid_argument);
+  EXPECT_THROW(compute_joint_matrices(m, 0, global, one), assets::Error);
+  EXPECT_THROW(compute_joint_matrices(m, 3, global), assets::Error);
+  EXPECT_THROW(compute_joint_matrices(m, 0, std::vector<glm::mat4>(1)), assets::Error);
   std::vector<glm::vec3> positions(3), wrong(2);
-  EXPECT_THROW(skin_vertices_cpu(m.meshes[0].primitives[0], one, positions, {}),
-               std::invalid_argument);
+  EXPECT_THROW(skin_vertices_cpu(m.meshes[0].primitives[0], one, positions, {}), assets::Error);
   const auto joints = compute_joint_matrices(m, 0, global);
-  EXPECT_THROW(skin_vertices_cpu(m.meshes[0].primitives[0], joints, wrong, {}),
-               std::invalid_argument);
-  EXPECT_THROW(skin_vertices_cpu(Primitive{}, joints, {}, {}), std::invalid_argument);
+  EXPECT_THROW(skin_vertices_cpu(m.meshes[0].primitives[0], joints, wrong, {}), assets::Error);
+  EXPECT_THROW(skin_vertices_cpu(Primitive{}, joints, {}, {}), assets::Error);
 }
 
 }  // namespace

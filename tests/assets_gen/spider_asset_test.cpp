@@ -166,7 +166,7 @@ TEST_P(SpiderMeshTest, SkinningABentKneeMovesOnlyThatLeg) {
   std::array<glm::mat4, anim::kMaxRigJoints> globals{};
   std::array<glm::mat4, anim::kMaxRigJoints> skin{};
   ASSERT_TRUE(anim::compute_joint_globals(b.rig, pose, globals));
-  anim::compute_skin_matrices(b.rig, globals, skin);
+  ASSERT_TRUE(anim::compute_skin_matrices(b.rig, globals, skin));
   const int tibia = anim::rig_leg_joint(0, anim::LegJoint::tibia);
   const glm::vec3 bind_knee = b.rig.bind_positions[tibia];
   int moved_tibia = 0;
@@ -276,9 +276,9 @@ TEST(SpiderGlb, IsTheSameBytesEveryTime) {
 }
 
 TEST(SpiderGlb, UnsupportedLegCountThrows) {
-  EXPECT_THROW(generate_spider_glb(5), std::invalid_argument);
-  EXPECT_THROW(generate_spider_glb(0), std::invalid_argument);
-  EXPECT_THROW(generate_spider_glb(10), std::invalid_argument);
+  EXPECT_THROW(generate_spider_glb(5), anim::Error);
+  EXPECT_THROW(generate_spider_glb(0), anim::Error);
+  EXPECT_THROW(generate_spider_glb(10), anim::Error);
 }
 
 TEST(SpiderGlb, GeneratorCliRejectsBadArguments) {

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -40,8 +41,10 @@ std::vector<spider_asset::SkinnedVertex> skin(const anim::SpiderRig& rig,
                                               const anim::SpiderPose& pose) {
   std::array<glm::mat4, anim::kMaxRigJoints> globals{};
   std::array<glm::mat4, anim::kMaxRigJoints> matrices{};
-  anim::compute_joint_globals(rig, pose, globals);
-  anim::compute_skin_matrices(rig, globals, matrices);
+  if (!anim::compute_joint_globals(rig, pose, globals) ||
+      !anim::compute_skin_matrices(rig, globals, matrices)) {
+    throw std::runtime_error("spider_preview: the pose cannot be skinned");
+  }
   std::vector<spider_asset::SkinnedVertex> out = mesh.vertices;
   for (auto& v : out) {
     glm::mat4 m(0.0f);

@@ -430,9 +430,9 @@ TEST(BvhBatch, SizeMismatchThrows) {
   const Bvh bvh = Bvh::build(random_soup(1, 10, 1.0f, 0.5f));
   const std::vector<Ray> rays(4);
   std::vector<std::optional<RayHit>> three(3), five(5);
-  EXPECT_THROW(bvh.closest_hits(rays, three), std::invalid_argument);
-  EXPECT_THROW(bvh.closest_hits(rays, five), std::invalid_argument);
-  EXPECT_THROW(Bvh{}.closest_hits({}, five), std::invalid_argument);
+  EXPECT_THROW(bvh.closest_hits(rays, three), physics::Error);
+  EXPECT_THROW(bvh.closest_hits(rays, five), physics::Error);
+  EXPECT_THROW(Bvh{}.closest_hits({}, five), physics::Error);
   EXPECT_NO_THROW(bvh.closest_hits({}, {}));
 }
 
@@ -471,7 +471,7 @@ TEST(BvhBatch, MeshColliderForwardsTheBatch) {
     }
   }
   std::vector<std::optional<RayHit>> wrong(rays.size() + 1);
-  EXPECT_THROW(collider.closest_hits(rays, wrong), std::invalid_argument);
+  EXPECT_THROW(collider.closest_hits(rays, wrong), physics::Error);
 }
 
 }  // namespace

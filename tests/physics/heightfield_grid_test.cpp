@@ -239,7 +239,7 @@ TEST(HeightfieldGrid, BatchedCastsEqualSingleCasts) {
   }
   EXPECT_FALSE(out.back());
   std::vector<std::optional<RayHit>> wrong(2);
-  EXPECT_THROW(grid.closest_hits(rays, wrong), std::invalid_argument);
+  EXPECT_THROW(grid.closest_hits(rays, wrong), physics::Error);
 }
 
 }  // namespace

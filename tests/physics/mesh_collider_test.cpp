@@ -43,7 +43,7 @@ TEST(MeshCollider, StillWorksAfterAMove) {
 TEST(MeshCollider, RejectsAnInvalidMesh) {
   TriangleMesh mesh = ground_quad(0.0f);
   mesh.indices.back() = 99;
-  EXPECT_THROW(MeshCollider{mesh}, std::invalid_argument);
+  EXPECT_THROW(MeshCollider{mesh}, physics::Error);
 }
 
 }  // namespace

@@ -187,12 +187,12 @@ TEST(TerrainDesc, PresetsByName) {
   }
   try {
     terrain_desc_from_name("moon", 0);
-    ADD_FAILURE() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& e) {
+    ADD_FAILURE() << "expected physics::Error";
+  } catch (const physics::Error& e) {
     EXPECT_THAT(e.what(), HasSubstr("moon"));
   }
-  EXPECT_THROW(terrain_desc_from_name("", 0), std::invalid_argument);
-  EXPECT_THROW(terrain_desc_from_name("Flat", 0), std::invalid_argument);
+  EXPECT_THROW(terrain_desc_from_name("", 0), physics::Error);
+  EXPECT_THROW(terrain_desc_from_name("Flat", 0), physics::Error);
 }
 
 // Each invalid field, the text its message must contain.
@@ -242,10 +242,10 @@ TEST(TerrainDesc, EveryInvalidFieldIsRejectedWithAClearMessage) {
     try {
       desc.validate();
       ADD_FAILURE() << "not rejected: " << c.message_part;
-    } catch (const std::invalid_argument& e) {
+    } catch (const physics::Error& e) {
       EXPECT_THAT(e.what(), HasSubstr(c.message_part));
     }
-    EXPECT_THROW(Heightfield{desc}, std::invalid_argument) << c.message_part;
+    EXPECT_THROW(Heightfield{desc}, physics::Error) << c.message_part;
   }
 }
 

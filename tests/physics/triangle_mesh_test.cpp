@@ -28,11 +28,11 @@ TriangleMesh one_triangle() {
 void expect_invalid(const TriangleMesh& mesh, const char* message_part) {
   try {
     mesh.validate();
-    ADD_FAILURE() << "expected std::invalid_argument mentioning " << message_part;
-  } catch (const std::invalid_argument& e) {
+    ADD_FAILURE() << "expected physics::Error mentioning " << message_part;
+  } catch (const physics::Error& e) {
     EXPECT_THAT(e.what(), HasSubstr(message_part));
   }
-  EXPECT_THROW(Bvh::build(mesh), std::invalid_argument);
+  EXPECT_THROW(Bvh::build(mesh), physics::Error);
 }
 
 TEST(TriangleMesh, CountsTriangles) {
@@ -132,13 +132,13 @@ TEST(AppendBox, RayCastsHitTheFacesWhereExpected) {
 TEST(AppendBox, RejectsBadArguments) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   TriangleMesh mesh;
-  EXPECT_THROW(append_box(mesh, glm::vec3(nan), glm::vec3(1.0f), 0.0f), std::invalid_argument);
+  EXPECT_THROW(append_box(mesh, glm::vec3(nan), glm::vec3(1.0f), 0.0f), physics::Error);
   EXPECT_THROW(append_box(mesh, glm::vec3(0.0f), glm::vec3(1.0f, 0.0f, 1.0f), 0.0f),
-               std::invalid_argument);
+               physics::Error);
   EXPECT_THROW(append_box(mesh, glm::vec3(0.0f), glm::vec3(1.0f, -1.0f, 1.0f), 0.0f),
-               std::invalid_argument);
-  EXPECT_THROW(append_box(mesh, glm::vec3(0.0f), glm::vec3(nan), 0.0f), std::invalid_argument);
-  EXPECT_THROW(append_box(mesh, glm::vec3(0.0f), glm::vec3(1.0f), nan), std::invalid_argument);
+               physics::Error);
+  EXPECT_THROW(append_box(mesh, glm::vec3(0.0f), glm::vec3(nan), 0.0f), physics::Error);
+  EXPECT_THROW(append_box(mesh, glm::vec3(0.0f), glm::vec3(1.0f), nan), physics::Error);
   EXPECT_TRUE(mesh.positions.empty());  // nothing appended on failure
 }
 

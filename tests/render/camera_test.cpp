@@ -39,17 +39,17 @@ TEST(Camera, OrthographicMapsTheBox) {
 TEST(Camera, RejectsInvalidInput) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const glm::vec3 eye{0, 0, 5}, at{0, 0, 0}, up{0, 1, 0};
-  EXPECT_THROW(Camera::perspective(eye, eye, up, 1, 1, 0.1f, 10), std::invalid_argument);
-  EXPECT_THROW(Camera::perspective(eye, at, {0, 0, 1}, 1, 1, 0.1f, 10), std::invalid_argument);
-  EXPECT_THROW(Camera::perspective(eye, at, {0, 0, 0}, 1, 1, 0.1f, 10), std::invalid_argument);
-  EXPECT_THROW(Camera::perspective({nan, 0, 0}, at, up, 1, 1, 0.1f, 10), std::invalid_argument);
-  EXPECT_THROW(Camera::perspective(eye, at, up, 0, 1, 0.1f, 10), std::invalid_argument);
-  EXPECT_THROW(Camera::perspective(eye, at, up, 3.2f, 1, 0.1f, 10), std::invalid_argument);
-  EXPECT_THROW(Camera::perspective(eye, at, up, 1, 0, 0.1f, 10), std::invalid_argument);
-  EXPECT_THROW(Camera::perspective(eye, at, up, 1, 1, 0.0f, 10), std::invalid_argument);
-  EXPECT_THROW(Camera::perspective(eye, at, up, 1, 1, 5.0f, 1), std::invalid_argument);
-  EXPECT_THROW(Camera::orthographic(eye, at, up, 0, 1, 0.1f, 10), std::invalid_argument);
-  EXPECT_THROW(Camera::orthographic(eye, at, up, 1, nan, 0.1f, 10), std::invalid_argument);
+  EXPECT_THROW(Camera::perspective(eye, eye, up, 1, 1, 0.1f, 10), render::Error);
+  EXPECT_THROW(Camera::perspective(eye, at, {0, 0, 1}, 1, 1, 0.1f, 10), render::Error);
+  EXPECT_THROW(Camera::perspective(eye, at, {0, 0, 0}, 1, 1, 0.1f, 10), render::Error);
+  EXPECT_THROW(Camera::perspective({nan, 0, 0}, at, up, 1, 1, 0.1f, 10), render::Error);
+  EXPECT_THROW(Camera::perspective(eye, at, up, 0, 1, 0.1f, 10), render::Error);
+  EXPECT_THROW(Camera::perspective(eye, at, up, 3.2f, 1, 0.1f, 10), render::Error);
+  EXPECT_THROW(Camera::perspective(eye, at, up, 1, 0, 0.1f, 10), render::Error);
+  EXPECT_THROW(Camera::perspective(eye, at, up, 1, 1, 0.0f, 10), render::Error);
+  EXPECT_THROW(Camera::perspective(eye, at, up, 1, 1, 5.0f, 1), render::Error);
+  EXPECT_THROW(Camera::orthographic(eye, at, up, 0, 1, 0.1f, 10), render::Error);
+  EXPECT_THROW(Camera::orthographic(eye, at, up, 1, nan, 0.1f, 10), render::Error);
 }
 
 }  // namespace

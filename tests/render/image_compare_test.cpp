@@ -62,9 +62,9 @@ TEST(Png, RoundTrips) {
 }
 
 TEST(Png, ReportsUnreadableAndUnwritableFiles) {
-  EXPECT_THROW(read_png("/nonexistent/no.png"), std::runtime_error);
-  EXPECT_THROW(write_png("/nonexistent/dir/no.png", grey(2, 0)), std::runtime_error);
-  EXPECT_THROW(write_png(output_dir() / "empty.png", RgbaImage{}), std::runtime_error);
+  EXPECT_THROW(read_png("/nonexistent/no.png"), render::Error);
+  EXPECT_THROW(write_png("/nonexistent/dir/no.png", grey(2, 0)), render::Error);
+  EXPECT_THROW(write_png(output_dir() / "empty.png", RgbaImage{}), render::Error);
 }
 
 }  // namespace

@@ -28,7 +28,7 @@ TEST(MeshData, RejectsEachInvalidInput) {
   auto expect_invalid = [&](auto change, const char* what) {
     MeshData m = good;
     change(m);
-    EXPECT_THROW(m.validate(), std::invalid_argument) << what;
+    EXPECT_THROW(m.validate(), render::Error) << what;
   };
   expect_invalid([](MeshData& m) { m.positions.clear(); }, "no positions");
   expect_invalid([](MeshData& m) { m.normals.pop_back(); }, "normal count");
@@ -45,30 +45,28 @@ TEST(MeshData, RejectsEachInvalidInput) {
   MeshData non_indexed;
   non_indexed.positions = {{0, 0, 0}, {1, 0, 0}};
   non_indexed.normals.assign(2, {0, 0, 1});
-  EXPECT_THROW(non_indexed.validate(), std::invalid_argument) << "2 vertices, non-indexed";
+  EXPECT_THROW(non_indexed.validate(), render::Error) << "2 vertices, non-indexed";
 }
 
 TEST(TextureData, RejectsBadSizes) {
   EXPECT_NO_THROW(testing::make_checkerboard(4, 2, 1).validate());
   TextureData t = testing::make_checkerboard(4, 4, 1);
   t.rgba.pop_back();
-  EXPECT_THROW(t.validate(), std::invalid_argument);
-  EXPECT_THROW(TextureData{}.validate(), std::invalid_argument);
+  EXPECT_THROW(t.validate(), render::Error);
+  EXPECT_THROW(TextureData{}.validate(), render::Error);
   TextureData huge;
   huge.width = 20000;
   huge.height = 1;
-  EXPECT_THROW(huge.validate(), std::invalid_argument);
+  EXPECT_THROW(huge.validate(), render::Error);
 }
 
 TEST(MaterialDesc, RejectsBadFactors) {
   EXPECT_NO_THROW(MaterialDesc{}.validate());
-  EXPECT_THROW((MaterialDesc{.base_color_factor = {kNan, 1, 1, 1}}.validate()),
-               std::invalid_argument);
-  EXPECT_THROW((MaterialDesc{.base_color_factor = {-1, 1, 1, 1}}.validate()),
-               std::invalid_argument);
-  EXPECT_THROW((MaterialDesc{.specular_color = {-1, 0, 0}}.validate()), std::invalid_argument);
-  EXPECT_THROW((MaterialDesc{.shininess = 0.0f}.validate()), std::invalid_argument);
-  EXPECT_THROW((MaterialDesc{.shininess = kNan}.validate()), std::invalid_argument);
+  EXPECT_THROW((MaterialDesc{.base_color_factor = {kNan, 1, 1, 1}}.validate()), render::Error);
+  EXPECT_THROW((MaterialDesc{.base_color_factor = {-1, 1, 1, 1}}.validate()), render::Error);
+  EXPECT_THROW((MaterialDesc{.specular_color = {-1, 0, 0}}.validate()), render::Error);
+  EXPECT_THROW((MaterialDesc{.shininess = 0.0f}.validate()), render::Error);
+  EXPECT_THROW((MaterialDesc{.shininess = kNan}.validate()), render::Error);
 }
 
 }  // namespace

@@ -159,29 +159,29 @@ TEST_F(RenderTest, RejectsUnknownHandles) {
   const MaterialHandle material = renderer->create_material({});
   Scene scene;
   scene.add_instance(MeshHandle{42}, material, glm::mat4(1.0f));
-  EXPECT_THROW(renderer->draw(*target, scene), std::invalid_argument);
+  EXPECT_THROW(renderer->draw(*target, scene), render::Error);
   scene.clear();
   scene.add_instance(quad, MaterialHandle{42}, glm::mat4(1.0f));
-  EXPECT_THROW(renderer->draw(*target, scene), std::invalid_argument);
+  EXPECT_THROW(renderer->draw(*target, scene), render::Error);
   MaterialDesc bad_texture;
   bad_texture.base_color_texture = TextureHandle{42};
-  EXPECT_THROW(renderer->create_material(bad_texture), std::invalid_argument);
+  EXPECT_THROW(renderer->create_material(bad_texture), render::Error);
 }
 
 TEST_F(RenderTest, RejectsInvalidSceneSettings) {
   Scene scene;
   scene.fog = Fog{true, glm::vec3(0.5f), 10.0f, 10.0f};
-  EXPECT_THROW(renderer->draw(*target, scene), std::invalid_argument);
+  EXPECT_THROW(renderer->draw(*target, scene), render::Error);
   scene.fog = Fog{true, glm::vec3(0.5f), 1.0f, std::numeric_limits<float>::infinity()};
-  EXPECT_THROW(renderer->draw(*target, scene), std::invalid_argument);
+  EXPECT_THROW(renderer->draw(*target, scene), render::Error);
   scene.fog = Fog{};
   scene.ambient = glm::vec3(-0.1f, 0, 0);
-  EXPECT_THROW(renderer->draw(*target, scene), std::invalid_argument);
+  EXPECT_THROW(renderer->draw(*target, scene), render::Error);
   scene.ambient = glm::vec3(std::numeric_limits<float>::quiet_NaN());
-  EXPECT_THROW(renderer->draw(*target, scene), std::invalid_argument);
+  EXPECT_THROW(renderer->draw(*target, scene), render::Error);
   scene.ambient = glm::vec3(0.1f);
   scene.clear_color.g = std::numeric_limits<float>::quiet_NaN();
-  EXPECT_THROW(renderer->draw(*target, scene), std::invalid_argument);
+  EXPECT_THROW(renderer->draw(*target, scene), render::Error);
   scene.clear_color = {0, 0, 0, 1};
   EXPECT_TRUE(renderer->draw(*target, scene));
 }
@@ -189,16 +189,16 @@ TEST_F(RenderTest, RejectsInvalidSceneSettings) {
 TEST_F(RenderTest, RejectsInvalidResources) {
   MeshData mesh = testing::make_quad(1.0f);
   mesh.indices[0] = 99;
-  EXPECT_THROW(renderer->create_mesh(mesh), std::invalid_argument);
+  EXPECT_THROW(renderer->create_mesh(mesh), render::Error);
   TextureData texture = testing::make_checkerboard(4, 4, 1);
   texture.rgba.pop_back();
-  EXPECT_THROW(renderer->create_texture(texture), std::invalid_argument);
-  EXPECT_THROW(renderer->create_material({.shininess = 0.0f}), std::invalid_argument);
+  EXPECT_THROW(renderer->create_texture(texture), render::Error);
+  EXPECT_THROW(renderer->create_material({.shininess = 0.0f}), render::Error);
 }
 
 TEST_F(RenderTest, OffscreenTargetRejectsBadSizesAndEarlyReads) {
-  EXPECT_THROW(OffscreenTarget(*device, 0, 16), std::invalid_argument);
-  EXPECT_THROW(OffscreenTarget(*device, 16, OffscreenTarget::kMaxSize + 1), std::invalid_argument);
+  EXPECT_THROW(OffscreenTarget(*device, 0, 16), render::Error);
+  EXPECT_THROW(OffscreenTarget(*device, 16, OffscreenTarget::kMaxSize + 1), render::Error);
   OffscreenTarget fresh(*device, 8, 8);
   EXPECT_THROW(fresh.read_pixels(), std::logic_error);
   EXPECT_EQ(fresh.extent(), glm::uvec2(8, 8));

@@ -46,20 +46,19 @@ TEST(Scene, StoresNormalisedLightsAndInstances) {
 
 TEST(Scene, RejectsInvalidLights) {
   Scene scene;
-  EXPECT_THROW(scene.add_light(DirectionalLight{{0, 0, 0}, {1, 1, 1}}), std::invalid_argument);
-  EXPECT_THROW(scene.add_light(DirectionalLight{{kNan, -1, 0}, {1, 1, 1}}), std::invalid_argument);
-  EXPECT_THROW(scene.add_light(DirectionalLight{{0, -1, 0}, {-1, 1, 1}}), std::invalid_argument);
-  EXPECT_THROW(scene.add_light(PointLight{{kNan, 0, 0}, {1, 1, 1}, {}}), std::invalid_argument);
-  EXPECT_THROW(scene.add_light(PointLight{{0, 0, 0}, {1, 1, 1}, {0, 0, 0}}), std::invalid_argument);
-  EXPECT_THROW(scene.add_light(PointLight{{0, 0, 0}, {1, 1, 1}, {1, -0.5f, 0}}),
-               std::invalid_argument);
-  EXPECT_THROW(scene.add_light(PointLight{{0, 0, 0}, {1, kNan, 1}, {}}), std::invalid_argument);
+  EXPECT_THROW(scene.add_light(DirectionalLight{{0, 0, 0}, {1, 1, 1}}), render::Error);
+  EXPECT_THROW(scene.add_light(DirectionalLight{{kNan, -1, 0}, {1, 1, 1}}), render::Error);
+  EXPECT_THROW(scene.add_light(DirectionalLight{{0, -1, 0}, {-1, 1, 1}}), render::Error);
+  EXPECT_THROW(scene.add_light(PointLight{{kNan, 0, 0}, {1, 1, 1}, {}}), render::Error);
+  EXPECT_THROW(scene.add_light(PointLight{{0, 0, 0}, {1, 1, 1}, {0, 0, 0}}), render::Error);
+  EXPECT_THROW(scene.add_light(PointLight{{0, 0, 0}, {1, 1, 1}, {1, -0.5f, 0}}), render::Error);
+  EXPECT_THROW(scene.add_light(PointLight{{0, 0, 0}, {1, kNan, 1}, {}}), render::Error);
   EXPECT_THROW(scene.add_light(SpotLight{{0, 0, 0}, {0, -1, 0}, {1, 1, 1}, -1.0f, {}}),
-               std::invalid_argument);
+               render::Error);
   EXPECT_THROW(scene.add_light(SpotLight{{0, 0, 0}, {0, 0, 0}, {1, 1, 1}, 2.0f, {}}),
-               std::invalid_argument);
+               render::Error);
   EXPECT_THROW(scene.add_light(SpotLight{{0, 0, 0}, {0, -1, 0}, {1, 1, 1}, kNan, {}}),
-               std::invalid_argument);
+               render::Error);
   EXPECT_TRUE(scene.lights().empty());
 }
 
@@ -76,7 +75,7 @@ TEST(Scene, AffineMeansLastRowZeroZeroZeroOne) {
 TEST(Scene, RejectsMoreThanMaxLights) {
   Scene scene;
   for (std::size_t i = 0; i < Scene::kMaxLights; ++i) scene.add_light(PointLight{});
-  EXPECT_THROW(scene.add_light(PointLight{}), std::invalid_argument);
+  EXPECT_THROW(scene.add_light(PointLight{}), render::Error);
 }
 
 TEST(Scene, RejectsInvalidInstancesAndLines) {
@@ -84,22 +83,21 @@ TEST(Scene, RejectsInvalidInstancesAndLines) {
   glm::mat4 bad(1.0f);
   bad[3][0] = kNan;
   const glm::mat4 joints[1] = {glm::mat4(1.0f)};
-  EXPECT_THROW(scene.add_instance(MeshHandle{}, kMaterial, glm::mat4(1.0f)), std::invalid_argument);
-  EXPECT_THROW(scene.add_instance(kMesh, MaterialHandle{}, glm::mat4(1.0f)), std::invalid_argument);
-  EXPECT_THROW(scene.add_instance(kMesh, kMaterial, bad), std::invalid_argument);
-  EXPECT_THROW(scene.add_skinned_instance(kMesh, kMaterial, glm::mat4(1.0f), {}),
-               std::invalid_argument);
-  EXPECT_THROW(scene.add_skinned_instance(kMesh, kMaterial, bad, joints), std::invalid_argument);
+  EXPECT_THROW(scene.add_instance(MeshHandle{}, kMaterial, glm::mat4(1.0f)), render::Error);
+  EXPECT_THROW(scene.add_instance(kMesh, MaterialHandle{}, glm::mat4(1.0f)), render::Error);
+  EXPECT_THROW(scene.add_instance(kMesh, kMaterial, bad), render::Error);
+  EXPECT_THROW(scene.add_skinned_instance(kMesh, kMaterial, glm::mat4(1.0f), {}), render::Error);
+  EXPECT_THROW(scene.add_skinned_instance(kMesh, kMaterial, bad, joints), render::Error);
   const glm::mat4 bad_joints[1] = {bad};
   EXPECT_THROW(scene.add_skinned_instance(kMesh, kMaterial, glm::mat4(1.0f), bad_joints),
-               std::invalid_argument);
+               render::Error);
   glm::mat4 projective(1.0f);
   projective[2][3] = -1.0f;  // a perspective-like last row
   const glm::mat4 projective_joints[1] = {projective};
   EXPECT_THROW(scene.add_skinned_instance(kMesh, kMaterial, glm::mat4(1.0f), projective_joints),
-               std::invalid_argument);
-  EXPECT_THROW(scene.add_line({kNan, 0, 0}, {1, 0, 0}, {1, 1, 1}), std::invalid_argument);
-  EXPECT_THROW(scene.add_line({0, 0, 0}, {1, 0, 0}, {-1, 1, 1}), std::invalid_argument);
+               render::Error);
+  EXPECT_THROW(scene.add_line({kNan, 0, 0}, {1, 0, 0}, {1, 1, 1}), render::Error);
+  EXPECT_THROW(scene.add_line({0, 0, 0}, {1, 0, 0}, {-1, 1, 1}), render::Error);
   EXPECT_TRUE(scene.instances().empty());
   EXPECT_TRUE(scene.joint_matrices().empty());
   EXPECT_TRUE(scene.line_vertices().empty());

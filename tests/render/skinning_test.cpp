@@ -102,12 +102,12 @@ TEST_F(SkinningTest, RejectsBadCaptureInput) {
   const MeshHandle beam = renderer->create_mesh(testing::make_two_bone_beam());
   const MeshHandle quad = renderer->create_mesh(testing::make_quad(1.0f));
   const auto joints = bent_joint_matrices();
-  EXPECT_THROW(renderer->capture_skinning(quad, joints), std::invalid_argument);
-  EXPECT_THROW(renderer->capture_skinning(beam, std::span(joints).first(1)), std::invalid_argument);
-  EXPECT_THROW(renderer->capture_skinning(MeshHandle{}, joints), std::invalid_argument);
+  EXPECT_THROW(renderer->capture_skinning(quad, joints), render::Error);
+  EXPECT_THROW(renderer->capture_skinning(beam, std::span(joints).first(1)), render::Error);
+  EXPECT_THROW(renderer->capture_skinning(MeshHandle{}, joints), render::Error);
   auto projective = joints;
   projective[1][0][3] = 0.5f;
-  EXPECT_THROW(renderer->capture_skinning(beam, projective), std::invalid_argument);
+  EXPECT_THROW(renderer->capture_skinning(beam, projective), render::Error);
 }
 
 TEST_F(SkinningTest, DrawRejectsTooFewJointsAndStaticMeshes) {
@@ -117,10 +117,10 @@ TEST_F(SkinningTest, DrawRejectsTooFewJointsAndStaticMeshes) {
   const auto joints = bent_joint_matrices();
   Scene scene;
   scene.add_skinned_instance(beam, material, glm::mat4(1.0f), std::span(joints).first(1));
-  EXPECT_THROW(renderer->draw(*target, scene), std::invalid_argument);
+  EXPECT_THROW(renderer->draw(*target, scene), render::Error);
   scene.clear();
   scene.add_skinned_instance(quad, material, glm::mat4(1.0f), joints);
-  EXPECT_THROW(renderer->draw(*target, scene), std::invalid_argument);
+  EXPECT_THROW(renderer->draw(*target, scene), render::Error);
   // The renderer stays usable after a rejected scene.
   scene.clear();
   scene.add_skinned_instance(beam, material, glm::mat4(1.0f), joints);

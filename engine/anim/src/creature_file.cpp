@@ -19,10 +19,12 @@
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 
+#include "skitter/core/quote.hpp"
+
 namespace skitter::anim {
 
 CreatureFileError::CreatureFileError(std::string file, std::string key_path, std::string reason)
-    : std::runtime_error(file + ": " + (key_path.empty() ? "" : key_path + ": ") + reason),
+    : Error(file + ": " + (key_path.empty() ? "" : key_path + ": ") + reason),
       file_(std::move(file)),
       key_path_(std::move(key_path)),
       reason_(std::move(reason)) {}
@@ -35,49 +37,13 @@ using Json = nlohmann::ordered_json;
 
 constexpr std::string_view kFormat = "skitter-creature";
 constexpr int kVersion = 1;
-constexpr std::size_t kMaxDepth = 64;        // nested arrays and objects
-constexpr std::size_t kMaxObjectKeys = 64;   // far more than any object of the format has
-constexpr double kMaxMagnitude = 1e6;        // no creature is kilometres across
-constexpr std::size_t kMaxQuotedChars = 64;  // of file text, in an error message
-constexpr int kColumns = 100;                // of a written file's lines
+constexpr std::size_t kMaxDepth = 64;       // nested arrays and objects
+constexpr std::size_t kMaxObjectKeys = 64;  // far more than any object of the format has
+constexpr double kMaxMagnitude = 1e6;       // no creature is kilometres across
+constexpr std::size_t kMaxQuotedChars = core::kMaxExcerptBytes;  // of file text, in a message
+constexpr int kColumns = 100;                                    // of a written file's lines
 
 // --- Error text ---
-
-// File text for an error message: printable ASCII only (other bytes as \xNN), at most max_chars.
-std::string printable(std::string_view text, std::size_t max_chars = kMaxQuotedChars) {
-  static constexpr char kHex[] = "0123456789abcdef";
-  std::string out;
-  for (const char ch : text) {
-    if (out.size() >= max_chars) {
-      out += "...";
-      break;
-    }
-    const auto byte = static_cast<unsigned char>(ch);
-    if (byte >= 0x20 && byte < 0x7f) {
-      out += ch;
-    } else {
-      out += "\\x";
-      out += kHex[byte >> 4];
-      out += kHex[byte & 0xf];
-    }
-  }
-  return out;
-}
-
-// One reference token of a JSON pointer (RFC 6901: ~ as ~0, / as ~1), printable.
-std::string pointer_token(std::string_view key) {
-  std::string token;
-  for (const char ch : key) {
-    if (ch == '~') {
-      token += "~0";
-    } else if (ch == '/') {
-      token += "~1";
-    } else {
-      token += ch;
-    }
-  }
-  return printable(token);
-}
 
 std::string index_path(const std::string& path, std::size_t index) {
   return path + "/" + std::to_string(index);
@@ -95,7 +61,7 @@ std::string describe(const Json& j) {
     case Json::value_t::boolean:
       return j.get<bool>() ? "true" : "false";
     case Json::value_t::string:
-      return "the string \"" + printable(j.get_ref<const std::string&>()) + "\"";
+      return "the string \"" + core::printable_excerpt(j.get_ref<const std::string&>()) + "\"";
     case Json::value_t::array:
       return "an array of " + std::to_string(j.size()) + (j.size() == 1 ? " value" : " values");
     case Json::value_t::object:
@@ -215,7 +181,7 @@ class DocumentBuilder {
   // The key path of a key of the innermost open object, or of the next value that goes into the
   // innermost open container.
   std::string key_path(std::string_view key) const {
-    return path(false) + "/" + pointer_token(key);
+    return path(false) + "/" + core::json_pointer_token(key);
   }
   std::string value_path() const { return path(true); }
   std::string path(bool with_next_value) const {
@@ -228,7 +194,7 @@ class DocumentBuilder {
       if (level.container->is_array()) {
         out += std::to_string(level.container->size() - (innermost ? 0 : 1));  // next or current
       } else {
-        out += pointer_token(level.key);
+        out += core::json_pointer_token(level.key);
       }
     }
     return out;
@@ -245,7 +211,7 @@ class DocumentBuilder {
         what.remove_prefix(colon + 2);
       }
     }
-    return printable(what, 2 * kMaxQuotedChars + 32);
+    return core::printable_excerpt(what, 2 * kMaxQuotedChars + 32);
   }
 
   const Source& source_;
@@ -326,7 +292,7 @@ class ObjectReader {
         if (!expected.empty()) expected += ", ";
         expected += key;
       }
-      source.fail(path_ + "/" + pointer_token(it.key()),
+      source.fail(path_ + "/" + core::json_pointer_token(it.key()),
                   "unknown key (expected one of: " + expected + ")");
     }
   }
@@ -531,8 +497,8 @@ CreatureHandle read_creature(const Source& source, const Json& document) {
     return make_creature(config, std::move(name), std::move(rig));
   } catch (const ConfigError& e) {
     source.fail(e.key_path(), e.reason());
-  } catch (const std::invalid_argument& e) {
-    source.fail("", printable(e.what(), 4 * kMaxQuotedChars));
+  } catch (const Error& e) {
+    source.fail("", core::printable_excerpt(e.what(), 4 * kMaxQuotedChars));
   }
 }
 
@@ -663,7 +629,7 @@ CreatureHandle parse_creature_json(std::string_view text, const std::string& fil
   try {
     return read_creature(source, parse_document(source, text));
   } catch (const Json::exception& e) {  // not expected: every check above comes first
-    source.fail("", printable(e.what(), 4 * kMaxQuotedChars));
+    source.fail("", core::printable_excerpt(e.what(), 4 * kMaxQuotedChars));
   }
 }
 

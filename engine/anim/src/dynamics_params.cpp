@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "skitter/anim/error.hpp"
+
 namespace skitter::anim {
 
 double DynamicsParams::k1() const {
@@ -39,7 +41,7 @@ std::string DynamicsParams::invalid_reason() const {
 }
 
 void DynamicsParams::validate() const {
-  if (!valid()) throw std::invalid_argument(invalid_reason());
+  if (!valid()) throw Error(invalid_reason());
 }
 
 const char* to_string(DynamicsMethod method) {

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "skitter/anim/error.hpp"
+
 namespace skitter::anim {
 
 namespace {
@@ -17,7 +19,7 @@ struct Direction {
 };
 
 [[noreturn]] void fail(const char* function, const std::string& what) {
-  throw std::invalid_argument(std::string("skitter::anim::") + function + ": " + what);
+  throw Error(std::string("skitter::anim::") + function + ": " + what);
 }
 
 Direction direction_of(const LegLayout& leg, int index) {

@@ -1,10 +1,12 @@
 #include "skitter/anim/locomotion_systems.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <span>
 #include <stdexcept>
 
+#include "skitter/anim/error.hpp"
 #include "skitter/anim/landing_prediction.hpp"
 #include "skitter/core/math.hpp"
 
@@ -259,7 +261,15 @@ void solve_pose(const CreatureDefinition& def, const SpiderBody& body, const Cre
     job.body_position = pose.body_position;
     job.body_orientation = pose.body_orientation;
     job.foot_target = legs.legs[k].foot;
-    if (job.Run()) pose.legs[k] = job.output;
+    // A failed run is reported, never dropped: the leg keeps its previous joints, is marked
+    // unsolved and counted, and debug builds stop here since finite state never fails.
+    pose.solved[k] = job.Run();
+    if (pose.solved[k]) {
+      pose.legs[k] = job.output;
+    } else {
+      ++pose.ik_failures;
+      assert(false && "skitter::anim: a leg's IK run failed (non-finite foot target or body)");
+    }
   }
 }
 
@@ -406,9 +416,9 @@ void add_locomotion_systems(core::SystemSchedule& schedule, LocomotionContext& c
 core::Entity spawn_creature(core::Registry& registry, const CreatureHandle& definition,
                             const physics::MeshCollider& ground, const glm::vec3& position,
                             float yaw) {
-  if (!definition) throw std::invalid_argument("skitter::anim::spawn_creature: null definition");
+  if (!definition) throw Error("skitter::anim::spawn_creature: null definition");
   if (!core::is_finite(position) || !std::isfinite(yaw)) {
-    throw std::invalid_argument("skitter::anim::spawn_creature: position and yaw must be finite");
+    throw Error("skitter::anim::spawn_creature: position and yaw must be finite");
   }
   const SpiderConfig& c = definition->config;
   CreatureControl control{SpiderInput{}, SpiderController(c, position, yaw)};
@@ -428,7 +438,7 @@ core::Entity spawn_creature(core::Registry& registry, const CreatureHandle& defi
 void redefine_creature(core::Registry& registry, core::Entity creature,
                        const CreatureHandle& definition, const physics::MeshCollider& ground) {
   if (!definition) {
-    throw std::invalid_argument("skitter::anim::redefine_creature: null definition");
+    throw Error("skitter::anim::redefine_creature: null definition");
   }
   CreatureRef* ref = registry.try_get<CreatureRef>(creature);
   CreatureControl* control = registry.try_get<CreatureControl>(creature);
@@ -436,7 +446,7 @@ void redefine_creature(core::Registry& registry, core::Entity creature,
   CreatureLegs* legs = registry.try_get<CreatureLegs>(creature);
   CreaturePose* pose = registry.try_get<CreaturePose>(creature);
   if (!ref || !control || !body || !legs || !pose) {
-    throw std::invalid_argument("skitter::anim::redefine_creature: the entity is not a creature");
+    throw Error("skitter::anim::redefine_creature: the entity is not a creature");
   }
   const SpiderConfig& c = definition->config;
   const bool same_legs = ref->definition && ref->definition->config.leg_count == c.leg_count;

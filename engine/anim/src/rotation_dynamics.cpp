@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "skitter/anim/error.hpp"
 #include "skitter/core/math.hpp"
 
 namespace skitter::anim {
@@ -29,7 +30,7 @@ RotationDynamics::RotationDynamics(const DynamicsParams& params, const glm::quat
                                    DynamicsMethod method)
     : params_(params), method_(method) {
   if (method != DynamicsMethod::kExact && method != DynamicsMethod::kSeed) {
-    throw std::invalid_argument("RotationDynamics: unknown DynamicsMethod");
+    throw Error("RotationDynamics: unknown DynamicsMethod");
   }
   set_params(params);
   reset(initial);
@@ -47,8 +48,7 @@ glm::quat RotationDynamics::update(float dt, const glm::quat& target,
 
 void RotationDynamics::reset(const glm::quat& orientation) {
   if (!usable(orientation)) {
-    throw std::invalid_argument(
-        "RotationDynamics::reset: orientation must be finite with non-zero length");
+    throw Error("RotationDynamics::reset: orientation must be finite with non-zero length");
   }
   value_ = core::normalize_or_identity(orientation);
   previous_target_ = value_;

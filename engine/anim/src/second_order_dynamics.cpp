@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "skitter/anim/error.hpp"
 #include "skitter/core/math.hpp"
 
 namespace skitter::anim {
@@ -44,8 +45,8 @@ T zero() {
 
 void check_method(DynamicsMethod method) {
   if (method != DynamicsMethod::kExact && method != DynamicsMethod::kSeed) {
-    throw std::invalid_argument("SecondOrderDynamics: unknown DynamicsMethod " +
-                                std::to_string(static_cast<int>(method)));
+    throw Error("SecondOrderDynamics: unknown DynamicsMethod " +
+                std::to_string(static_cast<int>(method)));
   }
 }
 
@@ -61,7 +62,7 @@ SecondOrderDynamics<T>::SecondOrderDynamics(const DynamicsParams& params, const 
       previous_input_(initial) {
   check_method(method);
   if (!core::is_finite(initial)) {
-    throw std::invalid_argument("SecondOrderDynamics: initial value must be finite");
+    throw Error("SecondOrderDynamics: initial value must be finite");
   }
   set_params(params);
 }
@@ -79,7 +80,7 @@ T SecondOrderDynamics<T>::update(float dt, const T& x, const T& x_velocity) {
 template <typename T>
 void SecondOrderDynamics<T>::reset(const T& value) {
   if (!core::is_finite(value)) {
-    throw std::invalid_argument("SecondOrderDynamics::reset: value must be finite");
+    throw Error("SecondOrderDynamics::reset: value must be finite");
   }
   value_ = value;
   previous_input_ = value;

@@ -6,6 +6,7 @@
 #include <string>
 #include <utility>
 
+#include "skitter/anim/error.hpp"
 #include "skitter/core/math.hpp"
 
 namespace skitter::anim {
@@ -74,9 +75,7 @@ std::array<float, 4> leg_angles_degrees(int pairs) {
 }  // namespace
 
 ConfigError::ConfigError(std::string key_path, std::string reason)
-    : std::invalid_argument(key_path + ": " + reason),
-      key_path_(std::move(key_path)),
-      reason_(std::move(reason)) {}
+    : Error(key_path + ": " + reason), key_path_(std::move(key_path)), reason_(std::move(reason)) {}
 
 void SpiderConfig::validate() const {
   require(leg_count >= kMinLegs && leg_count <= kMaxLegs, "/legs",
@@ -123,7 +122,7 @@ SpiderConfig default_spider_config(int leg_count) {
   SpiderConfig config;
   config.leg_count = leg_count;
   if (leg_count != 4 && leg_count != 6 && leg_count != 8) {
-    throw std::invalid_argument(
+    throw Error(
         "skitter::anim::default_spider_config: the built-in spider has 4, "
         "6 or 8 legs (got " +
         std::to_string(leg_count) + ")");

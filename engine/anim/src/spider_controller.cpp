@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "skitter/anim/error.hpp"
 #include "skitter/core/math.hpp"
 
 namespace skitter::anim {
@@ -28,8 +29,7 @@ SpiderController::SpiderController(const SpiderConfig& config, const glm::vec3& 
       planar_(config.position_dynamics, glm::vec2(start_position.x, start_position.z)) {
   config.validate();
   if (!core::is_finite(start_position) || !std::isfinite(start_yaw)) {
-    throw std::invalid_argument(
-        "skitter::anim::SpiderController: start position and yaw must be finite");
+    throw Error("skitter::anim::SpiderController: start position and yaw must be finite");
   }
 }
 

@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "skitter/anim/error.hpp"
 #include "skitter/core/math.hpp"
 
 namespace skitter::anim {
@@ -72,8 +73,8 @@ SpiderPose rest_pose(const SpiderConfig& config) {
     job.layout = &config.legs[static_cast<std::size_t>(i)];
     job.foot_target = job.layout->home_local;
     if (!job.Run()) {
-      throw std::invalid_argument("skitter::anim::rest_pose: leg " + std::to_string(i) +
-                                  " has no IK solution toward its home point");
+      throw Error("skitter::anim::rest_pose: leg " + std::to_string(i) +
+                  " has no IK solution toward its home point");
     }
     pose.legs[static_cast<std::size_t>(i)] = job.output;
   }
@@ -85,8 +86,8 @@ SpiderRig::SpiderRig(const SpiderConfig& config) {
   for (int leg = 0; leg < config.leg_count; ++leg) {
     if (!config.legs[static_cast<std::size_t>(leg)].has_coxa() ||
         config.legs[static_cast<std::size_t>(leg)].bone_count != kBonesPerLeg) {
-      throw std::invalid_argument("skitter::anim::SpiderRig: leg " + std::to_string(leg) +
-                                  " must have 3 bones with a coxa (coxa, femur, tibia)");
+      throw Error("skitter::anim::SpiderRig: leg " + std::to_string(leg) +
+                  " must have 3 bones with a coxa (coxa, femur, tibia)");
     }
   }
   leg_count = config.leg_count;
@@ -137,16 +138,8 @@ std::string SpiderRig::joint_name(int joint) const {
 }
 
 bool compute_joint_globals(const SpiderRig& rig, const SpiderPose& pose, std::span<glm::mat4> out) {
-  if (out.size() < static_cast<std::size_t>(rig.joint_count)) {
-    throw std::invalid_argument("skitter::anim::compute_joint_globals: out holds " +
-                                std::to_string(out.size()) + " matrices, the rig needs " +
-                                std::to_string(rig.joint_count));
-  }
-  if (pose.leg_count != rig.leg_count) {
-    throw std::invalid_argument("skitter::anim::compute_joint_globals: the pose has " +
-                                std::to_string(pose.leg_count) + " legs, the rig " +
-                                std::to_string(rig.leg_count));
-  }
+  if (out.size() < static_cast<std::size_t>(rig.joint_count)) return false;
+  if (pose.leg_count != rig.leg_count) return false;
   if (!pose_finite(pose)) return false;
 
   const glm::quat q = core::normalize_or_identity(pose.body_orientation);
@@ -183,16 +176,12 @@ bool compute_joint_globals(const SpiderRig& rig, const SpiderPose& pose, std::sp
   return true;
 }
 
-void compute_skin_matrices(const SpiderRig& rig, std::span<const glm::mat4> globals,
+bool compute_skin_matrices(const SpiderRig& rig, std::span<const glm::mat4> globals,
                            std::span<glm::mat4> out) {
   const auto needed = static_cast<std::size_t>(rig.joint_count);
-  if (globals.size() < needed || out.size() < needed) {
-    throw std::invalid_argument("skitter::anim::compute_skin_matrices: globals (" +
-                                std::to_string(globals.size()) + ") and out (" +
-                                std::to_string(out.size()) + ") need " + std::to_string(needed) +
-                                " matrices");
-  }
+  if (globals.size() < needed || out.size() < needed) return false;
   for (std::size_t j = 0; j < needed; ++j) out[j] = globals[j] * rig.inverse_binds[j];
+  return true;
 }
 
 }  // namespace skitter::anim

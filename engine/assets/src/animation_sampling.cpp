@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "skitter/assets/error.hpp"
+
 namespace skitter::assets {
 namespace {
 
@@ -34,8 +36,8 @@ glm::vec4 sample_channel(const AnimationSampler& sampler, AnimationPath path, fl
   const bool cubic = sampler.interpolation == Interpolation::kCubicSpline;
   const std::size_t per_key = cubic ? 3 : 1;
   if (times.empty() || sampler.values.size() != times.size() * per_key)
-    throw std::invalid_argument("sample_channel: sampler has " + std::to_string(times.size()) +
-                                " keys and " + std::to_string(sampler.values.size()) + " values");
+    throw Error("sample_channel: sampler has " + std::to_string(times.size()) + " keys and " +
+                std::to_string(sampler.values.size()) + " values");
   // The key value itself (the middle of in-tangent, value, out-tangent for cubic splines).
   const auto value = [&](std::size_t key) {
     return sampler.values[key * per_key + (cubic ? 1 : 0)];
@@ -77,16 +79,16 @@ glm::vec4 sample_channel(const AnimationSampler& sampler, AnimationPath path, fl
 
 void sample_animation(const Model& model, int animation_index, float time_seconds, Pose& pose) {
   if (animation_index < 0 || static_cast<std::size_t>(animation_index) >= model.animations.size())
-    throw std::invalid_argument("sample_animation: animation " + std::to_string(animation_index) +
-                                " does not exist");
+    throw Error("sample_animation: animation " + std::to_string(animation_index) +
+                " does not exist");
   if (pose.local.size() != model.nodes.size())
-    throw std::invalid_argument("sample_animation: pose has " + std::to_string(pose.local.size()) +
-                                " nodes, the model " + std::to_string(model.nodes.size()));
+    throw Error("sample_animation: pose has " + std::to_string(pose.local.size()) +
+                " nodes, the model " + std::to_string(model.nodes.size()));
   const Animation& anim = model.animations[static_cast<std::size_t>(animation_index)];
   for (const AnimationChannel& channel : anim.channels) {
     if (channel.sampler < 0 || static_cast<std::size_t>(channel.sampler) >= anim.samplers.size() ||
         channel.node < 0 || static_cast<std::size_t>(channel.node) >= model.nodes.size())
-      throw std::invalid_argument("sample_animation: channel refers to a missing sampler or node");
+      throw Error("sample_animation: channel refers to a missing sampler or node");
     const glm::vec4 v = sample_channel(anim.samplers[static_cast<std::size_t>(channel.sampler)],
                                        channel.path, time_seconds);
     Trs& trs = pose.local[static_cast<std::size_t>(channel.node)];

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "skitter/assets/error.hpp"
 #include "skitter/assets/skinning.hpp"
 
 namespace skitter::assets {
@@ -21,11 +22,10 @@ void Aabb::extend(const glm::vec3& point) {
 Aabb compute_bounds(const Model& model, int scene_index,
                     std::span<const glm::mat4> global_transforms) {
   if (scene_index < 0 || static_cast<std::size_t>(scene_index) >= model.scenes.size())
-    throw std::invalid_argument("compute_bounds: scene " + std::to_string(scene_index) +
-                                " does not exist");
+    throw Error("compute_bounds: scene " + std::to_string(scene_index) + " does not exist");
   if (global_transforms.size() != model.nodes.size())
-    throw std::invalid_argument("compute_bounds: expected " + std::to_string(model.nodes.size()) +
-                                " global transforms");
+    throw Error("compute_bounds: expected " + std::to_string(model.nodes.size()) +
+                " global transforms");
   Aabb box;
   std::vector<glm::mat4> joints;
   std::vector<glm::vec3> skinned;

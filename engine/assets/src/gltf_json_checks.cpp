@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <initializer_list>
 
+#include "skitter/core/quote.hpp"
+
 namespace skitter::assets::detail {
 
 namespace {
@@ -20,13 +22,6 @@ constexpr const char* kTopLevelArrays[] = {
 [[noreturn]] void fail(const std::string& file, const std::string& pointer,
                        const std::string& reason) {
   throw LoadError(file, pointer, reason);
-}
-
-// A member name as one JSON pointer token (RFC 6901: ~ as ~0, / as ~1), printable.
-std::string pointer_token(const std::string& name) {
-  std::string token;
-  for (const char ch : name) token += ch == '~' ? "~0" : ch == '/' ? "~1" : std::string(1, ch);
-  return printable(token);
 }
 
 std::size_t array_size(const json& doc, const char* name) {
@@ -90,7 +85,7 @@ class IndexChecker {
     const json* m = member(obj, key, where, json::value_t::object);
     if (m == nullptr) return;
     for (const auto& [name, value] : m->items())
-      index_value(value, where + "/" + key + "/" + pointer_token(name), t);
+      index_value(value, where + "/" + key + "/" + core::json_pointer_token(name), t);
   }
 
   // Enum-like integers that tinygltf reads into `int`: they must not wrap.
@@ -164,7 +159,7 @@ void IndexChecker::run() {
       small_int(p, "mode", p_at);
       each_object(p, "targets", p_at, [&](const json& t, const std::string& t_at) {
         for (const auto& [name, value] : t.items())
-          index_value(value, t_at + "/" + pointer_token(name), accessors);
+          index_value(value, t_at + "/" + core::json_pointer_token(name), accessors);
       });
     });
   });
@@ -219,29 +214,9 @@ void IndexChecker::run() {
 }  // namespace
 
 std::string quoted_json(const json& value) {
-  std::string text = value.dump(-1, ' ', true, json::error_handler_t::replace);
-  if (text.size() > kMaxQuotedChars) text = text.substr(0, kMaxQuotedChars) + "...";
-  return text;
-}
-
-std::string printable(std::string_view text, std::size_t max_chars) {
-  static constexpr char kHex[] = "0123456789abcdef";
-  std::string out;
-  for (const char ch : text) {
-    if (out.size() >= max_chars) {
-      out += "...";
-      break;
-    }
-    const auto byte = static_cast<unsigned char>(ch);
-    if (byte >= 0x20 && byte < 0x7f) {
-      out += ch;
-    } else {
-      out += "\\x";
-      out += kHex[byte >> 4];
-      out += kHex[byte & 0xf];
-    }
-  }
-  return out;
+  // ASCII-only JSON text is printable already; the excerpt only cuts it.
+  return core::printable_excerpt(value.dump(-1, ' ', true, json::error_handler_t::replace),
+                                 kMaxQuotedChars);
 }
 
 void check_object_counts(const json& doc, const std::string& file, const LoadLimits& limits) {

@@ -16,9 +16,6 @@ namespace skitter::assets::detail {
 // A JSON value for an error message: as JSON text, ASCII only, at most ~40 characters.
 std::string quoted_json(const nlohmann::json& value);
 
-// File text for an error message: printable ASCII only (other bytes as \xNN), at most max_chars.
-std::string printable(std::string_view text, std::size_t max_chars = 64);
-
 // Counts of top-level arrays and, in all, primitives, joints, animation channels and samplers,
 // against limits.max_objects. Throws LoadError naming the array that goes over.
 void check_object_counts(const nlohmann::json& doc, const std::string& file,

@@ -23,12 +23,13 @@
 
 #include "gltf_json_checks.hpp"
 #include "skitter/assets/scene_pose.hpp"
+#include "skitter/core/quote.hpp"
 #include "uri_resolver.hpp"
 
 namespace skitter::assets {
 
 LoadError::LoadError(std::string file, std::string json_pointer, std::string reason)
-    : std::runtime_error(file + ": " + json_pointer + ": " + reason),
+    : Error(file + ": " + json_pointer + ": " + reason),
       file_(std::move(file)),
       json_pointer_(std::move(json_pointer)),
       reason_(std::move(reason)) {}
@@ -237,7 +238,7 @@ std::size_t checked_uri_size(const nlohmann::json& uri_json, const std::string& 
   std::filesystem::path path;
   if (!ctx.folder.resolve(uri, path, reason))
     ctx.fail(where + "/uri", std::string(kind) + " " + reason);
-  const std::string quoted = "'" + detail::printable(uri, detail::kMaxQuotedUriChars) + "'";
+  const std::string quoted = core::quoted_excerpt(uri, detail::kMaxQuotedUriChars);
   if (!regular_file_size(path, size))
     ctx.fail(where + "/uri",
              std::string("missing ") + kind + ": " + quoted + " is missing or not a regular file");

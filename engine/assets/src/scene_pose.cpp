@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "skitter/assets/error.hpp"
+
 namespace skitter::assets {
 
 Pose make_rest_pose(const Model& model) {
@@ -15,9 +17,8 @@ Pose make_rest_pose(const Model& model) {
 glm::mat4 local_matrix(const Model& model, const Pose& pose, int node_index) {
   if (node_index < 0 || static_cast<std::size_t>(node_index) >= model.nodes.size() ||
       pose.local.size() != model.nodes.size())
-    throw std::invalid_argument("local_matrix: node index " + std::to_string(node_index) +
-                                " or pose size " + std::to_string(pose.local.size()) +
-                                " does not fit the model");
+    throw Error("local_matrix: node index " + std::to_string(node_index) + " or pose size " +
+                std::to_string(pose.local.size()) + " does not fit the model");
   const Node& node = model.nodes[static_cast<std::size_t>(node_index)];
   return node.has_matrix ? node.matrix
                          : pose.local[static_cast<std::size_t>(node_index)].to_matrix();
@@ -35,8 +36,8 @@ void order_scene_nodes(Model& model) {
       const int node = stack.back();
       stack.pop_back();
       if (node < 0 || static_cast<std::size_t>(node) >= n || seen[static_cast<std::size_t>(node)])
-        throw std::invalid_argument("order_scene_nodes: node " + std::to_string(node) +
-                                    " is out of range or reached twice");
+        throw Error("order_scene_nodes: node " + std::to_string(node) +
+                    " is out of range or reached twice");
       seen[static_cast<std::size_t>(node)] = true;
       scene.node_order.push_back(node);
       const auto& children = model.nodes[static_cast<std::size_t>(node)].children;
@@ -48,11 +49,11 @@ void order_scene_nodes(Model& model) {
 void compute_global_transforms(const Model& model, int scene_index, const Pose& pose,
                                std::span<glm::mat4> out_global) {
   if (scene_index < 0 || static_cast<std::size_t>(scene_index) >= model.scenes.size())
-    throw std::invalid_argument("compute_global_transforms: scene " + std::to_string(scene_index) +
-                                " does not exist");
+    throw Error("compute_global_transforms: scene " + std::to_string(scene_index) +
+                " does not exist");
   if (pose.local.size() != model.nodes.size() || out_global.size() != model.nodes.size())
-    throw std::invalid_argument("compute_global_transforms: pose and output need " +
-                                std::to_string(model.nodes.size()) + " entries");
+    throw Error("compute_global_transforms: pose and output need " +
+                std::to_string(model.nodes.size()) + " entries");
   for (auto& m : out_global) m = glm::mat4(1.0f);
   // node_order lists parents before children, so one linear pass suffices (as in ozz's
   // local-to-model job).

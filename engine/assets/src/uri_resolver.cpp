@@ -4,6 +4,7 @@
 #include <system_error>
 
 #include "gltf_json_checks.hpp"
+#include "skitter/core/quote.hpp"
 
 namespace skitter::assets::detail {
 
@@ -71,7 +72,7 @@ ModelFolder::ModelFolder(const fs::path& base_dir) {
 }
 
 bool ModelFolder::resolve(std::string_view uri, fs::path& out, std::string& reason) const {
-  const std::string quoted = "uri '" + printable(uri, kMaxQuotedUriChars) + "'";
+  const std::string quoted = "uri " + core::quoted_excerpt(uri, kMaxQuotedUriChars);
   if (has_scheme(uri)) {
     reason = quoted + " has a scheme" + kAllowed;
     return false;

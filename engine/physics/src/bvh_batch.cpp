@@ -37,6 +37,7 @@
 
 #include "bvh_ray.hpp"
 #include "skitter/physics/bvh.hpp"
+#include "skitter/physics/error.hpp"
 
 namespace skitter::physics {
 
@@ -258,7 +259,7 @@ bool enters_path(const detail::PreparedRay& r, const Run& run, float* out_t_near
 void Bvh::closest_hits(std::span<const Ray> rays, std::span<std::optional<RayHit>> out,
                        const RayCastOptions& options) const {
   if (out.size() != rays.size()) {
-    throw std::invalid_argument("Bvh::closest_hits: out.size() != rays.size()");
+    throw Error("Bvh::closest_hits: out.size() != rays.size()");
   }
   if (nodes_.empty()) {
     std::fill(out.begin(), out.end(), std::nullopt);

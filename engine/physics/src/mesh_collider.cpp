@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "bvh_ray.hpp"
+#include "skitter/physics/error.hpp"
 
 namespace skitter::physics {
 
@@ -88,7 +89,7 @@ void MeshCollider::closest_hits(std::span<const Ray> rays, std::span<std::option
     return;
   }
   if (out.size() != rays.size()) {
-    throw std::invalid_argument("MeshCollider::closest_hits: out.size() != rays.size()");
+    throw Error("MeshCollider::closest_hits: out.size() != rays.size()");
   }
   for (std::size_t i = 0; i < rays.size(); ++i) cast(rays[i], options, &out[i]);
 }

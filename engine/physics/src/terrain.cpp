@@ -9,13 +9,15 @@
 #include <glm/geometric.hpp>
 
 #include "skitter/core/math.hpp"
+#include "skitter/core/quote.hpp"
+#include "skitter/physics/error.hpp"
 
 namespace skitter::physics {
 
 namespace {
 
 [[noreturn]] void fail(const std::string& what) {
-  throw std::invalid_argument("TerrainDesc: " + what);
+  throw Error("TerrainDesc: " + what);
 }
 
 bool is_finite2(const glm::vec2& v) {
@@ -174,8 +176,8 @@ TerrainDesc terrain_desc_from_name(std::string_view name, std::uint64_t seed) {
   if (name == "hills") return TerrainDesc::hills(seed);
   if (name == "steps") return TerrainDesc::steps(seed);
   if (name == "mixed") return TerrainDesc::mixed(seed);
-  throw std::invalid_argument("unknown terrain '" + std::string(name) +
-                              "' (expected flat, hills, steps or mixed)");
+  throw Error("unknown terrain " + core::quoted_excerpt(name) +
+              " (expected flat, hills, steps or mixed)");
 }
 
 Heightfield::Heightfield(const TerrainDesc& desc) {

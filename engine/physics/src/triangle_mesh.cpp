@@ -5,39 +5,40 @@
 #include <string>
 
 #include "skitter/core/math.hpp"
+#include "skitter/physics/error.hpp"
 
 namespace skitter::physics {
 
 void TriangleMesh::validate() const {
   if (indices.size() % 3 != 0) {
-    throw std::invalid_argument("TriangleMesh: index count " + std::to_string(indices.size()) +
-                                " is not a multiple of 3");
+    throw Error("TriangleMesh: index count " + std::to_string(indices.size()) +
+                " is not a multiple of 3");
   }
   if (positions.size() > std::size_t{0xffffffffu}) {
-    throw std::invalid_argument("TriangleMesh: more than 2^32 - 1 positions");
+    throw Error("TriangleMesh: more than 2^32 - 1 positions");
   }
   for (std::size_t i = 0; i < positions.size(); ++i) {
     if (!core::is_finite(positions[i])) {
-      throw std::invalid_argument("TriangleMesh: position " + std::to_string(i) + " is not finite");
+      throw Error("TriangleMesh: position " + std::to_string(i) + " is not finite");
     }
   }
   for (std::size_t i = 0; i < indices.size(); ++i) {
     if (indices[i] >= positions.size()) {
-      throw std::invalid_argument("TriangleMesh: index " + std::to_string(i) + " (value " +
-                                  std::to_string(indices[i]) + ") is out of range for " +
-                                  std::to_string(positions.size()) + " positions");
+      throw Error("TriangleMesh: index " + std::to_string(i) + " (value " +
+                  std::to_string(indices[i]) + ") is out of range for " +
+                  std::to_string(positions.size()) + " positions");
     }
   }
 }
 
 void append_box(TriangleMesh& mesh, const glm::vec3& center, const glm::vec3& half_extents,
                 float yaw_radians) {
-  if (!core::is_finite(center)) throw std::invalid_argument("append_box: center is not finite");
+  if (!core::is_finite(center)) throw Error("append_box: center is not finite");
   if (!core::is_finite(half_extents) || !(half_extents.x > 0.0f) || !(half_extents.y > 0.0f) ||
       !(half_extents.z > 0.0f)) {
-    throw std::invalid_argument("append_box: half_extents must be finite and > 0");
+    throw Error("append_box: half_extents must be finite and > 0");
   }
-  if (!std::isfinite(yaw_radians)) throw std::invalid_argument("append_box: yaw is not finite");
+  if (!std::isfinite(yaw_radians)) throw Error("append_box: yaw is not finite");
 
   const float c = std::cos(yaw_radians);
   const float s = std::sin(yaw_radians);

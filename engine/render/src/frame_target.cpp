@@ -14,6 +14,7 @@
 #include "gpu_buffer.hpp"
 #include "gpu_image.hpp"
 #include "skitter/render/device.hpp"
+#include "skitter/render/error.hpp"
 #include "skitter/render/window.hpp"
 #include "vk_check.hpp"
 
@@ -115,7 +116,7 @@ class WindowImpl final : public detail::TargetImpl {
 
   WindowImpl(Device::Impl& device, Window& window) : d_(device), window_(window) {
     if (!d_.desc.window_support) {
-      throw std::invalid_argument("WindowTarget: the Device was made without window_support");
+      throw Error("WindowTarget: the Device was made without window_support");
     }
     SKITTER_VK_CHECK(glfwCreateWindowSurface(d_.instance, window.native(), nullptr, &surface_));
     VkBool32 supported = VK_FALSE;
@@ -330,9 +331,8 @@ std::unique_ptr<detail::TargetImpl> make_offscreen(Device& device, std::uint32_t
                                                    std::uint32_t height) {
   if (width == 0 || height == 0 || width > OffscreenTarget::kMaxSize ||
       height > OffscreenTarget::kMaxSize) {
-    throw std::invalid_argument("OffscreenTarget: size " + std::to_string(width) + "x" +
-                                std::to_string(height) + " is outside 1.." +
-                                std::to_string(OffscreenTarget::kMaxSize));
+    throw Error("OffscreenTarget: size " + std::to_string(width) + "x" + std::to_string(height) +
+                " is outside 1.." + std::to_string(OffscreenTarget::kMaxSize));
   }
   return std::make_unique<OffscreenImpl>(device.impl(), width, height);
 }

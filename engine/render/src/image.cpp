@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "skitter/core/atomic_file.hpp"
+#include "skitter/render/error.hpp"
 
 // Debian's libstb.so holds the implementations (shared with skitter::assets): no
 // STB_*_IMPLEMENTATION here, or a second, differently configured copy would shadow it.
@@ -16,7 +17,7 @@ namespace skitter::render {
 void write_png(const std::string& path, const RgbaImage& image) {
   if (image.width == 0 || image.height == 0 ||
       image.pixels.size() != std::size_t(image.width) * image.height * 4) {
-    throw std::runtime_error("write_png: " + path + ": image has no pixels or a wrong byte count");
+    throw Error("write_png: " + path + ": image has no pixels or a wrong byte count");
   }
   // Encoded in memory (stbi_write_png to a file name does not report a failed write), then
   // written whole or not at all.
@@ -27,7 +28,7 @@ void write_png(const std::string& path, const RgbaImage& image) {
   };
   if (!stbi_write_png_to_func(append, &png, int(image.width), int(image.height), 4,
                               image.pixels.data(), int(image.width * 4))) {
-    throw std::runtime_error("write_png: " + path + ": cannot encode the image");
+    throw Error("write_png: " + path + ": cannot encode the image");
   }
   core::write_file_atomically(path, png);
 }
@@ -36,7 +37,7 @@ RgbaImage read_png(const std::string& path) {
   int width = 0, height = 0, channels = 0;
   unsigned char* data = stbi_load(path.c_str(), &width, &height, &channels, 4);
   if (!data) {
-    throw std::runtime_error("read_png: cannot read " + path + ": " + stbi_failure_reason());
+    throw Error("read_png: cannot read " + path + ": " + stbi_failure_reason());
   }
   RgbaImage image;
   image.width = std::uint32_t(width);

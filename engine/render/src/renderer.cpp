@@ -22,6 +22,7 @@
 #include "pipeline_builder.hpp"
 #include "shader_library.hpp"
 #include "skitter/render/device.hpp"
+#include "skitter/render/error.hpp"
 #include "vk_check.hpp"
 
 namespace skitter::render {
@@ -468,8 +469,8 @@ MaterialHandle Renderer::create_material(const MaterialDesc& material) {
   const TextureHandle texture =
       material.base_color_texture.valid() ? material.base_color_texture : r.white_texture;
   if (texture.index >= r.textures.size()) {
-    throw std::invalid_argument("Renderer::create_material: unknown texture handle " +
-                                std::to_string(texture.index));
+    throw Error("Renderer::create_material: unknown texture handle " +
+                std::to_string(texture.index));
   }
   GpuMaterial gpu;
   gpu.constants.base_color_factor = material.base_color_factor;
@@ -504,42 +505,39 @@ bool Renderer::draw(FrameTarget& target, const Scene& scene, ImGuiLayer* overlay
   const auto instances = scene.instances();
   // Validate before touching any GPU state, so a bad scene leaves the renderer usable.
   if (overlay && overlay->impl().color_format != target.impl().color_format()) {
-    throw std::invalid_argument(
-        "Renderer::draw: the overlay was made for a target of another colour format");
+    throw Error("Renderer::draw: the overlay was made for a target of another colour format");
   }
   const Fog& fog = scene.fog;
   if (fog.enabled && !(std::isfinite(fog.start) && std::isfinite(fog.end) && fog.start < fog.end &&
                        std::isfinite(fog.color.r + fog.color.g + fog.color.b))) {
-    throw std::invalid_argument("Renderer::draw: fog needs finite start < end and a finite colour");
+    throw Error("Renderer::draw: fog needs finite start < end and a finite colour");
   }
   const glm::vec3 ambient = scene.ambient;
   if (!std::isfinite(ambient.r + ambient.g + ambient.b) || ambient.r < 0 || ambient.g < 0 ||
       ambient.b < 0) {
-    throw std::invalid_argument("Renderer::draw: ambient must be finite and non-negative");
+    throw Error("Renderer::draw: ambient must be finite and non-negative");
   }
   const glm::vec4 clear = scene.clear_color;
   if (!std::isfinite(clear.r + clear.g + clear.b + clear.a)) {
-    throw std::invalid_argument("Renderer::draw: clear colour must be finite");
+    throw Error("Renderer::draw: clear colour must be finite");
   }
   for (const Scene::Instance& instance : instances) {
     if (instance.mesh.index >= r.meshes.size()) {
-      throw std::invalid_argument("Renderer::draw: unknown mesh handle " +
-                                  std::to_string(instance.mesh.index));
+      throw Error("Renderer::draw: unknown mesh handle " + std::to_string(instance.mesh.index));
     }
     if (instance.material.index >= r.materials.size()) {
-      throw std::invalid_argument("Renderer::draw: unknown material handle " +
-                                  std::to_string(instance.material.index));
+      throw Error("Renderer::draw: unknown material handle " +
+                  std::to_string(instance.material.index));
     }
     const GpuMesh& mesh = r.meshes[instance.mesh.index];
     if (instance.joint_count > 0 && !mesh.skinned) {
-      throw std::invalid_argument("Renderer::draw: skinned instance of static mesh " +
-                                  std::to_string(instance.mesh.index));
+      throw Error("Renderer::draw: skinned instance of static mesh " +
+                  std::to_string(instance.mesh.index));
     }
     if (instance.joint_count > 0 && instance.joint_count < mesh.joint_count) {
-      throw std::invalid_argument("Renderer::draw: mesh " + std::to_string(instance.mesh.index) +
-                                  " uses " + std::to_string(mesh.joint_count) +
-                                  " joints but the instance has " +
-                                  std::to_string(instance.joint_count));
+      throw Error("Renderer::draw: mesh " + std::to_string(instance.mesh.index) + " uses " +
+                  std::to_string(mesh.joint_count) + " joints but the instance has " +
+                  std::to_string(instance.joint_count));
     }
   }
 
@@ -741,17 +739,15 @@ void Renderer::wait_idle() {
 SkinningCapture Renderer::capture_skinning(MeshHandle handle,
                                            std::span<const glm::mat4> joint_matrices) {
   Impl& r = *impl_;
-  if (handle.index >= r.meshes.size())
-    throw std::invalid_argument("capture_skinning: unknown mesh handle");
+  if (handle.index >= r.meshes.size()) throw Error("capture_skinning: unknown mesh handle");
   const GpuMesh& mesh = r.meshes[handle.index];
-  if (!mesh.skinned) throw std::invalid_argument("capture_skinning: the mesh is not skinned");
+  if (!mesh.skinned) throw Error("capture_skinning: the mesh is not skinned");
   if (joint_matrices.size() < mesh.joint_count) {
-    throw std::invalid_argument("capture_skinning: mesh uses " + std::to_string(mesh.joint_count) +
-                                " joints, got " + std::to_string(joint_matrices.size()));
+    throw Error("capture_skinning: mesh uses " + std::to_string(mesh.joint_count) +
+                " joints, got " + std::to_string(joint_matrices.size()));
   }
   for (const glm::mat4& joint : joint_matrices) {
-    if (!is_affine(joint))
-      throw std::invalid_argument("capture_skinning: a joint matrix is not affine");
+    if (!is_affine(joint)) throw Error("capture_skinning: a joint matrix is not affine");
   }
   const VkDeviceSize output_size = VkDeviceSize(mesh.vertex_count) * 2 * sizeof(glm::vec4);
   GpuBuffer joints = GpuBuffer::create(r.d, joint_matrices.size() * kJointRowBytes,

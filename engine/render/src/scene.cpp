@@ -6,6 +6,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "skitter/render/error.hpp"
+
 namespace skitter::render {
 namespace {
 
@@ -24,14 +26,14 @@ bool finite(const glm::mat4& m) {
 
 void check_color(const glm::vec3& color, const char* what) {
   if (!finite(color) || color.x < 0.0f || color.y < 0.0f || color.z < 0.0f) {
-    throw std::invalid_argument(std::string(what) + ": colour must be finite and non-negative");
+    throw Error(std::string(what) + ": colour must be finite and non-negative");
   }
 }
 
 glm::vec3 unit_direction(const glm::vec3& direction, const char* what) {
   const float length = glm::length(direction);
   if (!finite(direction) || !(length > 1e-12f)) {
-    throw std::invalid_argument(std::string(what) + ": direction must be finite and non-zero");
+    throw Error(std::string(what) + ": direction must be finite and non-zero");
   }
   return direction / length;
 }
@@ -41,14 +43,14 @@ void check_attenuation(const Attenuation& a, const char* what) {
       std::isfinite(a.constant) && std::isfinite(a.linear) && std::isfinite(a.quadratic);
   if (!finite_values || a.constant < 0.0f || a.linear < 0.0f || a.quadratic < 0.0f ||
       a.constant + a.linear + a.quadratic <= 0.0f) {
-    throw std::invalid_argument(std::string(what) +
-                                ": attenuation kc, kl, kq must be finite, >= 0 and not all zero");
+    throw Error(std::string(what) +
+                ": attenuation kc, kl, kq must be finite, >= 0 and not all zero");
   }
 }
 
 void check_handles(MeshHandle mesh, MaterialHandle material) {
-  if (!mesh.valid()) throw std::invalid_argument("Scene: invalid mesh handle");
-  if (!material.valid()) throw std::invalid_argument("Scene: invalid material handle");
+  if (!mesh.valid()) throw Error("Scene: invalid mesh handle");
+  if (!material.valid()) throw Error("Scene: invalid material handle");
 }
 
 }  // namespace
@@ -68,7 +70,7 @@ void Scene::clear() {
 
 void Scene::push_light(const Light& light) {
   if (lights_.size() >= kMaxLights) {
-    throw std::invalid_argument("Scene: more than " + std::to_string(kMaxLights) + " lights");
+    throw Error("Scene: more than " + std::to_string(kMaxLights) + " lights");
   }
   lights_.push_back(light);
 }
@@ -86,7 +88,7 @@ void Scene::add_light(const DirectionalLight& light) {
 void Scene::add_light(const PointLight& light) {
   check_color(light.color, "PointLight");
   check_attenuation(light.attenuation, "PointLight");
-  if (!finite(light.position)) throw std::invalid_argument("PointLight: position must be finite");
+  if (!finite(light.position)) throw Error("PointLight: position must be finite");
   push_light({LightType::kPoint, light.position, glm::vec3(0.0f, -1.0f, 0.0f), light.color, 0.0f,
               light.attenuation});
 }
@@ -94,9 +96,9 @@ void Scene::add_light(const PointLight& light) {
 void Scene::add_light(const SpotLight& light) {
   check_color(light.color, "SpotLight");
   check_attenuation(light.attenuation, "SpotLight");
-  if (!finite(light.position)) throw std::invalid_argument("SpotLight: position must be finite");
+  if (!finite(light.position)) throw Error("SpotLight: position must be finite");
   if (!std::isfinite(light.exponent) || light.exponent < 0.0f) {
-    throw std::invalid_argument("SpotLight: exponent must be finite and >= 0");
+    throw Error("SpotLight: exponent must be finite and >= 0");
   }
   push_light({LightType::kSpot, light.position, unit_direction(light.direction, "SpotLight"),
               light.color, light.exponent, light.attenuation});
@@ -104,8 +106,7 @@ void Scene::add_light(const SpotLight& light) {
 
 void Scene::add_instance(MeshHandle mesh, MaterialHandle material, const glm::mat4& model) {
   check_handles(mesh, material);
-  if (!finite(model))
-    throw std::invalid_argument("Scene::add_instance: model matrix is not finite");
+  if (!finite(model)) throw Error("Scene::add_instance: model matrix is not finite");
   instances_.push_back({mesh, material, model, 0, 0});
 }
 
@@ -113,17 +114,17 @@ void Scene::add_skinned_instance(MeshHandle mesh, MaterialHandle material, const
                                  std::span<const glm::mat4> joint_matrices) {
   check_handles(mesh, material);
   if (!finite(model)) {
-    throw std::invalid_argument("Scene::add_skinned_instance: model matrix is not finite");
+    throw Error("Scene::add_skinned_instance: model matrix is not finite");
   }
   if (joint_matrices.empty()) {
-    throw std::invalid_argument("Scene::add_skinned_instance: no joint matrices");
+    throw Error("Scene::add_skinned_instance: no joint matrices");
   }
   for (const glm::mat4& joint : joint_matrices) {
     if (!finite(joint)) {
-      throw std::invalid_argument("Scene::add_skinned_instance: a joint matrix is not finite");
+      throw Error("Scene::add_skinned_instance: a joint matrix is not finite");
     }
     if (!is_affine(joint)) {
-      throw std::invalid_argument(
+      throw Error(
           "Scene::add_skinned_instance: a joint matrix is not affine (last row must be 0 0 0 1)");
     }
   }
@@ -133,7 +134,7 @@ void Scene::add_skinned_instance(MeshHandle mesh, MaterialHandle material, const
 }
 
 void Scene::add_line(const glm::vec3& from, const glm::vec3& to, const glm::vec3& color) {
-  if (!finite(from) || !finite(to)) throw std::invalid_argument("Scene::add_line: non-finite end");
+  if (!finite(from) || !finite(to)) throw Error("Scene::add_line: non-finite end");
   check_color(color, "Scene::add_line");
   lines_.push_back({glm::vec4(from, 1.0f), glm::vec4(color, 1.0f)});
   lines_.push_back({glm::vec4(to, 1.0f), glm::vec4(color, 1.0f)});

@@ -5,7 +5,7 @@
 #include <system_error>
 
 #include "skitter/cli/limits.hpp"
-#include "skitter/cli/quote.hpp"
+#include "skitter/core/quote.hpp"
 
 namespace skitter::cli {
 
@@ -21,7 +21,7 @@ bool is_help(std::string_view word) {
 // Built by appending: GCC 12 warns falsely (-Wrestrict) on chains of string operator+.
 [[noreturn]] void fail(std::string_view option, std::string_view text, std::string_view why) {
   std::string message = "option ";
-  message.append(option).append(": ").append(quote(text)).append(" ").append(why);
+  message.append(option).append(": ").append(core::quoted_excerpt(text)).append(" ").append(why);
   throw UsageError(message);
 }
 
@@ -74,7 +74,7 @@ Args::Args(const std::vector<std::string>& args, const std::set<std::string>& op
     }
     if (!is_option(word)) {
       if (positionals_.size() >= max_positionals) {
-        throw UsageError("unexpected argument " + quote(word));
+        throw UsageError("unexpected argument " + core::quoted_excerpt(word));
       }
       positionals_.push_back(word);
       continue;
@@ -86,12 +86,13 @@ Args::Args(const std::vector<std::string>& args, const std::set<std::string>& op
       // A value that looks like an option means the value was left out (`--out --help`).
       if (i + 1 >= args.size() || args[i + 1].empty() || is_option(args[i + 1])) {
         std::string message = "option " + word + " needs a value";
-        if (i + 1 < args.size()) message.append(" (got ").append(quote(args[i + 1])).append(")");
+        if (i + 1 < args.size())
+          message.append(" (got ").append(core::quoted_excerpt(args[i + 1])).append(")");
         throw UsageError(message);
       }
       values_[name] = args[++i];
     } else {
-      throw UsageError("unknown option " + quote(word));
+      throw UsageError("unknown option " + core::quoted_excerpt(word));
     }
   }
 }

@@ -6,6 +6,7 @@
 
 #include "skitter/assets/animation_sampling.hpp"
 #include "skitter/assets/bounds.hpp"
+#include "skitter/assets/error.hpp"
 #include "skitter/assets/gltf_loader.hpp"
 #include "skitter/assets/model.hpp"
 #include "skitter/assets/scene_pose.hpp"

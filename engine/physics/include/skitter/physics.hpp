@@ -4,6 +4,7 @@
 /// MeshCollider the legs cast against, and heightfield terrain. Link `skitter::physics`.
 
 #include "skitter/physics/bvh.hpp"
+#include "skitter/physics/error.hpp"
 #include "skitter/physics/heightfield_grid.hpp"
 #include "skitter/physics/mesh_collider.hpp"
 #include "skitter/physics/ray.hpp"

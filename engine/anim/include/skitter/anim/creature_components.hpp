@@ -10,6 +10,7 @@
 ///   CreaturePose      body transform and every joint of every leg chain (ik)
 
 #include <array>
+#include <cstdint>
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
@@ -47,6 +48,12 @@ struct CreaturePose {
   glm::quat body_orientation{1, 0, 0, 0};
   int leg_count = 0;
   std::array<LegChainPose, kMaxLegs> legs{};
+  /// Whether the last ik step solved each leg. A leg whose IK run failed (a non-finite foot target
+  /// or body transform) keeps its previous joints and reads false here.
+  std::array<bool, kMaxLegs> solved{};
+  /// Leg solves that failed since the creature was spawned; 0 in a healthy walk.
+  /// Not part of the state hash: it only reports, it changes no state.
+  std::uint32_t ik_failures = 0;
 };
 
 }  // namespace skitter::anim

@@ -6,16 +6,16 @@
 ///   crab.json: /legs/3/bones/1/length: must be > 0 (got -0.2)
 
 #include <filesystem>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 
 #include "skitter/anim/creature.hpp"
+#include "skitter/anim/error.hpp"
 
 namespace skitter::anim {
 
 /// The one error type of creature files.
-class CreatureFileError : public std::runtime_error {
+class CreatureFileError : public Error {
  public:
   /// what() is "<file>: <key_path>: <reason>" (without the key path when it is empty).
   CreatureFileError(std::string file, std::string key_path, std::string reason);

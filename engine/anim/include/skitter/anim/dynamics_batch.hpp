@@ -33,9 +33,9 @@ struct DynamicsBatchJob {
 
   /// True when coefficients are ready and every span has inputs.size() elements (the optional one
   /// may be empty). An empty batch is valid.
-  bool Validate() const;
+  [[nodiscard]] bool Validate() const;
   /// Validates, then advances every lane. Returns false, writing nothing, when Validate() fails.
-  bool Run() const;
+  [[nodiscard]] bool Run() const;
 };
 
 }  // namespace skitter::anim

@@ -11,6 +11,7 @@
 /// exp(-zeta*omega*dt) <= 1 for every dt: the map is stable at any step size.
 
 #include "skitter/anim/dynamics_params.hpp"
+#include "skitter/anim/error.hpp"
 
 namespace skitter::anim {
 
@@ -32,7 +33,7 @@ struct DynamicsCoefficients {
   double velocity_from_velocity = 1.0;
   double velocity_from_change = 0.0;
 
-  /// Throws std::invalid_argument for invalid params. dt = +inf gives the settled map (y_next =
+  /// Throws anim::Error for invalid params. dt = +inf gives the settled map (y_next =
   /// x_end, y'_next = 0), even for zeta = 0; dt <= 0 or NaN gives advances = false.
   static DynamicsCoefficients exact(const DynamicsParams& params, double dt);
 };

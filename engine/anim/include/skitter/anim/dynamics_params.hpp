@@ -9,6 +9,8 @@
 
 #include <string>
 
+#include "skitter/anim/error.hpp"
+
 namespace skitter::anim {
 
 /// A designer's second-order dynamics parameters: frequency f, damping zeta, response r.
@@ -26,7 +28,7 @@ struct DynamicsParams {
   bool valid() const;
   /// An empty string when valid, otherwise what is wrong (names the field and its value).
   std::string invalid_reason() const;
-  /// Throws std::invalid_argument with invalid_reason() when not valid.
+  /// Throws anim::Error with invalid_reason() when not valid.
   void validate() const;
 };
 

@@ -42,9 +42,9 @@ struct FabrikJob {
   float final_error = 0.0f;  ///< |end effector - target| after the solve
   bool reached = false;      ///< final_error <= tolerance
 
-  bool Validate() const;
+  [[nodiscard]] bool Validate() const;
   /// Solves in place; returns false (touching nothing) when Validate() fails.
-  bool Run();
+  [[nodiscard]] bool Run();
 };
 
 }  // namespace skitter::anim

@@ -49,6 +49,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "skitter/anim/error.hpp"
 #include "skitter/anim/spider_config.hpp"
 
 namespace skitter::anim {
@@ -71,13 +72,13 @@ struct GaitTopology {
     return {neighbours[static_cast<std::size_t>(leg)].data(),
             static_cast<std::size_t>(neighbour_count[static_cast<std::size_t>(leg)])};
   }
-  /// Throws std::invalid_argument for a leg outside [0, leg_count).
+  /// Throws anim::Error for a leg outside [0, leg_count).
   bool are_neighbours(int leg_a, int leg_b) const;
 };
 
 /// Builds the topology of the config's legs (hips, and homes for hips at the centre) with
 /// max_airborne = max(1, floor(leg_count * config.gait.max_airborne_fraction)). Throws
-/// std::invalid_argument for a leg count outside [kMinLegs, kMaxLegs], a max_airborne_fraction
+/// anim::Error for a leg count outside [kMinLegs, kMaxLegs], a max_airborne_fraction
 /// outside (0, 0.5] or a non-finite hip (or home, where it gives the direction).
 GaitTopology make_gait_topology(const SpiderConfig& config);
 
@@ -88,14 +89,14 @@ struct GaitState {
 
 /// True when `leg` is grounded and lifting it would keep every rule above, given which legs are
 /// airborne now. airborne.size() must be topology.leg_count and leg in [0, leg_count)
-/// (std::invalid_argument otherwise, as for a topology not made by make_gait_topology()).
+/// (anim::Error otherwise, as for a topology not made by make_gait_topology()).
 bool may_lift(const GaitTopology& topology, int leg, std::span<const bool> airborne);
 
 /// One step of coordination. urgency[i] > 0 means leg i wants to step (larger = more urgent; NaN
 /// counts as no need); airborne[i] says whether leg i is mid-step. Writes out_lift[i] = true for
 /// each leg that should start a step now (false for the others) and returns how many; updates
 /// state.priority_group.
-/// Throws std::invalid_argument when a span's size is not topology.leg_count or
+/// Throws anim::Error when a span's size is not topology.leg_count or
 /// state.priority_group is outside [0, topology.group_count).
 int select_steps(const GaitTopology& topology, GaitState& state, std::span<const float> urgency,
                  std::span<const bool> airborne, std::span<bool> out_lift);

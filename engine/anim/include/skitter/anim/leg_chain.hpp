@@ -43,9 +43,9 @@ struct LegChainJob {
 
   LegChainPose output{};
 
-  bool Validate() const;
+  [[nodiscard]] bool Validate() const;
   /// Returns false (output untouched) when Validate() fails.
-  bool Run();
+  [[nodiscard]] bool Run();
 };
 
 }  // namespace skitter::anim

@@ -27,6 +27,7 @@
 #include <glm/vec3.hpp>
 
 #include "skitter/anim/creature_components.hpp"
+#include "skitter/anim/error.hpp"
 #include "skitter/core/registry.hpp"
 #include "skitter/core/state_hash.hpp"
 #include "skitter/core/system_schedule.hpp"
@@ -64,14 +65,14 @@ void add_locomotion_systems(core::SystemSchedule& schedule, LocomotionContext& c
 
 /// Creates a creature standing on the ground under position (x and z; y is used only where there
 /// is no ground) facing yaw, every foot planted under its home point, legs solved. Throws
-/// std::invalid_argument for a null definition or a non-finite position or yaw.
+/// anim::Error for a null definition or a non-finite position or yaw.
 core::Entity spawn_creature(core::Registry& registry, const CreatureHandle& definition,
                             const physics::MeshCollider& ground, const glm::vec3& position,
                             float yaw = 0.0f);
 
 /// Gives a creature a new definition (e.g. an edited creature file) where it stands. With the same
 /// leg count the walk carries on (feet stay planted, dynamics keep their state); otherwise it is
-/// spawned afresh at its body's position and heading. Throws std::invalid_argument for a null
+/// spawned afresh at its body's position and heading. Throws anim::Error for a null
 /// definition or an entity that is not a creature.
 void redefine_creature(core::Registry& registry, core::Entity creature,
                        const CreatureHandle& definition, const physics::MeshCollider& ground);
@@ -83,6 +84,6 @@ int airborne_count(const CreatureDefinition& definition, const CreatureLegs& leg
 /// Feeds every piece of a creature's simulation state into the hash (for determinism checks).
 void hash_creature(const core::Registry& registry, core::Entity creature, core::StateHash& hash);
 /// True when every piece of a creature's state is finite.
-bool creature_finite(const core::Registry& registry, core::Entity creature);
+[[nodiscard]] bool creature_finite(const core::Registry& registry, core::Entity creature);
 
 }  // namespace skitter::anim

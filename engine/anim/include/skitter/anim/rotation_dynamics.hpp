@@ -24,13 +24,14 @@
 
 #include "skitter/anim/dynamics_coefficients.hpp"
 #include "skitter/anim/dynamics_params.hpp"
+#include "skitter/anim/error.hpp"
 
 namespace skitter::anim {
 
 /// Second-order dynamics for an orientation (unit quaternion and angular velocity).
 class RotationDynamics {
  public:
-  /// Starts at rest on initial (normalised); throws std::invalid_argument for invalid params or an
+  /// Starts at rest on initial (normalised); throws anim::Error for invalid params or an
   /// initial orientation that is not finite or has zero length.
   RotationDynamics(const DynamicsParams& params, const glm::quat& initial,
                    DynamicsMethod method = DynamicsMethod::kExact);

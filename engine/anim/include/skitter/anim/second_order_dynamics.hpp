@@ -20,7 +20,7 @@
 /// - a NaN or infinite input velocity: ignored, as if none had been given.
 /// - should the state ever become non-finite (only the seed method diverging past float range, or
 ///   values at the edge of float range), the dynamics snaps onto the input: reset(x).
-/// Construction and set_params throw std::invalid_argument for invalid params; the constructor and
+/// Construction and set_params throw anim::Error for invalid params; the constructor and
 /// reset throw it for a non-finite value.
 
 #include <glm/vec2.hpp>
@@ -28,6 +28,7 @@
 
 #include "skitter/anim/dynamics_coefficients.hpp"
 #include "skitter/anim/dynamics_params.hpp"
+#include "skitter/anim/error.hpp"
 
 namespace skitter::anim {
 

@@ -18,6 +18,7 @@
 #include <glm/vec3.hpp>
 
 #include "skitter/anim/creature_components.hpp"
+#include "skitter/anim/error.hpp"
 #include "skitter/anim/locomotion_systems.hpp"
 #include "skitter/anim/spider_config.hpp"
 #include "skitter/core/registry.hpp"
@@ -35,7 +36,7 @@ class Spider {
  public:
   /// Places the body rest_height above the ground under start_position (x and z; y is ignored
   /// unless there is no ground there) and plants every foot under its home point. The ground must
-  /// outlive the spider. Throws std::invalid_argument for an invalid config or non-finite start.
+  /// outlive the spider. Throws anim::Error for an invalid config or non-finite start.
   Spider(const SpiderConfig& config, const physics::MeshCollider& ground,
          const glm::vec3& start_position, float start_yaw = 0.0f);
   /// The same for a shared creature definition (e.g. from a creature file).
@@ -52,9 +53,11 @@ class Spider {
   void step_control(float dt);
   void step_body(float dt);
   void step_legs(float dt);
+  /// IK of every leg. A leg whose run fails keeps its previous joints and is reported in
+  /// pose().solved and pose().ik_failures (and stops debug builds).
   void solve_legs();
 
-  /// Live tuning (the game's sliders). Throws std::invalid_argument for invalid values; the state
+  /// Live tuning (the game's sliders). Throws anim::Error for invalid values; the state
   /// carries on from where it is.
   void set_step_settings(const StepSettings& settings);
   void set_dynamics(const DynamicsParams& position, const DynamicsParams& height,
@@ -77,7 +80,7 @@ class Spider {
   /// Feeds every piece of simulation state into the hash (for determinism checks).
   void hash_state(core::StateHash& hash) const;
   /// True when every piece of state is finite.
-  bool finite() const;
+  [[nodiscard]] bool finite() const;
 
   /// The registry and entity behind the facade.
   core::Registry& registry() { return *registry_; }

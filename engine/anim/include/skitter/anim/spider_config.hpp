@@ -8,12 +8,12 @@
 #include <array>
 #include <cstddef>
 #include <span>
-#include <stdexcept>
 #include <string>
 
 #include <glm/vec3.hpp>
 
 #include "skitter/anim/dynamics_params.hpp"
+#include "skitter/anim/error.hpp"
 
 namespace skitter::anim {
 
@@ -110,7 +110,7 @@ struct SpiderConfig {
 };
 
 /// An invalid SpiderConfig: which field (as a creature-file key path) and why.
-class ConfigError : public std::invalid_argument {
+class ConfigError : public Error {
  public:
   ConfigError(std::string key_path, std::string reason);
   const std::string& key_path() const { return key_path_; }
@@ -121,7 +121,7 @@ class ConfigError : public std::invalid_argument {
   std::string reason_;
 };
 
-/// The built-in spider with 4, 6 or 8 legs in left/right pairs (throws std::invalid_argument for
+/// The built-in spider with 4, 6 or 8 legs in left/right pairs (throws anim::Error for
 /// other counts).
 SpiderConfig default_spider_config(int leg_count = 4);
 

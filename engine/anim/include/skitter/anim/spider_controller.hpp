@@ -8,6 +8,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "skitter/anim/error.hpp"
 #include "skitter/anim/second_order_dynamics.hpp"
 #include "skitter/anim/spider_config.hpp"
 
@@ -25,7 +26,7 @@ struct SpiderInput {
 /// Moves the invisible target from input; the body's planar position follows it.
 class SpiderController {
  public:
-  /// Throws std::invalid_argument for an invalid config or a non-finite start.
+  /// Throws anim::Error for an invalid config or a non-finite start.
   SpiderController(const SpiderConfig& config, const glm::vec3& start_position, float start_yaw);
 
   /// Moves the target by the input over dt seconds (the game's WASD).

@@ -22,6 +22,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "skitter/anim/error.hpp"
 #include "skitter/anim/spider.hpp"
 #include "skitter/anim/spider_config.hpp"
 
@@ -44,11 +45,11 @@ constexpr int rig_leg_joint(int leg, LegJoint joint) {
 glm::vec3 rig_head_local(const SpiderConfig& config);
 
 // The standing pose: body at the origin, identity orientation, each leg solved by LegChainJob
-// toward its home point. Throws std::invalid_argument for an invalid config.
+// toward its home point. Throws anim::Error for an invalid config.
 SpiderPose rest_pose(const SpiderConfig& config);
 
 struct SpiderRig {
-  // Builds the skeleton from the config's rest pose. Throws std::invalid_argument for an invalid
+  // Builds the skeleton from the config's rest pose. Throws anim::Error for an invalid
   // config or a leg that is not coxa, femur and tibia (the generated spider mesh's legs).
   explicit SpiderRig(const SpiderConfig& config);
 
@@ -70,15 +71,16 @@ struct SpiderRig {
   std::string joint_name(int joint) const;
 };
 
-// Each joint's world transform for `pose` (see the header comment). Writes out[0, joint_count).
-// Throws std::invalid_argument when out is shorter than rig.joint_count or the pose's leg count
-// differs from the rig's. Returns false and leaves out untouched when the pose holds a non-finite
-// value. Allocates nothing.
-bool compute_joint_globals(const SpiderRig& rig, const SpiderPose& pose, std::span<glm::mat4> out);
+// Each joint's world transform for `pose` (see the header comment). Writes out[0, joint_count)
+// and returns true. Per-frame code, so it never throws: it returns false and leaves out untouched
+// when out is shorter than rig.joint_count, the pose's leg count differs from the rig's, or the
+// pose holds a non-finite value. Allocates nothing.
+[[nodiscard]] bool compute_joint_globals(const SpiderRig& rig, const SpiderPose& pose,
+                                         std::span<glm::mat4> out);
 
-// Skinning matrices: out[j] = globals[j] * inverse_binds[j]. Throws std::invalid_argument when
-// either span is shorter than rig.joint_count. Allocates nothing.
-void compute_skin_matrices(const SpiderRig& rig, std::span<const glm::mat4> globals,
-                           std::span<glm::mat4> out);
+// Skinning matrices: out[j] = globals[j] * inverse_binds[j], then true. Returns false and writes
+// nothing when either span is shorter than rig.joint_count (never throws). Allocates nothing.
+[[nodiscard]] bool compute_skin_matrices(const SpiderRig& rig, std::span<const glm::mat4> globals,
+                                         std::span<glm::mat4> out);
 
 }  // namespace skitter::anim

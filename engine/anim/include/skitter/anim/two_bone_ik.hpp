@@ -46,9 +46,9 @@ struct TwoBoneIkJob {
   void set_lengths_from_pose(const glm::vec3& mid, const glm::vec3& end);
 
   /// Finite inputs within kMaxMagnitude, positive lengths, a non-zero pole, soften in (0, 1].
-  bool Validate() const;
+  [[nodiscard]] bool Validate() const;
   /// Solves; returns false (writing nothing) when Validate() fails.
-  bool Run();
+  [[nodiscard]] bool Run();
 
   /// The interior angle at the knee of the last solve, in radians (pi = straight), from the two
   /// directions: asked for, not computed in Run(), since the legs never need it.

@@ -1,6 +1,7 @@
 #pragma once
 // Animation sampling: writes animated translation / rotation / scale into a Pose.
 
+#include "skitter/assets/error.hpp"
 #include "skitter/assets/model.hpp"
 #include "skitter/assets/scene_pose.hpp"
 
@@ -13,7 +14,7 @@ namespace skitter::assets {
 //  - kLinear: lerp for translation/scale, shortest-path slerp for rotations.
 //  - kCubicSpline: glTF's cubic Hermite spline, tangents scaled by the key interval; rotations
 //    normalised afterwards.
-// A non-finite time samples the first key. Throws std::invalid_argument on a bad animation index
+// A non-finite time samples the first key. Throws assets::Error on a bad animation index
 // or a pose of the wrong size. Allocates nothing.
 void sample_animation(const Model& model, int animation_index, float time_seconds, Pose& pose);
 

@@ -7,10 +7,10 @@
 #include <cstddef>
 #include <filesystem>
 #include <span>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 
+#include "skitter/assets/error.hpp"
 #include "skitter/assets/model.hpp"
 
 namespace skitter::assets {
@@ -18,7 +18,7 @@ namespace skitter::assets {
 // what() is "FILE: /json/pointer: reason", e.g.
 //   "broken.gltf: /accessors/3: byteOffset 64 + 10 elements of 12 bytes runs past bufferView
 //   length 96". Whole-file problems (GLB container, JSON syntax) use the pointer "/".
-class LoadError : public std::runtime_error {
+class LoadError : public Error {
  public:
   LoadError(std::string file, std::string json_pointer, std::string reason);
 

@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include "skitter/assets/error.hpp"
 #include "skitter/assets/model.hpp"
 
 namespace skitter::assets {
@@ -22,12 +23,12 @@ Pose make_rest_pose(const Model& model);
 glm::mat4 local_matrix(const Model& model, const Pose& pose, int node_index);
 
 // Fills scene.node_order of every scene from root_nodes and children (depth first). The node
-// hierarchy must be a forest (the loader checks that). Throws std::invalid_argument otherwise.
+// hierarchy must be a forest (the loader checks that). Throws assets::Error otherwise.
 void order_scene_nodes(Model& model);
 
 // Writes global (model-space) transforms of every node reachable from the roots of scene
 // `scene_index` into out_global (size = model.nodes.size()), parent before child, depth first;
-// nodes outside the scene get identity. Throws std::invalid_argument on a bad scene index, a pose
+// nodes outside the scene get identity. Throws assets::Error on a bad scene index, a pose
 // of the wrong size or a wrong output size. Allocates nothing.
 void compute_global_transforms(const Model& model, int scene_index, const Pose& pose,
                                std::span<glm::mat4> out_global);

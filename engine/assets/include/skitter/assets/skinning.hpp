@@ -10,12 +10,13 @@
 
 #include <glm/glm.hpp>
 
+#include "skitter/assets/error.hpp"
 #include "skitter/assets/model.hpp"
 
 namespace skitter::assets {
 
 // out_joint_matrices.size() must equal skin.joints.size(); global_transforms is indexed like
-// Model::nodes (see compute_global_transforms). Throws std::invalid_argument on bad sizes/indices.
+// Model::nodes (see compute_global_transforms). Throws assets::Error on bad sizes/indices.
 void compute_joint_matrices(const Model& model, int skin_index,
                             std::span<const glm::mat4> global_transforms,
                             std::span<glm::mat4> out_joint_matrices);
@@ -27,7 +28,7 @@ std::vector<glm::mat4> compute_joint_matrices(const Model& model, int skin_index
 //   M = sum_k weights[k] * joint_matrices[joints[k]]
 //   position' = M * (position, 1); normal' = normalize(inverse(transpose(mat3(M))) * normal).
 // out_normals may be empty when the primitive has no normals (then it is not written); otherwise
-// every output has positions.size() elements. Throws std::invalid_argument when the primitive is
+// every output has positions.size() elements. Throws assets::Error when the primitive is
 // not skinned, a size is wrong or a joint index is out of range. Allocates nothing.
 void skin_vertices_cpu(const Primitive& primitive, std::span<const glm::mat4> joint_matrices,
                        std::span<glm::vec3> out_positions, std::span<glm::vec3> out_normals);

@@ -21,6 +21,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "skitter/physics/error.hpp"
 #include "skitter/physics/ray.hpp"
 #include "skitter/physics/triangle_mesh.hpp"
 
@@ -47,15 +48,16 @@ class Bvh {
   /// An empty tree: every query misses.
   Bvh() = default;
 
-  /// Validates the mesh (TriangleMesh::validate, throws std::invalid_argument) and builds the tree.
+  /// Validates the mesh (TriangleMesh::validate, throws physics::Error) and builds the tree.
   static Bvh build(const TriangleMesh& mesh);
 
   /// The nearest hit within [0, ray.max_distance], or nullopt.
-  std::optional<RayHit> closest_hit(const Ray& ray, const RayCastOptions& options = {}) const;
+  [[nodiscard]] std::optional<RayHit> closest_hit(const Ray& ray,
+                                                  const RayCastOptions& options = {}) const;
   /// Whether any triangle is hit within [0, ray.max_distance]; stops at the first one found.
-  bool any_hit(const Ray& ray, const RayCastOptions& options = {}) const;
+  [[nodiscard]] bool any_hit(const Ray& ray, const RayCastOptions& options = {}) const;
   /// closest_hit for every ray of a batch: out[i] is closest_hit(rays[i], options), bit for bit
-  /// (disabled rays give nullopt as there). Throws std::invalid_argument when out.size() !=
+  /// (disabled rays give nullopt as there). Throws physics::Error when out.size() !=
   /// rays.size(). Allocates nothing; const and thread-safe like the single casts.
   ///
   /// Meant for many short, spatially coherent rays, such as the legs' foothold probes: each run of

@@ -6,6 +6,7 @@
 #include <span>
 
 #include "skitter/physics/bvh.hpp"
+#include "skitter/physics/error.hpp"
 #include "skitter/physics/heightfield_grid.hpp"
 #include "skitter/physics/ray.hpp"
 #include "skitter/physics/terrain.hpp"
@@ -21,10 +22,10 @@ namespace skitter::physics {
 /// tree, with the same hits (heightfield_grid.hpp says what may differ on a shared edge).
 class MeshCollider {
  public:
-  /// Validates the mesh (throws std::invalid_argument) and builds its BVH.
+  /// Validates the mesh (throws physics::Error) and builds its BVH.
   explicit MeshCollider(TriangleMesh mesh);
   /// The field's mesh (Heightfield::to_mesh()) followed by the props' triangles, whose indices
-  /// are offset by the field's triangle count in hits. Throws std::invalid_argument for bad props.
+  /// are offset by the field's triangle count in hits. Throws physics::Error for bad props.
   explicit MeshCollider(const Heightfield& terrain, const TriangleMesh& props = {});
 
   const TriangleMesh& mesh() const { return mesh_; }
@@ -33,10 +34,11 @@ class MeshCollider {
   /// The heightfield's grid; empty for a collider built from a plain mesh.
   const HeightfieldGrid& grid() const { return grid_; }
 
-  std::optional<RayHit> closest_hit(const Ray& ray, const RayCastOptions& options = {}) const;
-  bool any_hit(const Ray& ray, const RayCastOptions& options = {}) const;
+  [[nodiscard]] std::optional<RayHit> closest_hit(const Ray& ray,
+                                                  const RayCastOptions& options = {}) const;
+  [[nodiscard]] bool any_hit(const Ray& ray, const RayCastOptions& options = {}) const;
   /// closest_hit for every ray of a batch, bit for bit (Bvh::closest_hits without a grid).
-  /// Throws std::invalid_argument when out.size() != rays.size().
+  /// Throws physics::Error when out.size() != rays.size().
   void closest_hits(std::span<const Ray> rays, std::span<std::optional<RayHit>> out,
                     const RayCastOptions& options = {}) const;
 

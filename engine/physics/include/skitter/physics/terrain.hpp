@@ -16,6 +16,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "skitter/physics/error.hpp"
 #include "skitter/physics/triangle_mesh.hpp"
 
 namespace skitter::physics {
@@ -66,7 +67,7 @@ struct TerrainDesc {
   /// No features: the plane y = 0.
   bool is_flat() const { return noise.amplitude == 0.0f && staircases.empty() && ramps.empty(); }
 
-  /// Throws std::invalid_argument naming the first bad field (non-finite values, size <= 0 or too
+  /// Throws physics::Error naming the first bad field (non-finite values, size <= 0 or too
   /// large, cells_per_side out of range, a zero direction, octaves/count out of range, ...).
   void validate() const;
 
@@ -78,13 +79,13 @@ struct TerrainDesc {
   static TerrainDesc mixed(std::uint64_t seed);
 };
 
-/// The preset called "flat", "hills", "steps" or "mixed"; throws std::invalid_argument otherwise.
+/// The preset called "flat", "hills", "steps" or "mixed"; throws physics::Error otherwise.
 TerrainDesc terrain_desc_from_name(std::string_view name, std::uint64_t seed);
 
 /// The height grid of a TerrainDesc, its exact surface height and normal, and its mesh.
 class Heightfield {
  public:
-  /// Validates desc (throws std::invalid_argument) and samples its heights.
+  /// Validates desc (throws physics::Error) and samples its heights.
   explicit Heightfield(const TerrainDesc& desc);
 
   float size() const { return size_; }

@@ -8,6 +8,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "skitter/physics/error.hpp"
+
 namespace skitter::physics {
 
 /// An indexed triangle mesh: positions and three indices per triangle.
@@ -18,14 +20,14 @@ struct TriangleMesh {
 
   std::size_t triangle_count() const { return indices.size() / 3; }
 
-  /// Throws std::invalid_argument naming the first problem found: an index count that is not a
+  /// Throws physics::Error naming the first problem found: an index count that is not a
   /// multiple of 3, an index out of range, or a non-finite position. Degenerate (zero-area)
   /// triangles are valid: queries simply never hit them.
   void validate() const;
 };
 
 /// Appends a closed box (8 vertices, 12 triangles, front faces outward) centred at `center`, with
-/// half sizes `half_extents`, turned by `yaw_radians` about +Y. Throws std::invalid_argument for a
+/// half sizes `half_extents`, turned by `yaw_radians` about +Y. Throws physics::Error for a
 /// non-finite argument or a half extent that is not > 0.
 void append_box(TriangleMesh& mesh, const glm::vec3& center, const glm::vec3& half_extents,
                 float yaw_radians);

@@ -4,6 +4,8 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include "skitter/render/error.hpp"
+
 namespace skitter::render {
 
 struct Camera {
@@ -11,7 +13,7 @@ struct Camera {
   glm::mat4 projection{1.0f};
   glm::vec3 position{0.0f};  // eye, for specular and fog
 
-  // Throws std::invalid_argument for non-finite input, eye == target, up parallel to the view
+  // Throws render::Error for non-finite input, eye == target, up parallel to the view
   // direction, fov outside (0, pi), aspect <= 0, or not 0 < near < far.
   static Camera perspective(const glm::vec3& eye, const glm::vec3& target, const glm::vec3& up,
                             float fov_y_radians, float aspect, float near_plane, float far_plane);

@@ -7,6 +7,7 @@
 
 #include <glm/vec2.hpp>
 
+#include "skitter/render/error.hpp"
 #include "skitter/render/image.hpp"
 
 namespace skitter::render {
@@ -37,7 +38,7 @@ class FrameTarget {
 class OffscreenTarget final : public FrameTarget {
  public:
   static constexpr std::uint32_t kMaxSize = 8192;
-  // Throws std::invalid_argument for a zero size or one above kMaxSize.
+  // Throws render::Error for a zero size or one above kMaxSize.
   OffscreenTarget(Device& device, std::uint32_t width, std::uint32_t height);
 
   // The pixels of the last frame drawn (waits for it). Before any frame: undefined content.

@@ -7,6 +7,8 @@
 
 #include <glm/gtc/type_precision.hpp>
 
+#include "skitter/render/error.hpp"
+
 namespace skitter::render {
 
 struct RgbaImage {
@@ -20,7 +22,7 @@ struct RgbaImage {
   }
 };
 
-// Throws std::runtime_error naming the path when the file cannot be written or read; a failed
+// Throws render::Error naming the path when the file cannot be written or read; a failed
 // write is a core::WriteError ("cannot write PATH: reason") and leaves no partial file.
 void write_png(const std::string& path, const RgbaImage& image);
 RgbaImage read_png(const std::string& path);

@@ -10,6 +10,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "skitter/render/error.hpp"
 #include "skitter/render/handle.hpp"
 
 namespace skitter::render {
@@ -26,7 +27,7 @@ struct MeshData {
   std::vector<std::uint32_t> indices;
 
   bool is_skinned() const { return !joints.empty(); }
-  // Throws std::invalid_argument naming the first problem: no positions, a size mismatch, an
+  // Throws render::Error naming the first problem: no positions, a size mismatch, an
   // index out of range, a count that is not a multiple of 3, a non-finite value.
   void validate() const;
 };
@@ -37,7 +38,7 @@ struct TextureData {
   std::uint32_t height = 0;
   std::vector<std::uint8_t> rgba;  // width * height * 4 bytes
 
-  // Throws std::invalid_argument for a zero or absurd size (> 16384) or a wrong byte count.
+  // Throws render::Error for a zero or absurd size (> 16384) or a wrong byte count.
   void validate() const;
 };
 
@@ -55,7 +56,7 @@ struct MaterialDesc {
   glm::vec3 specular_color{0.2f};  // Blinn-Phong Ks; zero leaves the specular term out
   float shininess = 32.0f;         // Blinn-Phong exponent, > 0
 
-  // Throws std::invalid_argument for non-finite or negative factors or shininess <= 0.
+  // Throws render::Error for non-finite or negative factors or shininess <= 0.
   void validate() const;
 };
 

@@ -13,6 +13,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
 
+#include "skitter/render/error.hpp"
 #include "skitter/render/frame_target.hpp"
 #include "skitter/render/handle.hpp"
 #include "skitter/render/mesh_data.hpp"
@@ -56,19 +57,19 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Each validates its input (std::invalid_argument) and uploads it; resources live as long as the
+  // Each validates its input (render::Error) and uploads it; resources live as long as the
   // Renderer.
   MeshHandle create_mesh(const MeshData& mesh);
   TextureHandle create_texture(const TextureData& texture);  // builds the full mip chain
   MaterialHandle create_material(const MaterialDesc& material);
 
   // Draws the scene into the target and submits it (does not wait). Returns false when the frame
-  // was skipped (minimised window). Throws std::invalid_argument for a scene naming unknown
+  // was skipped (minimised window). Throws render::Error for a scene naming unknown
   // handles, a skinned instance of a static mesh, too few joint matrices for the mesh, fog with
   // start >= end, or a non-finite or negative ambient / non-finite clear colour.
   bool draw(FrameTarget& target, const Scene& scene);
   // Same, then the overlay's ImGui draw data (ImGui::Render() of this frame) over the scene; a
-  // null overlay draws none. Throws std::invalid_argument when the overlay was made for a target
+  // null overlay draws none. Throws render::Error when the overlay was made for a target
   // of another colour format.
   bool draw(FrameTarget& target, const Scene& scene, ImGuiLayer* overlay);
   // Waits until every submitted frame is finished.

@@ -12,6 +12,7 @@
 #include <glm/vec4.hpp>
 
 #include "skitter/render/camera.hpp"
+#include "skitter/render/error.hpp"
 #include "skitter/render/handle.hpp"
 #include "skitter/render/lighting.hpp"
 
@@ -54,7 +55,7 @@ class Scene {
   // stay.
   void clear();
 
-  // Each throws std::invalid_argument for non-finite values, a zero direction, a negative colour,
+  // Each throws render::Error for non-finite values, a zero direction, a negative colour,
   // an attenuation with a negative or all-zero coefficient, a negative exponent, or more than
   // kMaxLights lights. The renderer specialises its shader to the sequence of light types (a
   // pipeline per sequence, built the first time the sequence is drawn), so keep that sequence
@@ -63,7 +64,7 @@ class Scene {
   void add_light(const PointLight& light);
   void add_light(const SpotLight& light);
 
-  // Throws std::invalid_argument for a non-finite model matrix or an invalid handle.
+  // Throws render::Error for a non-finite model matrix or an invalid handle.
   void add_instance(MeshHandle mesh, MaterialHandle material, const glm::mat4& model);
   // The joint matrices (global(joint) * inverse bind matrix, in the mesh's model space) are copied.
   // They must be affine (last row 0 0 0 1 within 1e-4): the GPU keeps only their top three rows.
