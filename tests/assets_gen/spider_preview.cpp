@@ -132,11 +132,11 @@ int main(int argc, char** argv) {
     anim::LegChainJob job;
     job.layout = &config.legs[0];
     job.foot_target = config.legs[0].home_local + glm::vec3(0.0f, 0.18f, 0.12f);
-    job.Run();
+    if (!job.Run()) throw std::runtime_error("spider_preview: leg 0 cannot be solved");
     lifted.legs[0] = job.output;
     job.layout = &config.legs[1];
     job.foot_target = config.legs[1].home_local * glm::vec3(0.6f, 1.0f, 0.6f);
-    job.Run();
+    if (!job.Run()) throw std::runtime_error("spider_preview: leg 1 cannot be solved");
     lifted.legs[1] = job.output;
   }
   Canvas canvas{3 * kTile, 2 * kTile, {}, {}};
