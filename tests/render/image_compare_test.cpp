@@ -6,6 +6,8 @@
 
 #include <filesystem>
 
+#include "skitter/core/atomic_file.hpp"
+
 namespace skitter::render::testing {
 namespace {
 
@@ -63,7 +65,7 @@ TEST(Png, RoundTrips) {
 
 TEST(Png, ReportsUnreadableAndUnwritableFiles) {
   EXPECT_THROW(read_png("/nonexistent/no.png"), render::Error);
-  EXPECT_THROW(write_png("/nonexistent/dir/no.png", grey(2, 0)), render::Error);
+  EXPECT_THROW(write_png("/nonexistent/dir/no.png", grey(2, 0)), core::WriteError);
   EXPECT_THROW(write_png(output_dir() / "empty.png", RgbaImage{}), render::Error);
 }
 

@@ -22,8 +22,9 @@ struct RgbaImage {
   }
 };
 
-// Throws render::Error naming the path when the file cannot be written or read; a failed
-// write is a core::WriteError ("cannot write PATH: reason") and leaves no partial file.
+// Throws render::Error naming the path for an image that cannot be encoded or a file that cannot
+// be read; a failed write is core's core::WriteError ("cannot write PATH: reason", the one type
+// for every output file) and leaves no partial file.
 void write_png(const std::string& path, const RgbaImage& image);
 RgbaImage read_png(const std::string& path);
 
