@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -40,8 +41,10 @@ std::vector<spider_asset::SkinnedVertex> skin(const anim::SpiderRig& rig,
                                               const anim::SpiderPose& pose) {
   std::array<glm::mat4, anim::kMaxRigJoints> globals{};
   std::array<glm::mat4, anim::kMaxRigJoints> matrices{};
-  anim::compute_joint_globals(rig, pose, globals);
-  anim::compute_skin_matrices(rig, globals, matrices);
+  if (!anim::compute_joint_globals(rig, pose, globals) ||
+      !anim::compute_skin_matrices(rig, globals, matrices)) {
+    throw std::runtime_error("spider_preview: the pose cannot be skinned");
+  }
   std::vector<spider_asset::SkinnedVertex> out = mesh.vertices;
   for (auto& v : out) {
     glm::mat4 m(0.0f);
@@ -129,11 +132,11 @@ int main(int argc, char** argv) {
     anim::LegChainJob job;
     job.layout = &config.legs[0];
     job.foot_target = config.legs[0].home_local + glm::vec3(0.0f, 0.18f, 0.12f);
-    job.Run();
+    if (!job.Run()) throw std::runtime_error("spider_preview: leg 0 cannot be solved");
     lifted.legs[0] = job.output;
     job.layout = &config.legs[1];
     job.foot_target = config.legs[1].home_local * glm::vec3(0.6f, 1.0f, 0.6f);
-    job.Run();
+    if (!job.Run()) throw std::runtime_error("spider_preview: leg 1 cannot be solved");
     lifted.legs[1] = job.output;
   }
   Canvas canvas{3 * kTile, 2 * kTile, {}, {}};
