@@ -1,6 +1,9 @@
+find_package(TinyGLTF REQUIRED)
+
 skitter_add_test(skitter_assets_tests
   SOURCES
     animation_sampling_test.cpp
+    blender_rigs_test.cpp
     bounds_test.cpp
     gltf_loader_bad_input_test.cpp
     gltf_loader_index_test.cpp
@@ -14,6 +17,10 @@ skitter_add_test(skitter_assets_tests
 # stb_image_write makes the PNG for the external-image test.
 target_link_libraries(skitter_assets_tests PRIVATE ${SKITTER_STB_LIBRARY})
 target_include_directories(skitter_assets_tests PRIVATE ${SKITTER_STB_INCLUDE_DIR})
+# The Blender-made rigs and their expected bindings (read with nlohmann/json, which TinyGLTF brings).
+target_compile_definitions(skitter_assets_tests PRIVATE
+  SKITTER_RIGS_DIR="${PROJECT_SOURCE_DIR}/assets/rigs")
+target_link_libraries(skitter_assets_tests PRIVATE TinyGLTF::TinyGLTF)
 
 # libFuzzer target (clang only): cmake -DCMAKE_CXX_COMPILER=clang++ -DSKITTER_BUILD_FUZZERS=ON.
 # The library is rebuilt with the sanitizers from its sources so the loader itself is instrumented.
@@ -22,7 +29,6 @@ target_include_directories(skitter_assets_tests PRIVATE ${SKITTER_STB_INCLUDE_DI
 # tools build is needed.
 option(SKITTER_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 if(SKITTER_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  find_package(TinyGLTF REQUIRED)
   get_target_property(assets_sources skitter_assets SOURCES)
   get_target_property(assets_source_dir skitter_assets SOURCE_DIR)
   list(TRANSFORM assets_sources PREPEND "${assets_source_dir}/")

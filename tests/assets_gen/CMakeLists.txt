@@ -23,8 +23,16 @@ if(SKITTER_NODE)
             ${PROJECT_SOURCE_DIR}/assets/spider_6legs.glb
             ${PROJECT_SOURCE_DIR}/assets/spider_8legs.glb)
   set_tests_properties(spider_assets_gltf_validator PROPERTIES SKIP_RETURN_CODE 77)
+  # The Blender-made test rigs (assets/rigs/make_rigs.py): Blender's exporter output, committed.
+  add_test(NAME blender_rigs_gltf_validator
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_validator.sh ${SKITTER_NODE}
+            ${CMAKE_BINARY_DIR}/npm/node_modules ${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.mjs
+            ${PROJECT_SOURCE_DIR}/assets/rigs/hexapod_cm.glb
+            ${PROJECT_SOURCE_DIR}/assets/rigs/quadruped_tail.glb
+            ${PROJECT_SOURCE_DIR}/assets/rigs/octopod_ik.glb)
+  set_tests_properties(blender_rigs_gltf_validator PROPERTIES SKIP_RETURN_CODE 77)
 else()
-  message(STATUS "node not found: the glTF-Validator test of the spider assets is not registered")
+  message(STATUS "node not found: the glTF-Validator tests of the spider assets and rigs are not registered")
 endif()
 
 # A CPU preview of the spider mesh (a developer tool: look at the asset without a GPU).
