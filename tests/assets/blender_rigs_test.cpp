@@ -15,6 +15,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 
+#include "skitter/assets/animation_sampling.hpp"
 #include "skitter/assets/gltf_loader.hpp"
 #include "skitter/assets/scene_pose.hpp"
 
@@ -232,12 +233,31 @@ TEST_P(BlenderRig, PropsAreNotSkinned) {
   }
 }
 
-TEST_P(BlenderRig, HasTheIdleClip) {
+TEST_P(BlenderRig, IdleClipStartsAtTheBindPoseAndKeepsTheFeetPlanted) {
   const std::string name = rig_.at("idle_animation");
   const auto it = std::find_if(model_.animations.begin(), model_.animations.end(),
                                [&](const Animation& a) { return a.name == name; });
   ASSERT_NE(it, model_.animations.end()) << name;
   EXPECT_NEAR(it->duration(), 1.0f, 1e-3f);  // 30 frames at 30 fps
+  const int clip = static_cast<int>(it - model_.animations.begin());
+  const float tolerance = 1e-3f * mean_leg_length();
+  // The clip starts at the bind pose, so a binder may play it on the joints it does not bind.
+  Pose pose = make_rest_pose(model_);
+  sample_animation(model_, clip, it->start_time, pose);
+  const auto start = compute_global_transforms(model_, model_.default_scene, pose);
+  for (const int joint : skin().joints) {
+    const auto j = static_cast<std::size_t>(joint);
+    EXPECT_NEAR(glm::distance(glm::vec3(start[j][3]), glm::vec3(global_[j][3])), 0.0f, tolerance)
+        << model_.nodes[j].name;
+  }
+  // Idling, the feet stay planted (the octopod's through its IK, the others' legs do not move).
+  sample_animation(model_, clip, 0.5f * (it->start_time + it->end_time), pose);
+  const auto middle = compute_global_transforms(model_, model_.default_scene, pose);
+  for (const auto& leg : legs_) {
+    const auto tip = static_cast<std::size_t>(node(leg.back()));
+    EXPECT_NEAR(glm::distance(glm::vec3(middle[tip][3]), world(leg.back())), 0.0f, tolerance)
+        << leg.back();
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Rigs, BlenderRig,
