@@ -7,3 +7,7 @@ endif()
 if(SKITTER_BUILD_RENDER)
   add_subdirectory(render)
 endif()
+# Rig binding needs the glTF model types.
+if(SKITTER_BUILD_ASSETS)
+  add_subdirectory(rig)
+endif()

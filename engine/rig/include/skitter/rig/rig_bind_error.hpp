@@ -1,0 +1,24 @@
+#pragma once
+/// @file
+/// The one error of rig binding: a model that cannot drive a creature.
+
+#include <stdexcept>
+#include <string>
+
+namespace skitter::rig {
+
+/// what() is "<model>: cannot bind a creature: <what is missing>", e.g.
+///   fox.glb: cannot bind a creature: no legs found (no chain of 2 or more bones reaches the
+///   ground)
+class RigBindError : public std::runtime_error {
+ public:
+  RigBindError(std::string model, std::string reason);
+  const std::string& model() const { return model_; }
+  const std::string& reason() const { return reason_; }
+
+ private:
+  std::string model_;
+  std::string reason_;
+};
+
+}  // namespace skitter::rig
