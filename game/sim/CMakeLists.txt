@@ -8,7 +8,7 @@ add_library(skitter_sim_lib STATIC
   walk_metrics.cpp
   walk_path.cpp)
 target_include_directories(skitter_sim_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(skitter_sim_lib PUBLIC skitter::cli skitter_game_lib skitter::anim skitter::physics skitter::core)
+target_link_libraries(skitter_sim_lib PUBLIC skitter::cli skitter_game_lib skitter::rig skitter::anim skitter::physics skitter::core)
 skitter_set_warnings(skitter_sim_lib)
 
 add_executable(skitter-sim main.cpp)

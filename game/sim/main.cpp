@@ -7,11 +7,13 @@
 
 #include "commands.hpp"
 #include "skitter/anim/creature_file.hpp"
+#include "skitter/assets/gltf_loader.hpp"
 #include "skitter/cli/args.hpp"
 #include "skitter/cli/exit_codes.hpp"
 #include "skitter/cli/quote.hpp"
 #include "skitter/cli/tool.hpp"
 #include "skitter/core/atomic_file.hpp"
+#include "skitter/rig/rig_bind_error.hpp"
 
 namespace {
 
@@ -37,6 +39,12 @@ int run(int argc, char** argv) {
     std::cerr << "skitter-sim " << command << ": " << e.what() << "\n";
     return cli::kExitUsage;
   } catch (const anim::CreatureFileError& e) {
+    std::cerr << "skitter-sim " << command << ": " << e.what() << "\n";
+    return cli::kExitBadInput;
+  } catch (const rig::RigBindError& e) {
+    std::cerr << "skitter-sim " << command << ": " << e.what() << "\n";
+    return cli::kExitBadInput;
+  } catch (const assets::LoadError& e) {
     std::cerr << "skitter-sim " << command << ": " << e.what() << "\n";
     return cli::kExitBadInput;
   } catch (const core::WriteError& e) {

@@ -3,7 +3,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iomanip>
+#include <iostream>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -13,6 +15,7 @@
 #include "creature_args.hpp"
 #include "json_number.hpp"
 #include "skitter/anim/spider.hpp"
+#include "skitter/assets/gltf_loader.hpp"
 #include "skitter/cli/args.hpp"
 #include "skitter/cli/limits.hpp"
 #include "skitter/cli/quote.hpp"
@@ -20,6 +23,7 @@
 #include "skitter/core/state_hash.hpp"
 #include "skitter/physics/mesh_collider.hpp"
 #include "skitter/physics/terrain.hpp"
+#include "skitter/rig/rig_creature.hpp"
 #include "walk_metrics.hpp"
 #include "walk_path.hpp"
 #include "world_geometry.hpp"
@@ -32,6 +36,25 @@ constexpr float kPi = 3.14159265358979323846f;
 
 // The heading change from `from` to `to`, wrapped into [-pi, pi), so an unwrapped yaw can follow
 // a heading that jumps across +-pi.
+// A string for a JSON report: quotes, backslashes and control bytes escaped.
+std::string json_escape(const std::string& text) {
+  std::string out;
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (c < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+
 float heading_delta(float from, float to) {
   float d = std::fmod(to - from + kPi, 2.0f * kPi);
   if (d < 0.0f) d += 2.0f * kPi;
@@ -63,12 +86,30 @@ void write_trace_row(std::ostream& trace, double t, const anim::Spider& spider) 
 
 int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   const cli::Args cli(
-      args, {"legs", "creature", "terrain", "path", "seconds", "hz", "seed", "trace"}, {"json"});
+      args, {"legs", "creature", "model", "terrain", "path", "seconds", "hz", "seed", "trace"},
+      {"json", "explain"});
   if (cli.help()) {
     out << kUsage;
     return 0;
   }
-  const anim::CreatureHandle creature = creature_from_args(cli);
+  // --model: the bound rig's procedural legs walk, and the course scales with its size.
+  std::optional<rig::RigCreature> rigged;
+  if (cli.has("model")) {
+    if (cli.has("legs")) throw cli::UsageError("give --legs or --model, not both");
+    if (cli.text("path", "line") == "demo") {
+      throw cli::UsageError(
+          "--path demo is the game's course in metres; use line, square or "
+          "circle with --model (they scale with the creature)");
+    }
+    std::optional<std::filesystem::path> creature_file;
+    if (cli.has("creature")) creature_file = cli.required_text("creature");
+    rigged = rig::bind_creature(assets::load_gltf(cli.required_text("model")), creature_file);
+    if (cli.has("explain")) (cli.has("json") ? std::cerr : out) << rig::explain(rigged->rig);
+  } else if (cli.has("explain")) {
+    throw cli::UsageError("--explain explains a --model's binding");
+  }
+  const anim::CreatureHandle creature = rigged ? rigged->creature : creature_from_args(cli);
+  const float course_scale = rigged ? rig::size_scale(rigged->rig) : 1.0f;
   const int legs = creature->config.leg_count;
   const std::string terrain_name = cli.text("terrain", "flat");
   if (terrain_name != "flat" && terrain_name != "hills" && terrain_name != "steps" &&
@@ -106,8 +147,9 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
     autopilot.emplace(game::demo_course());
     for (const game::Waypoint& w : autopilot->course()) demo_points.push_back(w.position);
   }
-  const WalkPath path =
-      shape == PathShape::kDemo ? WalkPath(demo_points) : WalkPath(shape, config.walk_speed);
+  const WalkPath path = shape == PathShape::kDemo
+                            ? WalkPath(demo_points)
+                            : WalkPath(shape, config.walk_speed, course_scale);
   const PathSample start = shape == PathShape::kDemo
                                ? PathSample{game::demo_start(), game::demo_start_yaw()}
                                : path.sample(0.0f);
@@ -147,6 +189,31 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   std::uint64_t total_leg_steps = 0;
   for (const anim::LegFix& leg : spider.legs()) total_leg_steps += leg.step_count;
 
+  // For --model walks: the target covered the whole course (one lap of a loop) and the body kept
+  // to it within a leg length, and on the line ended within two step thresholds of its end.
+  std::optional<bool> course_finished;
+  if (autopilot) course_finished = autopilot->finished();
+  if (rigged) {
+    const float leg = rigged->rig.leg_length_mean;
+    const bool covered = static_cast<float>(seconds) * config.walk_speed >= path.course_length();
+    bool finished = covered && m.path_error_max < leg;
+    if (shape == PathShape::kLine) {
+      finished = finished &&
+                 glm::length(glm::vec2(body.x, body.z) - path.end()) < 2.0f * config.step.threshold;
+    }
+    course_finished = finished;
+  }
+  std::string rig_json;
+  if (rigged) {
+    std::ostringstream r;
+    r << ", \"rig\": {\"legs\": " << rigged->rig.legs.size() << ", \"joints_per_leg\": [";
+    for (std::size_t i = 0; i < rigged->rig.legs.size(); ++i)
+      r << (i ? ", " : "") << rigged->rig.legs[i].joints.size();
+    r << "], \"leg_length_mean\": " << json_number(rigged->rig.leg_length_mean)
+      << ", \"body_joint\": \"" << json_escape(rigged->rig.body_joint) << "\"}";
+    rig_json = r.str();
+  }
+
   if (cli.has("json")) {
     out << "{\"steps\": " << m.steps << ", \"legs\": " << legs << ", \"terrain\": \""
         << terrain_name << "\", \"path\": \"" << cli.text("path", "line")
@@ -159,11 +226,11 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
         << ", \"body_height_samples\": " << m.body_height_samples
         << ", \"foot_penetration_max\": " << json_number(m.foot_penetration_max)
         << ", \"path_error_max\": " << json_number(m.path_error_max) << ", \"course_finished\": "
-        << (autopilot ? (autopilot->finished() ? "true" : "false") : "null")
+        << (course_finished ? (*course_finished ? "true" : "false") : "null")
         << ", \"final_body\": [" << json_number(body.x) << ", " << json_number(body.y) << ", "
         << json_number(body.z) << "]"
         << ", \"state_hash\": \"" << hash.hex() << "\", \"nan\": " << (m.nan ? "true" : "false")
-        << "}\n";
+        << rig_json << "}\n";
   } else {
     out << "steps " << m.steps << "\nleg_steps " << total_leg_steps << "\nmax_planted_slide "
         << m.max_planted_slide << "\nmax_swing_fraction " << m.max_swing_fraction

@@ -46,7 +46,27 @@ PathShape path_shape_from_name(std::string_view name) {
                         ")");
 }
 
-WalkPath::WalkPath(PathShape shape, float speed) : shape_(shape), speed_(speed) {}
+WalkPath::WalkPath(PathShape shape, float speed, float scale)
+    : shape_(shape), speed_(speed), scale_(scale) {}
+
+float WalkPath::course_length() const {
+  switch (shape_) {
+    case PathShape::kLine:
+      return kLineLength * scale_;
+    case PathShape::kSquare:
+      return 8.0f * kSquareHalf * scale_;
+    case PathShape::kCircle:
+      return 2.0f * kPi * kCircleRadius * scale_;
+    case PathShape::kDemo:
+      return 0.0f;
+  }
+  return 0.0f;
+}
+
+glm::vec2 WalkPath::end() const {
+  if (shape_ == PathShape::kLine) return glm::vec2(kLineLength / 2, 0.0f) * scale_;
+  return start();
+}
 
 WalkPath::WalkPath(std::vector<glm::vec2> polyline)
     : shape_(PathShape::kDemo), polyline_(std::move(polyline)) {
@@ -54,7 +74,14 @@ WalkPath::WalkPath(std::vector<glm::vec2> polyline)
 }
 
 PathSample WalkPath::sample(float seconds) const {
-  const float s = std::max(0.0f, seconds) * speed_;
+  PathSample unit = sample_unit(seconds);
+  unit.position *= scale_;
+  return unit;
+}
+
+// The course at scale 1 (lengths in the constants above), travelled at speed_ / scale_.
+PathSample WalkPath::sample_unit(float seconds) const {
+  const float s = std::max(0.0f, seconds) * speed_ / scale_;
   switch (shape_) {
     case PathShape::kLine: {
       const float along = std::min(s, kLineLength);
@@ -82,7 +109,12 @@ PathSample WalkPath::sample(float seconds) const {
   return {};
 }
 
-float WalkPath::distance_to(const glm::vec2& p) const {
+float WalkPath::distance_to(const glm::vec2& p_scaled) const {
+  if (shape_ == PathShape::kDemo) return distance_unit(p_scaled);
+  return distance_unit(p_scaled / scale_) * scale_;
+}
+
+float WalkPath::distance_unit(const glm::vec2& p) const {
   switch (shape_) {
     case PathShape::kLine:
       return segment_distance(p, glm::vec2(-kLineLength / 2, 0), glm::vec2(kLineLength / 2, 0));

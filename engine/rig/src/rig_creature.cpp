@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <sstream>
 #include <utility>
 
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 #include <nlohmann/json.hpp>
 
 #include "skitter/anim/creature_file.hpp"
@@ -26,18 +28,52 @@ anim::SpiderConfig derive_config(const BoundRig& rig) {
   float radius = 0.25f * rig.leg_length_mean;
   for (std::size_t i = 0; i < rig.legs.size(); ++i) {
     config.legs[i] = rig.legs[i].layout;
+    // Feet stand on the ground at rest, also a leaf that the bind pose holds a little above it.
+    config.legs[i].home_local.y = -rig.rest_height;
     const glm::vec3 h = rig.legs[i].layout.hip_local;
     radius = std::max(radius, glm::length(glm::vec3(h.x, 0.0f, h.z)));
   }
   config.body_radius = radius;
   config.rest_height = rig.rest_height;
   anim::StepSettings& step = config.step;
-  step.threshold *= s;
+  // Room to step: a planted foot ends up about 1.3 step thresholds from its home point (the
+  // threshold plus the landing lead) while the leg must stay within 90% of where it overreaches.
+  // Rigs stand with far straighter legs than the spider (a mammal's are nearly straight), so the
+  // body crouches (at most half its bind height) until every leg has room for at least half the
+  // scaled threshold, and the threshold shrinks to the room there is.
+  const float scaled_threshold = step.threshold * s;
+  constexpr float kTravel = 1.3f;
+  const float limit = 0.9f * step.overreach_fraction;
+  auto room = [&](float crouch) {
+    float least = std::numeric_limits<float>::infinity();
+    for (int i = 0; i < config.leg_count; ++i) {
+      const anim::LegLayout& leg = config.legs[static_cast<std::size_t>(i)];
+      const glm::vec3 d = leg.home_local + glm::vec3(0.0f, crouch, 0.0f) - leg.hip_local;
+      const float r = limit * leg.reach();
+      const float horizontal = glm::length(glm::vec2(d.x, d.z));
+      const float m = d.y * d.y < r * r ? std::sqrt(r * r - d.y * d.y) - horizontal : -r;
+      least = std::min(least, m);
+    }
+    return least / kTravel;
+  };
+  float crouch = 0.0f;
+  const float max_crouch = 0.5f * rig.rest_height;
+  while (room(crouch) < 0.5f * scaled_threshold && crouch < max_crouch) {
+    crouch = std::min(max_crouch, crouch + 0.01f * rig.rest_height);
+  }
+  if (!(room(crouch) > 0.1f * scaled_threshold)) {
+    throw RigBindError(rig.model, "the legs are too straight to step (no room within their reach "
+                                  "even with the body lowered by half)");
+  }
+  for (int i = 0; i < config.leg_count; ++i)
+    config.legs[static_cast<std::size_t>(i)].home_local.y += crouch;
+  config.rest_height -= crouch;
+  step.threshold = std::min(scaled_threshold, room(crouch));
   step.height *= s;
   step.speed_for_half_duration *= s;
   step.cast_up *= s;
   step.cast_down *= s;
-  config.gait.rest_tolerance *= s;
+  config.gait.rest_tolerance = std::min(config.gait.rest_tolerance * s, 0.5f * step.threshold);
   config.gait.rest_speed *= s;
   config.walk_speed *= s;
   config.run_speed *= s;
