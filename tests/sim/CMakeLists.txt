@@ -4,8 +4,11 @@ skitter_add_test(skitter_sim_tests
     sim_outputs_test.cpp
     response_command_test.cpp
     walk_command_test.cpp
+    walk_model_test.cpp
     walk_path_test.cpp
   DEPENDS skitter_sim_lib)
 add_dependencies(skitter_sim_tests skitter-sim)
 target_compile_definitions(skitter_sim_tests PRIVATE
-  SKITTER_CREATURES_DIR="${PROJECT_SOURCE_DIR}/assets/creatures")
+  SKITTER_CREATURES_DIR="${PROJECT_SOURCE_DIR}/assets/creatures"
+  SKITTER_RIGS_DIR="${PROJECT_SOURCE_DIR}/assets/rigs"
+  SKITTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,109 @@
+// `skitter-sim walk --model`: each Blender rig and Fox.glb walk the hills on their solved legs,
+// with the bars relative to their mean leg length, and models that cannot be bound exit 3.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "sim_runner.hpp"
+
+namespace {
+
+using skitter::sim::testing::json_field;
+using skitter::sim::testing::run_sim;
+using skitter::sim::testing::RunResult;
+
+const std::string kRigs = SKITTER_RIGS_DIR;
+const std::string kFox = std::string(SKITTER_SHARED_DIR) + "/testdata/models/Fox.glb";
+
+double number(const std::string& json, const std::string& key) {
+  const std::string text = json_field(json, key);
+  EXPECT_FALSE(text.empty()) << "missing " << key << " in " << json;
+  return std::strtod(text.c_str(), nullptr);
+}
+
+struct ModelCase {
+  std::string file;
+  int legs;
+  std::string joints_per_leg;
+  std::string body_joint;
+};
+
+void PrintTo(const ModelCase& c, std::ostream* os) {
+  *os << c.file;
+}
+
+class WalkModel : public ::testing::TestWithParam<ModelCase> {};
+
+TEST_P(WalkModel, WalksTheHillsWithinTheBars) {
+  const ModelCase c = GetParam();
+  for (const char* path : {"line", "circle"}) {
+    const RunResult r = run_sim("walk --model " + c.file + " --terrain hills --path " + path +
+                                " --seconds 40 --hz 60 --seed 3 --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(json_field(r.out, "nan"), "false");
+    EXPECT_NE(r.out.find("\"rig\": {\"legs\": " + std::to_string(c.legs) +
+                         ", \"joints_per_leg\": [" + c.joints_per_leg + "]"),
+              std::string::npos)
+        << r.out;
+    EXPECT_EQ(json_field(r.out, "body_joint"), "\"" + c.body_joint + "\"");
+    const double leg = number(r.out, "leg_length_mean");
+    ASSERT_GT(leg, 0.0);
+    EXPECT_EQ(json_field(r.out, "course_finished"), "true") << path << ": " << r.out;
+    EXPECT_LE(number(r.out, "max_planted_slide"), 0.01 * leg) << path << ": " << r.out;
+    EXPECT_EQ(number(r.out, "adjacent_swing_overlaps"), 0.0) << path << ": " << r.out;
+    EXPECT_LE(number(r.out, "foot_penetration_max"), 0.02 * leg) << path << ": " << r.out;
+    EXPECT_GT(number(r.out, "leg_steps"), 0.0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Models, WalkModel,
+    ::testing::Values(ModelCase{kRigs + "/hexapod_cm.glb", 6, "3, 3, 3, 3, 3, 3", "Thorax"},
+                      ModelCase{kRigs + "/quadruped_tail.glb", 4, "4, 4, 4, 4", "body"},
+                      ModelCase{kRigs + "/octopod_ik.glb", 8, "4, 4, 4, 4, 4, 4, 4, 4", "body"},
+                      ModelCase{kFox, 4, "3, 3, 4, 4", "b_Hip"}));
+
+TEST(WalkModel, ExplainSaysWhatWasBound) {
+  const RunResult r = run_sim("walk --model " + kRigs +
+                              "/octopod_ik.glb --terrain flat --path line --seconds 1 --explain");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("body joint: body"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("L1_femur, L1_tibia, L1_tarsus, L1_tip"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ignored (no vertex weighted to them): root, IK_L1"), std::string::npos);
+}
+
+TEST(WalkModel, TheCourseScalesWithTheCreature) {
+  // The hexapod's legs are about a quarter of the spider's: its line is as much shorter, so after
+  // the same time it stands at the same fraction of its course.
+  const RunResult r = run_sim("walk --model " + kRigs +
+                              "/hexapod_cm.glb --terrain flat --path line --seconds 5 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const double scale = number(r.out, "leg_length_mean") / 0.76;
+  const std::string body = json_field(r.out, "final_body");
+  const double x = std::strtod(body.c_str() + 1, nullptr);
+  // Target at -12 s + 0.8 s * 5 s; the body trails by the ramp lag 0.8 s / (2 pi).
+  EXPECT_NEAR(x, scale * (-12.0 + 4.0 - 0.8 / (2 * 3.14159265358979)), 0.05 * scale);
+}
+
+TEST(WalkModel, ModelsThatCannotBeBoundExit3) {
+  // A missing file (the loader's error) and a glTF with no skin (the fuzz seed triangle).
+  const RunResult missing = run_sim("walk --model /nonexistent.glb --seconds 1 --json");
+  EXPECT_EQ(missing.exit_code, 3) << missing.err;
+  const std::string triangle =
+      std::string(SKITTER_SOURCE_DIR) + "/tests/assets/fuzz/seeds/triangle.gltf";
+  const RunResult unskinned = run_sim("walk --model " + triangle + " --seconds 1 --json");
+  EXPECT_EQ(unskinned.exit_code, 3) << unskinned.err;
+  EXPECT_NE(unskinned.err.find("triangle.gltf: cannot bind a creature: no skin"), std::string::npos)
+      << unskinned.err;
+  EXPECT_TRUE(unskinned.out.empty());
+}
+
+TEST(WalkModel, BadCombinationsAreUsageErrors) {
+  EXPECT_EQ(run_sim("walk --model " + kFox + " --legs 6 --seconds 1").exit_code, 2);
+  EXPECT_EQ(run_sim("walk --model " + kFox + " --path demo --seconds 1").exit_code, 2);
+  EXPECT_EQ(run_sim("walk --legs 4 --explain --seconds 1").exit_code, 2);
+}
+
+}  // namespace
