@@ -465,7 +465,9 @@ BoundRig bind_rig(const assets::Model& model, const anim::RigBinding& names) {
           sk.at(c.joints.back()).y - rig.ground_y,
           sk.lowest_vertex[static_cast<std::size_t>(c.joints.back())] - rig.lowest_skinned_y);
       std::string reason;
-      if (c.joints.size() < 3) {
+      if (c.joints.size() == 1) {
+        reason = "a single joint, no bone (a leg needs 2 or more bones)";
+      } else if (c.joints.size() < 3) {
         reason = "only " + std::to_string(c.joints.size() - 1) + " bone" +
                  (c.joints.size() == 2 ? "" : "s") + " (a leg needs 2 or more)";
       } else if (drop(c) < kMinDrop * c.length) {

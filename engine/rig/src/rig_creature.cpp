@@ -62,8 +62,9 @@ anim::SpiderConfig derive_config(const BoundRig& rig) {
     crouch = std::min(max_crouch, crouch + 0.01f * rig.rest_height);
   }
   if (!(room(crouch) > 0.1f * scaled_threshold)) {
-    throw RigBindError(rig.model, "the legs are too straight to step (no room within their reach "
-                                  "even with the body lowered by half)");
+    throw RigBindError(rig.model,
+                       "the legs are too straight to step (no room within their reach "
+                       "even with the body lowered by half)");
   }
   for (int i = 0; i < config.leg_count; ++i)
     config.legs[static_cast<std::size_t>(i)].home_local.y += crouch;
