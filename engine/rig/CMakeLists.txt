@@ -7,12 +7,14 @@ skitter_add_module(rig
     src/glob.cpp
     src/rig_bind_error.cpp
     src/rig_binding.cpp
+    src/retarget.cpp
     src/rig_creature.cpp
   HEADERS
     include/skitter/rig.hpp
     include/skitter/rig/glob.hpp
     include/skitter/rig/rig_bind_error.hpp
     include/skitter/rig/rig_binding.hpp
+    include/skitter/rig/retarget.hpp
     include/skitter/rig/rig_creature.hpp
   PACKAGES glm
   DEPENDS skitter::anim skitter::assets glm::glm)

@@ -3,6 +3,7 @@ find_package(TinyGLTF REQUIRED)
 skitter_add_test(skitter_rig_tests
   SOURCES
     glob_test.cpp
+    retarget_test.cpp
     rig_binding_test.cpp
     rig_creature_test.cpp
   DEPENDS skitter::rig)
