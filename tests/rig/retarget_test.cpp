@@ -129,6 +129,11 @@ TEST(Retarget, ABoneTurnedBy90DegreesKeepsItsTwist) {
   EXPECT_NEAR(std::abs(r.pose().local[2].rotation.w), 1.0f, 1e-6f);
   expect_near(world_position(r, 2), {1, 1, 1}, 1e-6f, "knee");
   expect_near(world_position(r, 3), {1, 0, 1}, 1e-6f, "foot");
+  // The leaf (the foot) keeps its bind orientation relative to the (unturned) body: world
+  // rotation twist, so its local rotation undoes the hip's turn.
+  const glm::quat foot_world = hip * r.pose().local[2].rotation * r.pose().local[3].rotation;
+  EXPECT_NEAR(std::abs(glm::dot(foot_world, glm::angleAxis(kHalfPi, glm::vec3(1, 0, 0)))), 1.0f,
+              1e-6f);
   // The unbound tail keeps its bind pose.
   EXPECT_NEAR(std::abs(glm::dot(r.pose().local[4].rotation, t.model.nodes[4].trs.rotation)), 1.0f,
               1e-6f);

@@ -57,6 +57,7 @@ Retargeter::Retargeter(const assets::Model& model, const BoundRig& rig)
   for (std::size_t l = 0; l < rig.legs.size(); ++l) {
     const BoundLeg& leg = rig.legs[l];
     for (const int node : leg.nodes) in_leg[static_cast<std::size_t>(node)] = true;
+    driven_[static_cast<std::size_t>(leg.nodes.back())].level = true;
     Driven& first = driven_[static_cast<std::size_t>(leg.nodes.front())];
     first.place = true;
     first.leg = static_cast<int>(l);
@@ -84,14 +85,14 @@ Retargeter::Retargeter(const assets::Model& model, const BoundRig& rig)
   }
   for (const int i : order) {
     const Driven& d = driven_[static_cast<std::size_t>(i)];
-    if (!d.anchor && d.solved < 0 && !d.place) continue;
+    if (!d.anchor && !d.level && d.solved < 0 && !d.place) continue;
     const assets::Node& node = model.nodes[static_cast<std::size_t>(i)];
     if (node.has_matrix) {
       throw RigBindError(model.source_name, "the joint \"" + node.name +
                                                 "\" has a matrix transform, which glTF cannot "
                                                 "animate (give it translation/rotation/scale)");
     }
-    if (d.anchor || d.solved >= 0) rotated_.push_back(i);
+    if (d.anchor || d.level || d.solved >= 0) rotated_.push_back(i);
     if (d.anchor || d.place) translated_.push_back(i);
   }
 }
@@ -111,7 +112,7 @@ void Retargeter::apply(const anim::CreaturePose& pose) {
         p >= 0 ? global_rotation_[static_cast<std::size_t>(p)] : identity;
     const Driven& d = driven_[k];
     assets::Trs& local = pose_.local[k];
-    if (d.anchor) {
+    if (d.anchor || d.level) {
       local.rotation =
           glm::normalize(glm::conjugate(parent_rotation) * r * bind_global_rotation_[k]);
     } else if (d.solved >= 0) {

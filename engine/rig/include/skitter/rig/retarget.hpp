@@ -15,6 +15,9 @@
 ///     bind rotation relative to the bone above, so the merged run turns rigidly and keeps its
 ///     bind bends, with its solved end exactly on the solved joint. A leg's first joint is also
 ///     placed where the solver put the hip (this matters for legs that are separate roots);
+///   - a leg's leaf joint (the foot or hand, which has no solved bone below it) keeps its bind
+///     orientation relative to the body instead of swinging with the shin: a paw skinned to it
+///     then stays level and put while the leg is planted, as the solved tip does;
 ///   - every other node keeps its bind pose (idle clips are not played: a clip would move the
 ///     body and legs the solver owns and fight it).
 /// Only rotation and translation are written; scales stay as bound.
@@ -57,6 +60,7 @@ class Retargeter {
  private:
   struct Driven {
     bool anchor = false;  ///< follows the body rigidly
+    bool level = false;   ///< a leg's leaf: turns with the body only
     bool place = false;   ///< a leg's first joint: translated onto the solved hip
     int leg = -1;
     int solved = -1;        ///< >= 0: the bone from this solved joint to the next turns
