@@ -3,6 +3,7 @@ add_library(skitter_sim_lib STATIC
   creature_args.cpp
   crowd_command.cpp
   response_command.cpp
+  skinned_feet.cpp
   svg_plot.cpp
   walk_command.cpp
   walk_metrics.cpp

@@ -16,9 +16,10 @@ inline constexpr const char* kUsage =
     "       skitter-sim walk [--legs 4|6|8 | --creature FILE] --terrain flat|hills|steps|world\n"
     "                        --path line|square|circle|demo --seconds S --hz H --seed K --json\n"
     "                        [--trace FILE.csv]\n"
-    "       skitter-sim walk --model FILE.glb [--creature FILE] [--explain] ... (the rigged "
-    "model's\n"
-    "                        procedural legs; the course scales with its leg length)\n"
+    "       skitter-sim walk --model FILE.glb [--creature FILE] [--explain] [--export-gltf "
+    "OUT.glb]\n"
+    "                        ... (the rigged model's procedural legs; the course scales with its\n"
+    "                        leg length; --export-gltf bakes the walk as the clip skitter_walk)\n"
     "       (world is the game's ground, demo the game's course steered by its autopilot)\n"
     "       skitter-sim crowd --count N [--legs 4|6|8 | --creature FILE] --seconds S --hz H\n"
     "                         [--threads T] [--terrain hills|world] [--seed K] --json\n";

@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "creature_args.hpp"
 #include "json_number.hpp"
+#include "skinned_feet.hpp"
 #include "skitter/anim/spider.hpp"
 #include "skitter/assets/gltf_loader.hpp"
 #include "skitter/cli/args.hpp"
@@ -23,7 +24,9 @@
 #include "skitter/core/state_hash.hpp"
 #include "skitter/physics/mesh_collider.hpp"
 #include "skitter/physics/terrain.hpp"
+#include "skitter/rig/retarget.hpp"
 #include "skitter/rig/rig_creature.hpp"
+#include "skitter/rig/walk_bake.hpp"
 #include "walk_metrics.hpp"
 #include "walk_path.hpp"
 #include "world_geometry.hpp"
@@ -85,14 +88,16 @@ void write_trace_row(std::ostream& trace, double t, const anim::Spider& spider) 
 }  // namespace
 
 int run_walk(const std::vector<std::string>& args, std::ostream& out) {
-  const cli::Args cli(
-      args, {"legs", "creature", "model", "terrain", "path", "seconds", "hz", "seed", "trace"},
-      {"json", "explain"});
+  const cli::Args cli(args,
+                      {"legs", "creature", "model", "terrain", "path", "seconds", "hz", "seed",
+                       "trace", "export-gltf"},
+                      {"json", "explain"});
   if (cli.help()) {
     out << kUsage;
     return 0;
   }
   // --model: the bound rig's procedural legs walk, and the course scales with its size.
+  std::optional<assets::Model> model;
   std::optional<rig::RigCreature> rigged;
   if (cli.has("model")) {
     if (cli.has("legs")) throw cli::UsageError("give --legs or --model, not both");
@@ -103,10 +108,13 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
     }
     std::optional<std::filesystem::path> creature_file;
     if (cli.has("creature")) creature_file = cli.required_text("creature");
-    rigged = rig::bind_creature(assets::load_gltf(cli.required_text("model")), creature_file);
+    model = assets::load_gltf(cli.required_text("model"));
+    rigged = rig::bind_creature(*model, creature_file);
     if (cli.has("explain")) (cli.has("json") ? std::cerr : out) << rig::explain(rigged->rig);
   } else if (cli.has("explain")) {
     throw cli::UsageError("--explain explains a --model's binding");
+  } else if (cli.has("export-gltf")) {
+    throw cli::UsageError("--export-gltf bakes a --model's walk");
   }
   const anim::CreatureHandle creature = rigged ? rigged->creature : creature_from_args(cli);
   const float course_scale = rigged ? rig::size_scale(rigged->rig) : 1.0f;
@@ -133,6 +141,8 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
     trace_file.emplace(cli.required_text("trace"));
     trace_file->stream() << std::setprecision(9);
   }
+  std::optional<core::AtomicFile> bake_file;
+  if (cli.has("export-gltf")) bake_file.emplace(cli.required_text("export-gltf"));
 
   const auto useed = static_cast<std::uint64_t>(seed);
   const physics::MeshCollider ground =
@@ -156,6 +166,20 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   anim::Spider spider(creature, ground, glm::vec3(start.position.x, 0.0f, start.position.y),
                       start.heading);
   WalkMetricsRecorder recorder(spider, ground);
+  // --model: the solved pose drives the rig's joints every step (rig/retarget.hpp); the skinned
+  // foot tips are measured, and with --export-gltf every step becomes a key of the bake.
+  std::optional<rig::Retargeter> retargeter;
+  std::optional<SkinnedFeetRecorder> skinned_feet;
+  std::optional<rig::WalkClip> clip;
+  if (rigged) {
+    retargeter.emplace(*model, rigged->rig);
+    retargeter->apply(spider.pose());
+    skinned_feet.emplace(*model, rigged->rig, spider, *retargeter);
+    if (bake_file) {
+      clip.emplace(*retargeter, static_cast<std::size_t>(total_steps) + 1);
+      clip->record(*retargeter, 0.0f);
+    }
+  }
 
   const double step_seconds = 1.0 / hz;
   const float dt = static_cast<float>(step_seconds);
@@ -178,9 +202,20 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
     spider.step(dt);
     const glm::vec3 body = spider.pose().body_position;
     recorder.record(spider, path.distance_to(glm::vec2(body.x, body.z)));
+    if (retargeter) {
+      retargeter->apply(spider.pose());
+      skinned_feet->record(spider, *retargeter);
+      if (clip) clip->record(*retargeter, static_cast<float>(t));
+    }
     if (trace_file) write_trace_row(trace_file->stream(), t, spider);
   }
   if (trace_file) trace_file->commit();
+  if (bake_file) {
+    const std::vector<std::uint8_t> glb = rig::bake_walk_glb(cli.required_text("model"), *clip);
+    bake_file->stream().write(reinterpret_cast<const char*>(glb.data()),
+                              static_cast<std::streamsize>(glb.size()));
+    bake_file->commit();
+  }
 
   core::StateHash hash;
   spider.hash_state(hash);
@@ -210,7 +245,9 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
     for (std::size_t i = 0; i < rigged->rig.legs.size(); ++i)
       r << (i ? ", " : "") << rigged->rig.legs[i].joints.size();
     r << "], \"leg_length_mean\": " << json_number(rigged->rig.leg_length_mean)
-      << ", \"body_joint\": \"" << json_escape(rigged->rig.body_joint) << "\"}";
+      << ", \"body_joint\": \"" << json_escape(rigged->rig.body_joint) << "\""
+      << ", \"max_skinned_planted_slide\": " << json_number(skinned_feet->max_planted_slide())
+      << "}";
     rig_json = r.str();
   }
 
