@@ -31,6 +31,28 @@ if(SKITTER_NODE)
             ${PROJECT_SOURCE_DIR}/assets/rigs/quadruped_tail.glb
             ${PROJECT_SOURCE_DIR}/assets/rigs/octopod_ik.glb)
   set_tests_properties(blender_rigs_gltf_validator PROPERTIES SKIP_RETURN_CODE 77)
+  # Walk bakes (skitter-sim walk --model ... --export-gltf) of each rig and Fox: 4 s over the hills.
+  set(bakes "")
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/rig_bakes)
+  foreach(model IN ITEMS assets/rigs/hexapod_cm.glb assets/rigs/quadruped_tail.glb
+                         assets/rigs/octopod_ik.glb ${SKITTER_SHARED_DIR}/testdata/models/Fox.glb)
+    get_filename_component(stem ${model} NAME_WE)
+    set(bake ${CMAKE_BINARY_DIR}/rig_bakes/${stem}_walk.glb)
+    if(NOT IS_ABSOLUTE ${model})
+      set(model ${PROJECT_SOURCE_DIR}/${model})
+    endif()
+    add_test(NAME rig_bake_${stem}
+      COMMAND $<TARGET_FILE:skitter-sim> walk --model ${model} --terrain hills --path circle
+              --seconds 4 --hz 60 --seed 3 --json --export-gltf ${bake})
+    set_tests_properties(rig_bake_${stem} PROPERTIES FIXTURES_SETUP rig_bakes)
+    list(APPEND bakes ${bake})
+  endforeach()
+  add_test(NAME rig_bakes_gltf_validator
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_validator.sh ${SKITTER_NODE}
+            ${CMAKE_BINARY_DIR}/npm/node_modules ${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.mjs
+            ${bakes})
+  set_tests_properties(rig_bakes_gltf_validator PROPERTIES SKIP_RETURN_CODE 77
+    FIXTURES_REQUIRED rig_bakes)
 else()
   message(STATUS "node not found: the glTF-Validator tests of the spider assets and rigs are not registered")
 endif()

@@ -6,6 +6,7 @@ skitter_add_test(skitter_rig_tests
     retarget_test.cpp
     rig_binding_test.cpp
     rig_creature_test.cpp
+    walk_bake_test.cpp
   DEPENDS skitter::rig)
 # The Blender-made rigs and their expected bindings (read with nlohmann/json, which TinyGLTF brings).
 target_compile_definitions(skitter_rig_tests PRIVATE

@@ -7,7 +7,8 @@ skitter_add_test(skitter_sim_tests
     walk_model_test.cpp
     walk_path_test.cpp
   DEPENDS skitter_sim_lib)
-add_dependencies(skitter_sim_tests skitter-sim)
+# skitter-view plays the walk bakes back.
+add_dependencies(skitter_sim_tests skitter-sim skitter-view)
 target_compile_definitions(skitter_sim_tests PRIVATE
   SKITTER_CREATURES_DIR="${PROJECT_SOURCE_DIR}/assets/creatures"
   SKITTER_RIGS_DIR="${PROJECT_SOURCE_DIR}/assets/rigs"

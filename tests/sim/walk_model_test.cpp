@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 
 #include "sim_runner.hpp"
@@ -13,6 +14,7 @@ namespace {
 using skitter::sim::testing::json_field;
 using skitter::sim::testing::run_sim;
 using skitter::sim::testing::RunResult;
+using skitter::sim::testing::temp_path;
 
 const std::string kRigs = SKITTER_RIGS_DIR;
 const std::string kFox = std::string(SKITTER_SHARED_DIR) + "/testdata/models/Fox.glb";
@@ -52,6 +54,8 @@ TEST_P(WalkModel, WalksTheHillsWithinTheBars) {
     ASSERT_GT(leg, 0.0);
     EXPECT_EQ(json_field(r.out, "course_finished"), "true") << path << ": " << r.out;
     EXPECT_LE(number(r.out, "max_planted_slide"), 0.01 * leg) << path << ": " << r.out;
+    // The mesh's foot tips too, skinned from the retargeted joints.
+    EXPECT_LE(number(r.out, "max_skinned_planted_slide"), 0.01 * leg) << path << ": " << r.out;
     EXPECT_EQ(number(r.out, "adjacent_swing_overlaps"), 0.0) << path << ": " << r.out;
     EXPECT_LE(number(r.out, "foot_penetration_max"), 0.02 * leg) << path << ": " << r.out;
     EXPECT_GT(number(r.out, "leg_steps"), 0.0);
@@ -104,6 +108,35 @@ TEST(WalkModel, BadCombinationsAreUsageErrors) {
   EXPECT_EQ(run_sim("walk --model " + kFox + " --legs 6 --seconds 1").exit_code, 2);
   EXPECT_EQ(run_sim("walk --model " + kFox + " --path demo --seconds 1").exit_code, 2);
   EXPECT_EQ(run_sim("walk --legs 4 --explain --seconds 1").exit_code, 2);
+  EXPECT_EQ(run_sim("walk --legs 4 --seconds 1 --export-gltf " + temp_path("x.glb")).exit_code, 2);
+}
+
+TEST(WalkModel, ExportGltfBakesAWalkThatSkitterViewPlays) {
+  const std::string out = temp_path("fox_walk.glb");
+  std::filesystem::remove(out);
+  const RunResult r = run_sim("walk --model " + kFox +
+                              " --terrain hills --path circle --seconds 3 --hz 60 --seed 3 --json "
+                              "--export-gltf '" +
+                              out + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_TRUE(std::filesystem::is_regular_file(out));
+  // skitter-view plays the first clip, which is the bake's skitter_walk.
+  const std::string png = temp_path("fox_walk.png");
+  std::filesystem::remove(png);
+  const RunResult view = skitter::testing::run_tool(
+      "skitter-view", "'" + out + "' --time 1.0 --size 96x64 --out '" + png + "'");
+  EXPECT_EQ(view.exit_code, 0) << view.err;
+  EXPECT_TRUE(std::filesystem::is_regular_file(png));
+  std::filesystem::remove(out);
+  std::filesystem::remove(png);
+}
+
+TEST(WalkModel, AnUnwritableBakeExits1BeforeWalking) {
+  const RunResult r = run_sim("walk --model " + kFox +
+                              " --seconds 1 --json --export-gltf /nonexistent/dir/out.glb");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("cannot write /nonexistent/dir/out.glb"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
 }  // namespace
