@@ -3,7 +3,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iomanip>
+#include <iostream>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -12,7 +14,9 @@
 #include "commands.hpp"
 #include "creature_args.hpp"
 #include "json_number.hpp"
+#include "skinned_feet.hpp"
 #include "skitter/anim/spider.hpp"
+#include "skitter/assets/gltf_loader.hpp"
 #include "skitter/cli/args.hpp"
 #include "skitter/cli/limits.hpp"
 #include "skitter/core/atomic_file.hpp"
@@ -20,6 +24,9 @@
 #include "skitter/core/state_hash.hpp"
 #include "skitter/physics/mesh_collider.hpp"
 #include "skitter/physics/terrain.hpp"
+#include "skitter/rig/retarget.hpp"
+#include "skitter/rig/rig_creature.hpp"
+#include "skitter/rig/walk_bake.hpp"
 #include "walk_metrics.hpp"
 #include "walk_path.hpp"
 #include "world_geometry.hpp"
@@ -32,6 +39,25 @@ constexpr float kPi = 3.14159265358979323846f;
 
 // The heading change from `from` to `to`, wrapped into [-pi, pi), so an unwrapped yaw can follow
 // a heading that jumps across +-pi.
+// A string for a JSON report: quotes, backslashes and control bytes escaped.
+std::string json_escape(const std::string& text) {
+  std::string out;
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (c < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+
 float heading_delta(float from, float to) {
   float d = std::fmod(to - from + kPi, 2.0f * kPi);
   if (d < 0.0f) d += 2.0f * kPi;
@@ -62,13 +88,36 @@ void write_trace_row(std::ostream& trace, double t, const anim::Spider& spider) 
 }  // namespace
 
 int run_walk(const std::vector<std::string>& args, std::ostream& out) {
-  const cli::Args cli(
-      args, {"legs", "creature", "terrain", "path", "seconds", "hz", "seed", "trace"}, {"json"});
+  const cli::Args cli(args,
+                      {"legs", "creature", "model", "terrain", "path", "seconds", "hz", "seed",
+                       "trace", "export-gltf"},
+                      {"json", "explain"});
   if (cli.help()) {
     out << kUsage;
     return 0;
   }
-  const anim::CreatureHandle creature = creature_from_args(cli);
+  // --model: the bound rig's procedural legs walk, and the course scales with its size.
+  std::optional<assets::Model> model;
+  std::optional<rig::RigCreature> rigged;
+  if (cli.has("model")) {
+    if (cli.has("legs")) throw cli::UsageError("give --legs or --model, not both");
+    if (cli.text("path", "line") == "demo") {
+      throw cli::UsageError(
+          "--path demo is the game's course in metres; use line, square or "
+          "circle with --model (they scale with the creature)");
+    }
+    std::optional<std::filesystem::path> creature_file;
+    if (cli.has("creature")) creature_file = cli.required_text("creature");
+    model = assets::load_gltf(cli.required_text("model"));
+    rigged = rig::bind_creature(*model, creature_file);
+    if (cli.has("explain")) (cli.has("json") ? std::cerr : out) << rig::explain(rigged->rig);
+  } else if (cli.has("explain")) {
+    throw cli::UsageError("--explain explains a --model's binding");
+  } else if (cli.has("export-gltf")) {
+    throw cli::UsageError("--export-gltf bakes a --model's walk");
+  }
+  const anim::CreatureHandle creature = rigged ? rigged->creature : creature_from_args(cli);
+  const float course_scale = rigged ? rig::size_scale(rigged->rig) : 1.0f;
   const int legs = creature->config.leg_count;
   const std::string terrain_name = cli.text("terrain", "flat");
   if (terrain_name != "flat" && terrain_name != "hills" && terrain_name != "steps" &&
@@ -92,6 +141,8 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
     trace_file.emplace(cli.required_text("trace"));
     trace_file->stream() << std::setprecision(9);
   }
+  std::optional<core::AtomicFile> bake_file;
+  if (cli.has("export-gltf")) bake_file.emplace(cli.required_text("export-gltf"));
 
   const auto useed = static_cast<std::uint64_t>(seed);
   const physics::MeshCollider ground =
@@ -106,14 +157,29 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
     autopilot.emplace(game::demo_course());
     for (const game::Waypoint& w : autopilot->course()) demo_points.push_back(w.position);
   }
-  const WalkPath path =
-      shape == PathShape::kDemo ? WalkPath(demo_points) : WalkPath(shape, config.walk_speed);
+  const WalkPath path = shape == PathShape::kDemo
+                            ? WalkPath(demo_points)
+                            : WalkPath(shape, config.walk_speed, course_scale);
   const PathSample start = shape == PathShape::kDemo
                                ? PathSample{game::demo_start(), game::demo_start_yaw()}
                                : path.sample(0.0f);
   anim::Spider spider(creature, ground, glm::vec3(start.position.x, 0.0f, start.position.y),
                       start.heading);
   WalkMetricsRecorder recorder(spider, ground);
+  // --model: the solved pose drives the rig's joints every step (rig/retarget.hpp); the skinned
+  // foot tips are measured, and with --export-gltf every step becomes a key of the bake.
+  std::optional<rig::Retargeter> retargeter;
+  std::optional<SkinnedFeetRecorder> skinned_feet;
+  std::optional<rig::WalkClip> clip;
+  if (rigged) {
+    retargeter.emplace(*model, rigged->rig);
+    retargeter->apply(spider.pose());
+    skinned_feet.emplace(*model, rigged->rig, spider, *retargeter);
+    if (bake_file) {
+      clip.emplace(*retargeter, static_cast<std::size_t>(total_steps) + 1);
+      clip->record(*retargeter, 0.0f);
+    }
+  }
 
   const double step_seconds = 1.0 / hz;
   const float dt = static_cast<float>(step_seconds);
@@ -136,9 +202,20 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
     spider.step(dt);
     const glm::vec3 body = spider.pose().body_position;
     recorder.record(spider, path.distance_to(glm::vec2(body.x, body.z)));
+    if (retargeter) {
+      retargeter->apply(spider.pose());
+      skinned_feet->record(spider, *retargeter);
+      if (clip) clip->record(*retargeter, static_cast<float>(t));
+    }
     if (trace_file) write_trace_row(trace_file->stream(), t, spider);
   }
   if (trace_file) trace_file->commit();
+  if (bake_file) {
+    const std::vector<std::uint8_t> glb = rig::bake_walk_glb(cli.required_text("model"), *clip);
+    bake_file->stream().write(reinterpret_cast<const char*>(glb.data()),
+                              static_cast<std::streamsize>(glb.size()));
+    bake_file->commit();
+  }
 
   core::StateHash hash;
   spider.hash_state(hash);
@@ -146,6 +223,33 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   const glm::vec3 body = spider.pose().body_position;
   std::uint64_t total_leg_steps = 0;
   for (const anim::LegFix& leg : spider.legs()) total_leg_steps += leg.step_count;
+
+  // For --model walks: the target covered the whole course (one lap of a loop) and the body kept
+  // to it within a leg length, and on the line ended within two step thresholds of its end.
+  std::optional<bool> course_finished;
+  if (autopilot) course_finished = autopilot->finished();
+  if (rigged) {
+    const float leg = rigged->rig.leg_length_mean;
+    const bool covered = static_cast<float>(seconds) * config.walk_speed >= path.course_length();
+    bool finished = covered && m.path_error_max < leg;
+    if (shape == PathShape::kLine) {
+      finished = finished &&
+                 glm::length(glm::vec2(body.x, body.z) - path.end()) < 2.0f * config.step.threshold;
+    }
+    course_finished = finished;
+  }
+  std::string rig_json;
+  if (rigged) {
+    std::ostringstream r;
+    r << ", \"rig\": {\"legs\": " << rigged->rig.legs.size() << ", \"joints_per_leg\": [";
+    for (std::size_t i = 0; i < rigged->rig.legs.size(); ++i)
+      r << (i ? ", " : "") << rigged->rig.legs[i].joints.size();
+    r << "], \"leg_length_mean\": " << json_number(rigged->rig.leg_length_mean)
+      << ", \"body_joint\": \"" << json_escape(rigged->rig.body_joint) << "\""
+      << ", \"max_skinned_planted_slide\": " << json_number(skinned_feet->max_planted_slide())
+      << "}";
+    rig_json = r.str();
+  }
 
   if (cli.has("json")) {
     out << "{\"steps\": " << m.steps << ", \"legs\": " << legs << ", \"terrain\": \""
@@ -159,11 +263,11 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
         << ", \"body_height_samples\": " << m.body_height_samples
         << ", \"foot_penetration_max\": " << json_number(m.foot_penetration_max)
         << ", \"path_error_max\": " << json_number(m.path_error_max) << ", \"course_finished\": "
-        << (autopilot ? (autopilot->finished() ? "true" : "false") : "null")
+        << (course_finished ? (*course_finished ? "true" : "false") : "null")
         << ", \"final_body\": [" << json_number(body.x) << ", " << json_number(body.y) << ", "
         << json_number(body.z) << "]"
         << ", \"state_hash\": \"" << hash.hex() << "\", \"nan\": " << (m.nan ? "true" : "false")
-        << "}\n";
+        << rig_json << "}\n";
   } else {
     out << "steps " << m.steps << "\nleg_steps " << total_leg_steps << "\nmax_planted_slide "
         << m.max_planted_slide << "\nmax_swing_fraction " << m.max_swing_fraction
