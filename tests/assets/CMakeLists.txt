@@ -32,14 +32,20 @@ if(SKITTER_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   get_target_property(assets_sources skitter_assets SOURCES)
   get_target_property(assets_source_dir skitter_assets SOURCE_DIR)
   list(TRANSFORM assets_sources PREPEND "${assets_source_dir}/")
+  # assets depends on core (its error type, the quoting of echoed input): instrumented too.
+  get_target_property(core_sources skitter_core SOURCES)
+  get_target_property(core_source_dir skitter_core SOURCE_DIR)
+  list(TRANSFORM core_sources PREPEND "${core_source_dir}/")
   set(bridge_dir ${PROJECT_SOURCE_DIR}/game/view)
   set(render_dir ${PROJECT_SOURCE_DIR}/engine/render)
   set(bridge_sources
     ${bridge_dir}/model_upload.cpp
     ${bridge_dir}/pose_instances.cpp
     ${render_dir}/src/mesh_data.cpp)
-  add_executable(skitter_assets_fuzz fuzz/gltf_loader_fuzz.cpp ${assets_sources} ${bridge_sources})
+  add_executable(skitter_assets_fuzz fuzz/gltf_loader_fuzz.cpp ${assets_sources} ${core_sources}
+                                    ${bridge_sources})
   target_include_directories(skitter_assets_fuzz PRIVATE ${assets_source_dir}/include
+                                                         ${core_source_dir}/include
                                                          ${bridge_dir} ${render_dir}/include)
   target_link_libraries(skitter_assets_fuzz PRIVATE glm::glm TinyGLTF::TinyGLTF ${SKITTER_STB_LIBRARY})
   target_include_directories(skitter_assets_fuzz PRIVATE ${SKITTER_STB_INCLUDE_DIR})
