@@ -11,6 +11,15 @@ glm::vec3 look_point(const glm::vec3& body, const FollowCameraSettings& s) {
 }
 }  // namespace
 
+FollowCameraSettings scaled_for_size(FollowCameraSettings settings, float scale) {
+  if (!(scale > 0.0f) || !std::isfinite(scale)) return settings;
+  settings.distance *= scale;
+  settings.min_distance *= scale;
+  settings.max_distance *= scale;
+  settings.look_height *= scale;
+  return settings;
+}
+
 FollowCamera::FollowCamera(const FollowCameraSettings& settings, const glm::vec3& body,
                            float body_yaw)
     : settings_(settings),

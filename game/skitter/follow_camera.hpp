@@ -23,6 +23,12 @@ struct FollowCameraSettings {
   anim::DynamicsParams target_dynamics{1.6f, 1.0f, 0.0f};
 };
 
+// The settings for a creature `scale` times the built-in spider's size (rig::size_scale: mean leg
+// length over 0.76 m): every length (distance, its zoom limits, the look height) is multiplied by
+// it, angles and smoothing kept, so any creature fills the frame as the spider does. A scale that
+// is not positive and finite gives the settings unchanged.
+FollowCameraSettings scaled_for_size(FollowCameraSettings settings, float scale);
+
 struct CameraView {
   glm::vec3 eye{0.0f};
   glm::vec3 target{0.0f, 0.0f, 1.0f};

@@ -101,7 +101,7 @@ int run_headless(const GameOptions& o, const std::filesystem::path& asset_dir) {
   {
     render::Renderer renderer(*device);
     GameConfig config{o.legs,     o.seed,  asset_dir, o.demo || !o.script,
-                      o.creature, o.crowd, o.threads};
+                      o.creature, o.crowd, o.threads, o.model};
     GameSession session(renderer, config);
     render::OffscreenTarget target(*device, o.width, o.height);
     render::Scene scene;
@@ -255,8 +255,8 @@ int run_windowed(const GameOptions& o, const std::filesystem::path& asset_dir) {
   }
   {
     render::Renderer renderer(*device);
-    GameSession session(
-        renderer, GameConfig{o.legs, o.seed, asset_dir, o.demo, o.creature, o.crowd, o.threads});
+    GameSession session(renderer, GameConfig{o.legs, o.seed, asset_dir, o.demo, o.creature, o.crowd,
+                                             o.threads, o.model});
     render::WindowTarget target(*device, *window);
     render::Scene scene;
     InputState input;

@@ -8,8 +8,8 @@ namespace skitter::game {
 
 GameOptions parse_game_options(const std::vector<std::string>& args) {
   const cli::Args a(args,
-                    {"frames", "size", "out-dir", "script", "legs", "seed", "assets", "creature",
-                     "crowd", "threads"},
+                    {"frames", "size", "out-dir", "script", "legs", "seed", "assets", "model",
+                     "creature", "crowd", "threads"},
                     {"headless", "demo", "validate", "overlay"});
   GameOptions o;
   if (a.help()) {
@@ -30,6 +30,10 @@ GameOptions parse_game_options(const std::vector<std::string>& args) {
   o.validate = a.has("validate");
   o.overlay = a.has("overlay");
   if (a.has("assets")) o.asset_dir = a.required_text("assets");
+  if (a.has("model")) {
+    if (a.has("legs")) throw cli::UsageError("give --legs or --model, not both");
+    o.model = a.required_text("model");
+  }
   if (a.has("creature")) o.creature = a.required_text("creature");
   o.crowd = static_cast<int>(a.integer("crowd", 0, 0, 4096));
   o.threads = static_cast<int>(a.integer("threads", 0, 0, core::WorkerPool::kMaxThreads));

@@ -2,7 +2,7 @@
 // The command line of `skitter`:
 //   skitter [--headless] [--frames N] [--size WxH] [--out-dir DIR] [--demo] [--script FILE]
 //           [--legs N] [--seed K] [--validate] [--overlay] [--assets DIR]
-//           [--creature FILE] [--crowd N] [--threads T] [--help]
+//           [--model FILE.glb] [--creature FILE] [--crowd N] [--threads T] [--help]
 
 #include <cstdint>
 #include <filesystem>
@@ -25,6 +25,7 @@ struct GameOptions {
   bool validate = false;
   bool overlay = false;  // start with the F1 overlay shown
   std::optional<std::filesystem::path> asset_dir;
+  std::optional<std::filesystem::path> model;     // a rigged glTF the player walks as
   std::optional<std::filesystem::path> creature;  // the player's creature file, watched for edits
   int crowd = 0;                                  // built-in spiders around the player, 0..4096
   int threads = 0;                                // locomotion worker threads, 0: the hardware's

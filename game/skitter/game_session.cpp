@@ -130,8 +130,10 @@ GameSession::GameSession(render::Renderer& renderer, const GameConfig& config)
   anim::add_locomotion_systems(schedule_, context_);
   if (config.demo) autopilot_.emplace(demo_course());
   const glm::vec3 start(demo_start().x, 0.0f, demo_start().y);
-  if (config_.creature_file) {
-    creature_stamp_ = stamp_creature_file();
+  if (config_.creature_file) creature_stamp_ = stamp_creature_file();
+  if (config_.model_file) {
+    load_model(start);
+  } else if (config_.creature_file) {
     const anim::CreatureHandle definition = anim::load_creature_file(*config_.creature_file);
     player_drawing_ = make_drawing(definition->config);
     player_ = anim::spawn_creature(registry_, definition, collider_, start, demo_start_yaw());
@@ -140,7 +142,8 @@ GameSession::GameSession(render::Renderer& renderer, const GameConfig& config)
     spawn_builtin(config.legs, start, demo_start_yaw());
   }
   spawn_crowd(config.crowd, pose().body_position);
-  camera_ = FollowCamera(FollowCameraSettings{}, pose().body_position, demo_start_yaw());
+  camera_ = FollowCamera(scaled_for_size(FollowCameraSettings{}, camera_scale_),
+                         pose().body_position, demo_start_yaw());
 }
 
 GameSession::~GameSession() = default;
@@ -195,6 +198,41 @@ GameSession::Drawing GameSession::make_drawing(const anim::SpiderConfig& config)
   drawing.view = generated.view.get();
   generated_.push_back(std::move(generated));
   return drawing;
+}
+
+void GameSession::load_model(const glm::vec3& start) {
+  auto bound = std::make_unique<BoundModel>();
+  bound->model = std::make_unique<assets::Model>(assets::load_gltf(*config_.model_file));
+  bound->creature =
+      std::make_unique<rig::RigCreature>(rig::bind_creature(*bound->model, config_.creature_file));
+  bound->retargeter = std::make_unique<rig::Retargeter>(*bound->model, bound->creature->rig);
+  // Props not skinned to the rig would stand at the model's origin, away from the creature.
+  bound->drawn = std::make_unique<assets::Model>(*bound->model);
+  for (assets::Node& node : bound->drawn->nodes) {
+    if (node.skin < 0) node.mesh = -1;
+  }
+  try {
+    bound->view = std::make_unique<view::ModelView>(*renderer_, *bound->drawn);
+  } catch (const view::ModelUploadError& e) {
+    throw AssetError(bound->model->source_name + ": " + e.what());
+  }
+  player_ = anim::spawn_creature(registry_, bound->creature->creature, collider_, start,
+                                 demo_start_yaw());
+  camera_scale_ = rig::size_scale(bound->creature->rig);
+  model_ = std::move(bound);
+  previous_pose_ = shown_pose_ = pose();
+}
+
+void GameSession::rebind_model() {
+  // Everything that can throw comes before the player changes.
+  auto next =
+      std::make_unique<rig::RigCreature>(rig::bind_creature(*model_->model, config_.creature_file));
+  auto retargeter = std::make_unique<rig::Retargeter>(*model_->model, next->rig);
+  const int old_legs = pose().leg_count;
+  anim::redefine_creature(registry_, player_, next->creature, collider_);
+  model_->retargeter = std::move(retargeter);
+  model_->creature = std::move(next);
+  if (pose().leg_count != old_legs) previous_pose_ = shown_pose_ = pose();
 }
 
 void GameSession::spawn_builtin(int legs, const glm::vec3& position, float yaw) {
@@ -324,12 +362,15 @@ void GameSession::poll_creature_file(double frame_seconds) {
   if (stamp == creature_stamp_) return;
   creature_stamp_ = stamp;
   try {
-    const anim::CreatureHandle definition = anim::load_creature_file(*config_.creature_file);
-    redefine_player(definition);
+    if (model_) {
+      rebind_model();  // the file is merged over the model's derived creature again
+    } else {
+      redefine_player(anim::load_creature_file(*config_.creature_file));
+    }
     creature_error_.clear();
     ++creature_reloads_;
   } catch (const std::exception& e) {
-    // CreatureFileError, or an AssetError from the mesh: the old creature stays.
+    // CreatureFileError, RigBindError, or an AssetError from the mesh: the old creature stays.
     creature_error_ = e.what();
     std::cerr << "skitter: " << creature_error_ << "\n";
   }
@@ -390,9 +431,17 @@ void GameSession::add_creature(render::Scene& scene, const Drawing& drawing,
 
 void GameSession::fill_scene(render::Scene& scene, float aspect, bool debug_lines) {
   const CameraView v = camera_.view();
-  scene.camera = render::Camera::perspective(v.eye, v.target, v.up, 0.9f, aspect, 0.05f, 120.0f);
+  // A small creature's camera comes closer than the spider's near plane allows.
+  const float near = 0.05f * std::min(1.0f, camera_scale_);
+  scene.camera = render::Camera::perspective(v.eye, v.target, v.up, 0.9f, aspect, near, 120.0f);
   world_scene_.add_to_scene(scene);
-  add_creature(scene, player_drawing_, shown_pose_);
+  if (model_) {
+    // The shown (interpolated) pose drives the model's joints; apply() allocates nothing.
+    model_->retargeter->apply(shown_pose_);
+    model_->view->add_to_scene(scene, model_->retargeter->globals());
+  } else {
+    add_creature(scene, player_drawing_, shown_pose_);
+  }
   // The crowd: the one uploaded spider, once per member with that member's joints.
   for (std::size_t k = 0; k < crowd_.size(); ++k) {
     anim::blend_poses(crowd_previous_[k], registry_.get<anim::CreaturePose>(crowd_[k]), alpha_,
@@ -434,7 +483,7 @@ Tuning GameSession::tuning() const {
 }
 
 void GameSession::apply_tuning(const Tuning& t) {
-  if (!config_.creature_file && t.legs != config_.legs) {
+  if (!config_.creature_file && !model_ && t.legs != config_.legs) {
     const glm::vec3 target = target_position();
     const float yaw = control().controller.target_yaw();
     spawn_builtin(t.legs, glm::vec3(target.x, 0.0f, target.z), yaw);

@@ -7,6 +7,14 @@
 // The player's creature is the built-in spider or a creature file (--creature), which is watched
 // while the game runs: an edit is re-applied where the creature stands; a broken one keeps the old
 // creature and its error is kept for the overlay until a good edit arrives.
+//
+// With a model (--model, a rigged glTF), the player is the creature rig::bind_creature derives
+// from it (with the creature file, if any, merged over it, and re-bound on each edit). Every frame
+// the rig::Retargeter turns the shown (interpolated) pose into the model's node pose and the model
+// is drawn skinned through ModelView. Meshes not skinned to the rig (props such as a display
+// stand) are not drawn: they would stand at the model's origin, not with the walking creature.
+// The follow camera's lengths scale with the creature's size (rig::size_scale); the crowd stays
+// built-in spiders.
 
 #include <array>
 #include <cstdint>
@@ -33,6 +41,8 @@
 #include "skitter/core/system_schedule.hpp"
 #include "skitter/core/worker_pool.hpp"
 #include "skitter/physics/mesh_collider.hpp"
+#include "skitter/rig/retarget.hpp"
+#include "skitter/rig/rig_creature.hpp"
 #include "world_geometry.hpp"
 #include "world_scene.hpp"
 
@@ -48,6 +58,7 @@ struct GameConfig {
   std::optional<std::filesystem::path> creature_file;  // the player's creature, watched
   int crowd = 0;    // built-in spiders wandering around the player, 0..kMaxCrowd
   int threads = 0;  // worker threads of the locomotion systems; 0: the hardware's
+  std::optional<std::filesystem::path> model_file;  // a rigged glTF the player walks as
 };
 
 // The spider mesh file for a leg count, in asset_dir.
@@ -78,8 +89,9 @@ bool rig_supports(const anim::SpiderConfig& config);
 class GameSession {
  public:
   // Throws AssetError when a spider asset cannot be loaded or generated, anim::CreatureFileError
-  // when the creature file cannot be used, std::invalid_argument for a crowd or thread count out
-  // of range.
+  // when the creature file cannot be used, assets::LoadError for a model file that cannot be
+  // loaded, rig::RigBindError for one that cannot be bound, std::invalid_argument for a crowd or
+  // thread count out of range.
   GameSession(render::Renderer& renderer, const GameConfig& config);
   ~GameSession();
 
@@ -118,6 +130,11 @@ class GameSession {
   // How many edits of the creature file were applied since the start.
   int creature_reloads() const { return creature_reloads_; }
 
+  // The bound model's rig, when the player walks as a model.
+  const rig::BoundRig* bound_rig() const { return model_ ? &model_->creature->rig : nullptr; }
+  // The follow camera's size factor: rig::size_scale of the model, 1 for the built-in spider.
+  float camera_scale() const { return camera_scale_; }
+
   double simulated_seconds() const { return clock_.simulated_seconds(); }
   bool demo_finished() const { return autopilot_ && autopilot_->finished(); }
 
@@ -130,6 +147,14 @@ class GameSession {
   };
   struct SpiderAsset {
     std::unique_ptr<assets::Model> model;
+    std::unique_ptr<view::ModelView> view;
+  };
+  // The player's model: bound once, drawn from a copy without its unskinned meshes.
+  struct BoundModel {
+    std::unique_ptr<assets::Model> model;  // as loaded: bound and retargeted
+    std::unique_ptr<assets::Model> drawn;  // the same without the meshes not skinned to the rig
+    std::unique_ptr<rig::RigCreature> creature;  // the retargeter points into it
+    std::unique_ptr<rig::Retargeter> retargeter;
     std::unique_ptr<view::ModelView> view;
   };
   struct CreatureStamp {
@@ -153,6 +178,8 @@ class GameSession {
   void poll_creature_file(double frame_seconds);
   CreatureStamp stamp_creature_file() const;
   void redefine_player(const anim::CreatureHandle& definition);
+  void load_model(const glm::vec3& start);
+  void rebind_model();
   void add_creature(render::Scene& scene, const Drawing& drawing, const anim::CreaturePose& pose);
 
   render::Renderer* renderer_;
@@ -174,7 +201,9 @@ class GameSession {
   std::map<int, SpiderAsset> spider_assets_;
   // Meshes generated for creature files (kept for the same reason).
   std::vector<SpiderAsset> generated_;
-  Drawing player_drawing_;
+  Drawing player_drawing_;  // unused when model_ is set
+  std::unique_ptr<BoundModel> model_;
+  float camera_scale_ = 1.0f;
   Drawing crowd_drawing_;
   std::optional<Autopilot> autopilot_;
   FollowCamera camera_;

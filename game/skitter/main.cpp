@@ -1,7 +1,7 @@
 // skitter: the game. A robot spider the player steers over uneven ground, in a window or headless.
 //   skitter [--headless] [--frames N] [--size WxH] [--out-dir DIR] [--demo] [--script FILE]
 //           [--legs N] [--seed K] [--validate] [--overlay] [--assets DIR]
-//           [--creature FILE] [--crowd N] [--threads T] [--help]
+//           [--model FILE.glb] [--creature FILE] [--crowd N] [--threads T] [--help]
 // With no display and no flags it says so and renders the demo headless.
 
 #include <cstdlib>
@@ -15,10 +15,12 @@
 #include "game_session.hpp"
 #include "input_script.hpp"
 #include "skitter/anim/creature_file.hpp"
+#include "skitter/assets/gltf_loader.hpp"
 #include "skitter/cli/args.hpp"
 #include "skitter/cli/exit_codes.hpp"
 #include "skitter/cli/tool.hpp"
 #include "skitter/core/atomic_file.hpp"
+#include "skitter/rig/rig_bind_error.hpp"
 
 namespace {
 
@@ -26,7 +28,8 @@ constexpr const char* kUsage =
     "usage: skitter [--headless] [--frames N] [--size WxH] [--out-dir DIR] [--demo] [--script "
     "FILE]\n"
     "               [--legs 4|6|8] [--seed K] [--validate] [--overlay] [--assets DIR]\n"
-    "               [--creature FILE] [--crowd 0..4096] [--threads T] [--help]\n";
+    "               [--model FILE.glb] [--creature FILE] [--crowd 0..4096] [--threads T]\n"
+    "               [--help]\n";
 
 bool have_display() {
   const char* x = std::getenv("DISPLAY");
@@ -70,6 +73,12 @@ int run(int argc, char** argv) {
     std::cerr << "skitter: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const skitter::anim::CreatureFileError& e) {
+    std::cerr << "skitter: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const skitter::rig::RigBindError& e) {  // "MODEL: cannot bind a creature: ..."
+    std::cerr << "skitter: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const skitter::assets::LoadError& e) {  // the --model file
     std::cerr << "skitter: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const skitter::core::WriteError& e) {

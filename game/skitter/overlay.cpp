@@ -82,7 +82,10 @@ void Overlay::build(GameSession& session, const OverlayStats& stats) {
                      "%.2f");
   ImGui::SliderFloat("height (m)", &t.step.height, R::kHeightMin, R::kHeightMax, "%.2f");
   ImGui::SliderFloat("duration (s)", &t.step.duration, R::kDurationMin, R::kDurationMax, "%.2f");
-  if (session.creature_file()) {
+  if (session.bound_rig()) {
+    // The model's rig decides the legs.
+    ImGui::Text("model: %s (%d legs)", session.creature().name.c_str(), session.config().leg_count);
+  } else if (session.creature_file()) {
     // The creature file decides the legs; its edits are re-applied as they are saved.
     ImGui::Text("creature: %s (%d legs)", session.creature_file()->filename().string().c_str(),
                 session.config().leg_count);
@@ -96,7 +99,7 @@ void Overlay::build(GameSession& session, const OverlayStats& stats) {
     }
   }
   Tuning clamped = clamp_tuning(t);  // Ctrl+click typing can leave a slider's range
-  if (session.creature_file()) clamped.legs = before.legs;
+  if (session.creature_file() || session.bound_rig()) clamped.legs = before.legs;
   if (clamped.body.frequency_hz != before.body.frequency_hz ||
       clamped.body.damping != before.body.damping ||
       clamped.body.response != before.body.response ||

@@ -39,5 +39,6 @@ target_include_directories(skitter_game_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/
 target_compile_definitions(skitter_game_cli_tests PRIVATE
   SKITTER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   SKITTER_RENDER_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/image_out"
-  SKITTER_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/game/skitter/scripts")
+  SKITTER_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/game/skitter/scripts"
+  SKITTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(skitter_game_cli_tests skitter)

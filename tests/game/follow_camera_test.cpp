@@ -58,5 +58,27 @@ TEST(FollowCamera, OrbitAndZoomAreClamped) {
   EXPECT_EQ(camera.pitch(), s.max_pitch);
 }
 
+// A creature of another size is framed alike: the camera's lengths scale with it, its angles stay.
+TEST(FollowCamera, SettingsScaleWithTheCreaturesSize) {
+  const FollowCameraSettings s;
+  const FollowCameraSettings half = scaled_for_size(s, 0.5f);
+  EXPECT_FLOAT_EQ(half.distance, 0.5f * s.distance);
+  EXPECT_FLOAT_EQ(half.min_distance, 0.5f * s.min_distance);
+  EXPECT_FLOAT_EQ(half.max_distance, 0.5f * s.max_distance);
+  EXPECT_FLOAT_EQ(half.look_height, 0.5f * s.look_height);
+  EXPECT_FLOAT_EQ(half.pitch, s.pitch);
+  const FollowCameraSettings big = scaled_for_size(s, 3.0f);
+  EXPECT_FLOAT_EQ(big.distance, 3.0f * s.distance);
+  // The eye keeps to the scaled distance from the scaled look point.
+  const glm::vec3 body(0, 1, 0);
+  const FollowCamera camera(big, body, 0.0f);
+  const CameraView v = camera.view();
+  EXPECT_NEAR(glm::length(v.eye - (body + glm::vec3(0, big.look_height, 0))), big.distance, 1e-4f);
+  EXPECT_NEAR(camera.distance(), 3.0f * s.distance, 1e-5f);
+  for (const float bad : {0.0f, -1.0f, std::nanf("")}) {
+    EXPECT_FLOAT_EQ(scaled_for_size(s, bad).distance, s.distance);
+  }
+}
+
 }  // namespace
 }  // namespace skitter::game

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -267,6 +268,86 @@ TEST(SkitterGame, ScriptedWindowRunWithOverlayIsValidationClean) {
                   std::string(SKITTER_SCRIPT_DIR) + "/tour.script'");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("validation: 0 errors, 0 warnings"), std::string::npos) << r.out << r.err;
+}
+
+// --model: Fox.glb walks the demo course headless, skinned on the GPU from the retargeted rig.
+class HeadlessModel : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new std::string(temp_path("model_frames"));
+    *run_ = run_tool("skitter", " --headless --frames " + std::to_string(kFrames) +
+                                    " --size 192x108 --validate --model '" + kFox +
+                                    "' --out-dir '" + *dir_ + "'");
+  }
+  static void TearDownTestSuite() { std::filesystem::remove_all(*dir_); }
+  static inline const std::string kFox =
+      std::string(SKITTER_SHARED_DIR) + "/testdata/models/Fox.glb";
+  static inline std::string* dir_ = nullptr;
+  static inline ProcessResult* run_ = new ProcessResult;
+};
+
+TEST_F(HeadlessModel, RunsCleanUnderValidation) {
+  ASSERT_EQ(run_->exit_code, 0) << run_->err;
+  EXPECT_NE(run_->out.find("validation: 0 errors, 0 warnings\n"), std::string::npos) << run_->out;
+  EXPECT_NE(run_->out.find("wrote 24 frames"), std::string::npos) << run_->out;
+  EXPECT_EQ(run_->err, "");
+}
+
+// Fox.glb is untextured: white and grey, which neither the sky, the grass nor the rocks are.
+int fox_like_pixels(const RgbaImage& image, bool centre_only) {
+  int n = 0;
+  for (std::uint32_t y = 0; y < image.height; ++y) {
+    for (std::uint32_t x = 0; x < image.width; ++x) {
+      if (centre_only && (x < image.width / 4 || x > 3 * image.width / 4 || y < image.height / 4 ||
+                          y > 3 * image.height / 4)) {
+        continue;
+      }
+      const auto p = image.at(x, y);
+      const int hi = std::max({p.r, p.g, p.b}), lo = std::min({p.r, p.g, p.b});
+      if (hi > 60 && hi - lo < 24) ++n;
+    }
+  }
+  return n;
+}
+
+TEST_F(HeadlessModel, FoxIsFramedInTheCentreAndWalks) {
+  ASSERT_EQ(run_->exit_code, 0) << run_->err;
+  const RgbaImage first = read_png(frame(*dir_, 0));
+  const RgbaImage last = read_png(frame(*dir_, kFrames - 1));
+  // Framed for its size: a visible patch, nearly all of it in the middle half of the frame.
+  for (const RgbaImage* image : {&first, &last}) {
+    const int centre = fox_like_pixels(*image, true);
+    const int all = fox_like_pixels(*image, false);
+    EXPECT_GT(centre, 100) << "the fox covers a visible patch of the frame centre";
+    EXPECT_GT(centre, all / 2) << centre << " of " << all << " in the middle";
+  }
+  int changed_middle = 0;
+  for (std::uint32_t y = first.height / 4; y < 3 * first.height / 4; ++y) {
+    for (std::uint32_t x = first.width / 4; x < 3 * first.width / 4; ++x) {
+      if (first.at(x, y) != last.at(x, y)) ++changed_middle;
+    }
+  }
+  EXPECT_GT(changed_middle, 100) << "the fox walks: its legs and the ground under it move";
+}
+
+TEST(SkitterGame, AModelThatCannotBeBoundIsOneLineAndExitCode3) {
+  const std::string out = " --out-dir '" + temp_path("unbound_out") + "'";
+  const std::string triangle =
+      std::string(SKITTER_SOURCE_DIR) + "/tests/assets/fuzz/seeds/triangle.gltf";
+  const ProcessResult r =
+      run_tool("skitter", "--headless --frames 1 --model '" + triangle + "'" + out);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("skitter: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("triangle.gltf: cannot bind a creature: no skin"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  const ProcessResult missing =
+      run_tool("skitter", "--headless --frames 1 --model /nonexistent.glb" + out);
+  EXPECT_EQ(missing.exit_code, 3) << missing.err;
+  EXPECT_NE(missing.err.find("/nonexistent.glb"), std::string::npos) << missing.err;
+  const ProcessResult both = run_tool("skitter", "--legs 6 --model /nonexistent.glb" + out);
+  EXPECT_EQ(both.exit_code, 2) << both.err;
+  EXPECT_NE(both.err.find("--model"), std::string::npos) << both.err;
 }
 
 TEST(SkitterGame, BadInputIsOneClearLineAndAnExitCodeBelow128) {
