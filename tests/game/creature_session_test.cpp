@@ -19,6 +19,7 @@
 #include "render_fixture.hpp"
 #include "session_config.hpp"
 #include "skitter/anim/creature_file.hpp"
+#include "skitter/rig/rig_creature.hpp"
 
 namespace skitter::game {
 namespace {
@@ -112,6 +113,38 @@ TEST_F(CreatureSessionTest, AStarfishFromACreatureFileWalksAndDraws) {
   EXPECT_EQ(session->creature_reloads(), 1);
   EXPECT_FLOAT_EQ(session->config().walk_speed, edited.walk_speed);
   EXPECT_EQ(renderer->resource_counts(), uploaded);
+  draw();
+}
+
+// --model: Fox.glb bound into a creature walks the demo course, drawn skinned from the retargeted
+// rig; a creature file is merged over the derived creature, and its edits re-bind it.
+TEST_F(CreatureSessionTest, ARiggedModelWalksSkinnedWithItsCreatureFileMergedOver) {
+  const std::filesystem::path fox = std::string(SKITTER_SHARED_DIR) + "/testdata/models/Fox.glb";
+  const std::filesystem::path file = dir / "fox.json";
+  std::ofstream(file) << R"({"speeds": {"walk": 0.9}})";
+  GameConfig c = spider_config(4, 1, SKITTER_ASSETS_DIR, true);
+  c.model_file = fox;
+  c.creature_file = file;
+  c.threads = 2;
+  session = std::make_unique<GameSession>(*renderer, c);
+  ASSERT_NE(session->bound_rig(), nullptr);
+  EXPECT_EQ(session->config().leg_count, 4);
+  EXPECT_FLOAT_EQ(session->config().walk_speed, 0.9f);
+  EXPECT_FLOAT_EQ(session->camera_scale(), rig::size_scale(*session->bound_rig()));
+  EXPECT_GT(session->camera_scale(), 1.0f);  // Fox's legs are longer than the spider's
+  const glm::vec3 start = session->pose().body_position;
+  run_frames(90);
+  EXPECT_GT(glm::distance(session->pose().body_position, start), 0.3f);
+  EXPECT_TRUE(anim::creature_finite(session->registry(), session->player()));
+  const render::Scene scene = draw(true);
+  EXPECT_GE(skinned_instances(scene), 1u);
+  // The camera stands back by the scaled distance: farther than the spider's 3.2 m.
+  EXPECT_GT(glm::distance(scene.camera.position, session->pose().body_position), 3.5f);
+  rewrite(file, R"({"speeds": {"walk": 0.7}})");
+  run_frames(10);
+  EXPECT_EQ(session->creature_reloads(), 1);
+  EXPECT_FLOAT_EQ(session->config().walk_speed, 0.7f);
+  EXPECT_TRUE(session->creature_error().empty());
   draw();
 }
 

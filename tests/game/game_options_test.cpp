@@ -45,6 +45,15 @@ TEST(GameOptions, ParsesCreatureCrowdAndThreads) {
   }
 }
 
+TEST(GameOptions, ParsesAModelButNotWithLegs) {
+  const GameOptions o = parse_game_options({"--model", "m/fox.glb", "--creature", "fox.json"});
+  EXPECT_EQ(o.model, std::filesystem::path("m/fox.glb"));
+  EXPECT_EQ(o.creature, std::filesystem::path("fox.json"));
+  EXPECT_FALSE(parse_game_options({}).model);
+  EXPECT_THROW(parse_game_options({"--model", "m/fox.glb", "--legs", "6"}), cli::UsageError);
+  EXPECT_THROW(parse_game_options({"--model"}), cli::UsageError);
+}
+
 TEST(GameOptions, RejectsBadArgumentsNamingThem) {
   const std::vector<std::vector<std::string>> bad = {
       {"--frames", "0"}, {"--frames", "x"},          {"--size", "10x10"}, {"--size", "640"},
