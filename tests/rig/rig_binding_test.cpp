@@ -22,6 +22,7 @@ namespace skitter::rig {
 namespace {
 
 using testing::add_leg;
+using testing::add_toed_leg;
 using testing::JointSpec;
 using testing::make_rig_model;
 
@@ -231,6 +232,85 @@ TEST(RigBinding, BipedHasTwoLegsAndNoArms) {
   EXPECT_NEAR(rig.rest_height, 1.0f, 1e-5f);
   EXPECT_NEAR(rig.legs[0].length, 2.0f * std::sqrt(0.5f * 0.5f + 0.05f * 0.05f), 1e-5f);
   EXPECT_EQ(rig.rejected.size(), 3u) << explain(rig);  // two arms, the head
+}
+
+// Branched feet: each foot's 3 toes lie on the ground. A leg is hip, knee, ankle and its lowest
+// toe; the other two toes stay unbound and are listed with it, not rejected.
+TEST(RigBinding, BranchedFeetBindThroughTheLowestToe) {
+  std::vector<JointSpec> j{{"body", "", {0.0f, 0.5f, 0.0f}},
+                           {"head", "body", {0.0f, 0.55f, 0.45f}}};
+  // Front feet: the outer (shortest) toe's tip is lowest. Hind feet: all tips on the ground,
+  // the tie goes to the longest toe, the middle one.
+  const glm::vec3 front_tips(0.0f, 0.005f, 0.005f);
+  add_toed_leg(j, "fl", "body", {0.15f, 0.5f, 0.3f}, 1.0f, front_tips);
+  add_toed_leg(j, "fr", "body", {-0.15f, 0.5f, 0.3f}, -1.0f, front_tips);
+  add_toed_leg(j, "hl", "body", {0.15f, 0.5f, -0.3f}, 1.0f);
+  add_toed_leg(j, "hr", "body", {-0.15f, 0.5f, -0.3f}, -1.0f);
+  const BoundRig rig = bind_rig(make_rig_model("toed", j));
+  const std::string why = explain(rig);
+  EXPECT_EQ(rig.body_joint, "body") << why;
+  auto leg = [](const std::string& p, const std::string& toe) {
+    return std::vector<std::string>{p + "_hip", p + "_knee", p + "_ankle", p + "_" + toe + "_1",
+                                    p + "_" + toe + "_2"};
+  };
+  expect_legs(rig, {{leg("fl", "a"), 1, "forward"},
+                    {leg("fr", "a"), -1, "forward"},
+                    {leg("hl", "b"), 1, "forward"},
+                    {leg("hr", "b"), -1, "forward"}});
+  ASSERT_EQ(rig.legs.size(), 4u);
+  using Toes = std::vector<std::vector<std::string>>;
+  EXPECT_EQ(rig.legs[0].toes, (Toes{{"fl_b_1", "fl_b_2"}, {"fl_c_1", "fl_c_2"}})) << why;
+  EXPECT_EQ(rig.legs[1].toes, (Toes{{"fr_b_1", "fr_b_2"}, {"fr_c_1", "fr_c_2"}})) << why;
+  EXPECT_EQ(rig.legs[2].toes, (Toes{{"hl_a_1", "hl_a_2"}, {"hl_c_1", "hl_c_2"}})) << why;
+  EXPECT_EQ(rig.legs[3].toes, (Toes{{"hr_a_1", "hr_a_2"}, {"hr_c_1", "hr_c_2"}})) << why;
+  EXPECT_NEAR(rig.ground_y, 0.0f, 1e-6f);
+  // Only the head is rejected: no toe is a chain of its own.
+  ASSERT_EQ(rig.rejected.size(), 1u) << why;
+  EXPECT_EQ(rig.rejected[0].joints, (std::vector<std::string>{"head"}));
+  EXPECT_NE(why.find("toes of leg 0 (unbound, they follow the foot's joint): fl_b_1, fl_b_2; "
+                     "fl_c_1, fl_c_2"),
+            std::string::npos)
+      << why;
+}
+
+// A biped with toed feet and fingered hands on arms held out level: the hands branch like feet,
+// but the arm does not go down to the ground, so it is rejected with its fingers named.
+TEST(RigBinding, FingersOnRaisedArmsAreNotFeet) {
+  std::vector<JointSpec> j{{"pelvis", "", {0.0f, 1.0f, 0.0f}},
+                           {"spine", "pelvis", {0.0f, 1.3f, 0.0f}},
+                           {"chest", "spine", {0.0f, 1.5f, 0.0f}},
+                           {"head", "chest", {0.0f, 1.7f, 0.0f}}};
+  add_toed_leg(j, "l", "pelvis", {0.1f, 1.0f, 0.0f}, 1.0f);
+  add_toed_leg(j, "r", "pelvis", {-0.1f, 1.0f, 0.0f}, -1.0f);
+  for (const float side : {1.0f, -1.0f}) {
+    const std::string p = side > 0 ? "arm_l" : "arm_r";
+    j.push_back({p, "chest", {side * 0.2f, 1.5f, 0.0f}});
+    j.push_back({p + "_fore", p, {side * 0.5f, 1.55f, -0.03f}});
+    j.push_back({p + "_hand", p + "_fore", {side * 0.8f, 1.5f, 0.0f}});
+    for (int f = 0; f < 3; ++f) {
+      const std::string n = p + "_finger" + std::to_string(f);
+      const float z = 0.03f * static_cast<float>(f - 1);
+      j.push_back({n + "_1", p + "_hand", {side * 0.85f, 1.5f, z}});
+      j.push_back({n + "_2", n + "_1", {side * 0.9f, 1.49f, z}});
+    }
+  }
+  const BoundRig rig = bind_rig(make_rig_model("handed", j));
+  const std::string why = explain(rig);
+  ASSERT_EQ(rig.legs.size(), 2u) << why;
+  EXPECT_EQ(rig.legs[0].joints.front(), "l_hip") << why;
+  EXPECT_EQ(rig.legs[1].joints.front(), "r_hip") << why;
+  for (const BoundLeg& leg : rig.legs) EXPECT_EQ(leg.toes.size(), 2u) << why;
+  ASSERT_EQ(rig.rejected.size(), 3u) << why;  // two arms, the head
+  int arms = 0;
+  for (const RejectedChain& r : rig.rejected) {
+    if (r.joints.front().rfind("arm_", 0) != 0) continue;
+    ++arms;
+    EXPECT_EQ(r.joints.size(), 5u) << why;  // arm, forearm, hand, one finger
+    EXPECT_NE(r.reason.find("does not go down to the ground"), std::string::npos) << why;
+    EXPECT_NE(r.reason.find("with the toe " + r.joints.front() + "_finger"), std::string::npos)
+        << why;
+  }
+  EXPECT_EQ(arms, 2) << why;
 }
 
 // Legs that are separate roots beside the body (no joint above them) bind to the body.

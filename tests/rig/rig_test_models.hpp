@@ -74,4 +74,26 @@ inline void add_leg(std::vector<JointSpec>& joints, const std::string& prefix,
   joints.push_back({prefix + "_3", prefix + "_2", glm::vec3(hip.x + side * 0.35f, 0.0f, hip.z)});
 }
 
+// A leg from `hip` down to an ankle just above the ground, knee forward, whose foot branches
+// into 3 toes of 2 bones each ("<prefix>_a_1".."<prefix>_c_2"), fanned out forward along the
+// ground: a (outer, shortest), b (middle, longest), c (inner). `toe_y` lifts each toe's tip.
+inline void add_toed_leg(std::vector<JointSpec>& joints, const std::string& prefix,
+                         const std::string& parent, const glm::vec3& hip, float side,
+                         const glm::vec3& toe_y = glm::vec3(0.0f)) {
+  const glm::vec3 ankle(hip.x, 0.04f, hip.z);
+  joints.push_back({prefix + "_hip", parent, hip});
+  joints.push_back({prefix + "_knee", prefix + "_hip", {hip.x, 0.6f * hip.y, hip.z + 0.15f}});
+  joints.push_back({prefix + "_ankle", prefix + "_knee", ankle});
+  const char* names[] = {"a", "b", "c"};
+  const float out[] = {0.5f, 0.0f, -0.5f};     // sideways per unit forward (x sign)
+  const float reach[] = {0.08f, 0.1f, 0.08f};  // the tip's distance forward
+  for (int t = 0; t < 3; ++t) {
+    const std::string n = prefix + "_" + names[t];
+    const glm::vec3 dir(side * out[t], 0.0f, 1.0f);
+    joints.push_back(
+        {n + "_1", prefix + "_ankle", glm::vec3(ankle.x, 0.02f, ankle.z) + 0.5f * reach[t] * dir});
+    joints.push_back({n + "_2", n + "_1", glm::vec3(ankle.x, toe_y[t], ankle.z) + reach[t] * dir});
+  }
+}
+
 }  // namespace skitter::rig::testing

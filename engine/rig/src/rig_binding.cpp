@@ -265,21 +265,86 @@ struct Candidate {
   std::vector<int> joints;  // top to leaf
   float length = 0.0f;
   std::string why;
+  std::vector<std::vector<int>> toes;  // a foot's other toe chains, below its branching joint
 };
 
-// Unbranched runs of bones ending at a leaf.
+// The toe chains below `ankle` (each from its first joint to its leaf) when `ankle` is a foot
+// (rig_binding.hpp, step 2), else none.
+std::vector<std::vector<int>> foot_toes(const Skeleton& sk, int ankle,
+                                        const std::vector<int>& run) {
+  const auto& children = sk.bone_children[static_cast<std::size_t>(ankle)];
+  const float run_length = chain_length(sk, run);
+  if (children.size() < 2) return {};
+  std::vector<std::vector<int>> toes;
+  for (const int c : children) {
+    std::vector<int> toe{c};
+    for (int j = c; !sk.bone_children[static_cast<std::size_t>(j)].empty();) {
+      if (sk.bone_children[static_cast<std::size_t>(j)].size() != 1) return {};  // branched
+      j = sk.bone_children[static_cast<std::size_t>(j)].front();
+      toe.push_back(j);
+    }
+    std::vector<int> from_ankle{ankle};
+    from_ankle.insert(from_ankle.end(), toe.begin(), toe.end());
+    const float length = chain_length(sk, from_ankle);
+    // Short against the leg (a pelvis's legs are not its toes) and nearly level (a tail's tip
+    // fan or legs hanging from a long spine go down steeply; toes lie on the ground).
+    const float fall = std::abs(sk.at(ankle).y - sk.at(toe.back()).y);
+    if (!(length < kMaxToeFraction * run_length) || fall > kMaxToeSlope * length) return {};
+    toes.push_back(std::move(toe));
+  }
+  return toes;
+}
+
+// Unbranched runs of bones ending at a leaf; a foot's toes give one run, through its lowest toe.
 std::vector<Candidate> leaf_chains(const Skeleton& sk) {
   std::vector<Candidate> out;
+  std::vector<bool> foot_done(static_cast<std::size_t>(sk.count()), false);
+  auto run_up = [&](std::vector<int>& chain, int from) {
+    int p = from;
+    for (; p >= 0; p = sk.bone_parent[static_cast<std::size_t>(p)]) {
+      if (sk.bone_children[static_cast<std::size_t>(p)].size() != 1) break;
+      chain.push_back(p);
+    }
+    return p;  // the branching joint that stopped the run, -1 at a root
+  };
   for (int j = 0; j < sk.count(); ++j) {
     const auto u = static_cast<std::size_t>(j);
     if (!sk.bone[u] || !sk.bone_children[u].empty()) continue;
     std::vector<int> chain{j};
-    for (int p = sk.bone_parent[u]; p >= 0; p = sk.bone_parent[static_cast<std::size_t>(p)]) {
-      if (sk.bone_children[static_cast<std::size_t>(p)].size() != 1) break;
-      chain.push_back(p);
+    const int branch = run_up(chain, sk.bone_parent[u]);
+    if (branch >= 0) {
+      std::vector<int> run{branch};
+      run_up(run, sk.bone_parent[static_cast<std::size_t>(branch)]);
+      std::reverse(run.begin(), run.end());
+      std::vector<std::vector<int>> toes = foot_toes(sk, branch, run);
+      if (!toes.empty()) {
+        if (foot_done[static_cast<std::size_t>(branch)]) continue;  // one candidate per foot
+        foot_done[static_cast<std::size_t>(branch)] = true;
+        // The lowest leaf stands on the ground; ties (within 0.1% of the run) go to the longest
+        // toe, then to the first in skin order.
+        const float eps = 1e-3f * chain_length(sk, run);
+        auto toe_length = [&](const std::vector<int>& toe) {
+          return glm::distance(sk.at(branch), sk.at(toe.front())) + chain_length(sk, toe);
+        };
+        std::size_t best = 0;
+        for (std::size_t t = 1; t < toes.size(); ++t) {
+          const float dy = sk.at(toes[t].back()).y - sk.at(toes[best].back()).y;
+          if (dy < -eps || (dy <= eps && toe_length(toes[t]) > toe_length(toes[best]))) best = t;
+        }
+        Candidate c;
+        c.joints = run;
+        c.joints.insert(c.joints.end(), toes[best].begin(), toes[best].end());
+        c.length = chain_length(sk, c.joints);
+        c.why = "auto-detected (a foot at " + sk.name[static_cast<std::size_t>(branch)] +
+                ": its lowest of " + std::to_string(toes.size()) + " toes)";
+        toes.erase(toes.begin() + static_cast<std::ptrdiff_t>(best));
+        c.toes = std::move(toes);
+        out.push_back(std::move(c));
+        continue;
+      }
     }
     std::reverse(chain.begin(), chain.end());
-    out.push_back({chain, chain_length(sk, chain), "auto-detected"});
+    out.push_back({chain, chain_length(sk, chain), "auto-detected", {}});
   }
   return out;
 }
@@ -313,7 +378,7 @@ Candidate named_chain(const Skeleton& sk, const std::vector<std::string>& patter
     throw RigBindError(model, where + "a leg needs at least 3 joints (2 bones), got " +
                                   join_names(names_of(sk, joints)));
   }
-  return {joints, chain_length(sk, joints), "named by the creature file's rig section"};
+  return {joints, chain_length(sk, joints), "named by the creature file's rig section", {}};
 }
 
 // The horizontal axis across which the hips mirror best (the creature's left, up to sign).
@@ -487,6 +552,9 @@ BoundRig bind_rig(const assets::Model& model, const anim::RigBinding& names) {
       if (reason.empty()) {
         legs.push_back(std::move(c));
       } else {
+        // A rejected foot's other toes (a hand's fingers) are named with it.
+        for (const std::vector<int>& toe : c.toes)
+          reason += "; with the toe " + join_names(names_of(sk, toe));
         rig.rejected.push_back({names_of(sk, c.joints), reason});
       }
     }
@@ -675,6 +743,7 @@ BoundRig bind_rig(const assets::Model& model, const anim::RigBinding& names) {
       leg.foot_world = sk.at(c.joints.back());
       leg.rest_height = leg.hip_world.y - rig.ground_y;
       leg.why = c.why;
+      for (const std::vector<int>& toe : c.toes) leg.toes.push_back(names_of(sk, toe));
       leg.row = row;
       rig.legs.push_back(std::move(leg));
     }
@@ -712,6 +781,12 @@ std::string explain(const BoundRig& rig) {
     out << ", length " << metres(leg.length) << ", hip " << metres(leg.rest_height)
         << " above the ground, knee towards " << vec_text(leg.layout.knee_direction)
         << " (body space), " << leg.why << "\n";
+    if (!leg.toes.empty()) {
+      out << "      toes of leg " << i << " (unbound, they follow the foot's joint):";
+      for (std::size_t t = 0; t < leg.toes.size(); ++t)
+        out << (t == 0 ? " " : "; ") << join_names(leg.toes[t]);
+      out << "\n";
+    }
   }
   if (!rig.rejected.empty()) out << "  rejected chains:\n";
   for (const RejectedChain& r : rig.rejected)

@@ -10,7 +10,13 @@
 ///      kWeightEpsilon, plus unweighted leaf joints whose parent is a bone (exported bone tips).
 ///      Other joints (IK targets, poles, control roots) are ignored.
 ///   2. Chains are the unbranched runs of bones that end at a leaf, from just below the nearest
-///      branch (or a root) down to the leaf.
+///      branch (or a root) down to the leaf. A branching joint is a foot when it has 2 or more
+///      bone children, each an unbranched chain to a leaf (a toe) shorter than kMaxToeFraction of
+///      the run above the joint (from just below the next branch up, down to the joint) and
+///      falling no more than kMaxToeSlope of its length (nearly level). A foot gives one chain:
+///      that run, the joint, then the toe whose leaf is lowest (ties within 0.1% of the run: the
+///      longest toe, then the first in skin order). Its other toes are not chains; they stay
+///      unbound (BoundLeg::toes) and follow the foot's joint in its bind pose.
 ///   3. A chain is a leg when it has 2 or more bones, goes down (its hip at least a quarter of its
 ///      length above its leaf), ends on the ground (within kGroundTolerance of its length above the
 ///      lowest such leaf) and is not tiny (kMinLegFraction of the rig's size).
@@ -39,6 +45,10 @@ inline constexpr float kWeightEpsilon = 1e-4f;
 inline constexpr float kGroundTolerance = 0.10f;
 /// A leg's hip is at least this fraction of its length above its leaf (the leg goes down).
 inline constexpr float kMinDrop = 0.25f;
+/// A foot's toes are each shorter than this fraction of the run above the branching joint.
+inline constexpr float kMaxToeFraction = 0.5f;
+/// A toe's leaf is at most this fraction of the toe's length above or below its branching joint.
+inline constexpr float kMaxToeSlope = 0.5f;
 /// Chains shorter than this fraction of the rig's size (its bones' bounding-box diagonal) are
 /// too short to be legs.
 inline constexpr float kMinLegFraction = 0.05f;
@@ -60,6 +70,9 @@ struct BoundLeg {
   glm::vec3 foot_world{0.0f};
   anim::LegLayout layout;  ///< body space; knee_direction from the bind pose's bend
   std::string why;         ///< how it was found (auto-detected or which patterns)
+  /// A foot's other toes (first joint to leaf), unbound: they keep their bind pose under the
+  /// leg's branching joint. Empty for a leg without a branched foot.
+  std::vector<std::vector<std::string>> toes;
 };
 
 /// A chain that is not a leg, and why.
@@ -96,7 +109,7 @@ struct BoundRig {
 BoundRig bind_rig(const assets::Model& model, const anim::RigBinding& names = {});
 
 /// What was bound and why, for `--explain`: the body joint, each leg (joints, side, order,
-/// length, rest height, knee direction) and every rejected chain with its reason.
+/// length, rest height, knee direction, unbound toes) and every rejected chain with its reason.
 std::string explain(const BoundRig& rig);
 
 }  // namespace skitter::rig
