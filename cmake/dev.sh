@@ -92,9 +92,9 @@ run_tsan() {
 asan_test_programs="skitter_core_tests skitter_core_no_allocation_tests skitter_physics_tests
   skitter_anim_tests skitter_anim_no_allocation_tests skitter_assets_tests skitter_sim_tests
   skitter_cli_tests skitter_rig_tests skitter_game_tests"
-# These render through Vulkan: Mesa's lavapipe keeps a few allocations past its dlclose, which
-# LeakSanitizer can only attribute to "<unknown module>", so leak checking is off for them (memory
-# errors and undefined behaviour are still fatal).
+# These render through Vulkan in their own process: Mesa's lavapipe keeps a few allocations past its
+# dlclose, which LeakSanitizer can only attribute to "<unknown module>", so leak checking is off for
+# them (memory errors and undefined behaviour are still fatal).
 asan_vulkan_test_programs="skitter_view_tests skitter_game_cli_tests"
 asan_tools="skitter-sim skitter-view skitter skitter-spider-gen"
 run_asan() {
@@ -107,15 +107,17 @@ run_asan() {
     "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -Wno-maybe-uninitialized" \
     -DSKITTER_BUILD_BENCHMARKS=OFF
   cmake --build "$asan_build" -j "$jobs" --target "${targets[@]}"
-  asan_ctest "$asan_build" "$asan_test_programs" 1
-  asan_ctest "$asan_build" "$asan_vulkan_test_programs" 0
+  asan_ctest "$asan_build" "$asan_test_programs"
+  asan_ctest "$asan_build" "$asan_vulkan_test_programs" detect_leaks=0
 }
-# asan_ctest BUILD_DIR "PROGRAMS" DETECT_LEAKS: the tests labelled with those programs.
+# asan_ctest BUILD_DIR "PROGRAMS" [ASAN_OPTION]: the tests labelled with those programs. Leaks are
+# checked unless the option turns that off; the game and skitter-view, when a test runs them, turn
+# it off for themselves (game/cli/include/skitter/cli/renderer_asan_options.hpp).
 asan_ctest() {
   local programs labels
   read -r -a programs <<<"$(echo $2)"
   labels="^($(IFS='|'; echo "${programs[*]}"))\$"
-  ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}halt_on_error=1:detect_leaks=$3" \
+  ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}halt_on_error=1${3:+:$3}" \
     LSAN_OPTIONS="suppressions=$root/cmake/lsan.supp:print_suppressions=0" \
     UBSAN_OPTIONS="${UBSAN_OPTIONS:+$UBSAN_OPTIONS:}halt_on_error=1:print_stacktrace=1" \
     ctest --test-dir "$1" -L "$labels" -j 2 --output-on-failure --timeout 600

@@ -18,6 +18,7 @@
 #include "skitter/assets/gltf_loader.hpp"
 #include "skitter/cli/args.hpp"
 #include "skitter/cli/exit_codes.hpp"
+#include "skitter/cli/renderer_asan_options.hpp"
 #include "skitter/cli/tool.hpp"
 #include "skitter/core/atomic_file.hpp"
 #include "skitter/rig/rig_bind_error.hpp"

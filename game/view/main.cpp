@@ -26,6 +26,7 @@
 #include "skitter/cli/args.hpp"
 #include "skitter/cli/exit_codes.hpp"
 #include "skitter/cli/limits.hpp"
+#include "skitter/cli/renderer_asan_options.hpp"
 #include "skitter/cli/tool.hpp"
 #include "skitter/core/atomic_file.hpp"
 #include "skitter/render/device.hpp"
