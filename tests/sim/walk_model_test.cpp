@@ -3,9 +3,16 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "sim_runner.hpp"
 
@@ -89,6 +96,60 @@ TEST(WalkModel, TheCourseScalesWithTheCreature) {
   const double x = std::strtod(body.c_str() + 1, nullptr);
   // Target at -12 s + 0.8 s * 5 s; the body trails by the ramp lag 0.8 s / (2 pi).
   EXPECT_NEAR(x, scale * (-12.0 + 4.0 - 0.8 / (2 * 3.14159265358979)), 0.05 * scale);
+}
+
+// A copy of a GLB whose node `node` has its scale multiplied by `factor` (the JSON chunk rewritten,
+// the binary chunk kept): the same creature at another size, as a file any tool would write.
+std::string scaled_glb(const std::string& source, const std::string& node, double factor,
+                       const std::string& out) {
+  std::ifstream in(source, std::ios::binary);
+  const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), {});
+  std::uint32_t json_length = 0;
+  std::memcpy(&json_length, bytes.data() + 12, 4);
+  nlohmann::json doc = nlohmann::json::parse(bytes.begin() + 20, bytes.begin() + 20 + json_length);
+  bool found = false;
+  for (auto& n : doc["nodes"]) {
+    if (n.value("name", "") != node) continue;
+    for (auto& v : n["scale"]) v = v.get<double>() * factor;
+    found = true;
+  }
+  EXPECT_TRUE(found) << node;
+  std::string json = doc.dump();
+  while (json.size() % 4 != 0) json += ' ';
+  const std::vector<char> rest(bytes.begin() + 20 + json_length, bytes.end());
+  const auto new_json_length = static_cast<std::uint32_t>(json.size());
+  const auto total = static_cast<std::uint32_t>(20 + json.size() + rest.size());
+  std::ofstream o(out, std::ios::binary);
+  o.write(bytes.data(), 8);  // magic, version
+  o.write(reinterpret_cast<const char*>(&total), 4);
+  o.write(reinterpret_cast<const char*>(&new_json_length), 4);
+  o.write(bytes.data() + 16, 4);  // "JSON"
+  o.write(json.data(), static_cast<std::streamsize>(json.size()));
+  o.write(rest.data(), static_cast<std::streamsize>(rest.size()));
+  return out;
+}
+
+// The small example: the hexapod scaled to 5 cm legs walks its course over the (unscaled)
+// hills within the bars relative to its own leg length.
+TEST(WalkModel, AFiveCentimetreCreatureWalksItsCourse) {
+  for (const double target_leg : {0.05}) {
+    const double factor = target_leg / 0.196;  // the hexapod's mean leg length
+    const std::string file = scaled_glb(
+        kRigs + "/hexapod_cm.glb", "HexapodArmature", factor,
+        temp_path("hexapod_" + std::to_string(static_cast<int>(target_leg * 100)) + "cm.glb"));
+    const RunResult r =
+        run_sim("walk --model " + file +
+                " --terrain hills --path line --seconds 40 --hz 60 --seed 3 --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const double leg = number(r.out, "leg_length_mean");
+    EXPECT_NEAR(leg, target_leg, 0.02 * target_leg);
+    EXPECT_EQ(json_field(r.out, "course_finished"), "true") << target_leg << ": " << r.out;
+    EXPECT_LE(number(r.out, "max_planted_slide"), 0.01 * leg) << target_leg << ": " << r.out;
+    EXPECT_LE(number(r.out, "max_skinned_planted_slide"), 0.01 * leg) << r.out;
+    EXPECT_EQ(number(r.out, "adjacent_swing_overlaps"), 0.0) << r.out;
+    EXPECT_LE(number(r.out, "foot_penetration_max"), 0.02 * leg) << r.out;
+    std::filesystem::remove(file);
+  }
 }
 
 TEST(WalkModel, ModelsThatCannotBeBoundExit3) {
