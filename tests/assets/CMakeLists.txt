@@ -72,5 +72,7 @@ if(SKITTER_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   add_test(NAME assets_fuzz_smoke
     COMMAND skitter_assets_fuzz ${fuzz_corpus}
             -max_total_time=${SKITTER_FUZZ_SECONDS} -rss_limit_mb=2048 -timeout=10 -max_len=65536)
-  set_tests_properties(assets_fuzz_smoke PROPERTIES TIMEOUT 600 LABELS fuzz)
+  # The ctest timeout leaves the fuzzer two minutes past its own limit (start-up, the final merge).
+  math(EXPR fuzz_timeout "${SKITTER_FUZZ_SECONDS} + 120")
+  set_tests_properties(assets_fuzz_smoke PROPERTIES TIMEOUT ${fuzz_timeout} LABELS fuzz)
 endif()
