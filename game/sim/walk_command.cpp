@@ -1,6 +1,7 @@
 // skitter-sim walk: runs one spider along a scripted course over generated terrain in fixed steps
 // and reports the walk's quality metrics.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -36,6 +37,16 @@ namespace skitter::sim {
 namespace {
 
 constexpr float kPi = 3.14159265358979323846f;
+
+// How far the creature reaches beyond its course: the body lags and cuts corners, and its feet
+// stand up to a leg's reach beyond its body's edge. Two such reaches keep every foothold probe on
+// the terrain (the built-in creatures' courses fit the 64 m presets with room to spare).
+float course_margin(const anim::SpiderConfig& config) {
+  float reach = 0.0f;
+  for (int i = 0; i < config.leg_count; ++i)
+    reach = std::max(reach, config.legs[static_cast<std::size_t>(i)].reach());
+  return 2.0f * (config.body_radius + reach);
+}
 
 // The heading change from `from` to `to`, wrapped into [-pi, pi), so an unwrapped yaw can follow
 // a heading that jumps across +-pi.
@@ -145,10 +156,6 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   if (cli.has("export-gltf")) bake_file.emplace(cli.required_text("export-gltf"));
 
   const auto useed = static_cast<std::uint64_t>(seed);
-  const physics::MeshCollider ground =
-      terrain_name == "world" ? game::world_collider(game::build_world_geometry(useed))
-                              : physics::MeshCollider(physics::Heightfield(
-                                    physics::terrain_desc_from_name(terrain_name, useed)));
   const anim::SpiderConfig& config = creature->config;
   // The demo course is steered by the game's autopilot, through the same input a player gives.
   std::optional<game::Autopilot> autopilot;
@@ -160,6 +167,19 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   const WalkPath path = shape == PathShape::kDemo
                             ? WalkPath(demo_points)
                             : WalkPath(shape, config.walk_speed, course_scale);
+  // Heightfields grow to hold a large creature's course; the game's world is what it is.
+  const float course_half_extent = path.half_extent() + course_margin(config);
+  if (terrain_name == "world" && course_half_extent > 0.5f * physics::TerrainDesc::mixed(0).size) {
+    throw cli::UsageError("this creature's course needs " + std::to_string(course_half_extent) +
+                          " m from the centre, more than the world terrain's " +
+                          std::to_string(0.5f * physics::TerrainDesc::mixed(0).size) +
+                          " m; use --terrain flat, hills or steps, which grow to fit");
+  }
+  const physics::MeshCollider ground =
+      terrain_name == "world" ? game::world_collider(game::build_world_geometry(useed))
+                              : physics::MeshCollider(physics::Heightfield(
+                                    physics::terrain_desc_from_name(terrain_name, useed)
+                                        .grown_to_cover(course_half_extent)));
   const PathSample start = shape == PathShape::kDemo
                                ? PathSample{game::demo_start(), game::demo_start_yaw()}
                                : path.sample(0.0f);

@@ -68,6 +68,22 @@ glm::vec2 WalkPath::end() const {
   return start();
 }
 
+float WalkPath::half_extent() const {
+  switch (shape_) {
+    case PathShape::kLine:
+      return kLineLength / 2 * scale_;
+    case PathShape::kSquare:
+      return kSquareHalf * scale_;
+    case PathShape::kCircle:
+      return kCircleRadius * scale_;
+    case PathShape::kDemo:
+      break;
+  }
+  float extent = 0.0f;
+  for (const glm::vec2& p : polyline_) extent = std::max({extent, std::abs(p.x), std::abs(p.y)});
+  return extent;
+}
+
 WalkPath::WalkPath(std::vector<glm::vec2> polyline)
     : shape_(PathShape::kDemo), polyline_(std::move(polyline)) {
   if (polyline_.empty()) polyline_.push_back(glm::vec2(0.0f));

@@ -39,6 +39,8 @@ class WalkPath {
   float course_length() const;
   // The line's end point (the target stops there); for loops, the start.
   glm::vec2 end() const;
+  // The largest |x| or |z| of any point of the course.
+  float half_extent() const;
 
  private:
   PathSample sample_unit(float seconds) const;

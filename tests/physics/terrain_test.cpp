@@ -173,6 +173,27 @@ TEST(Heightfield, OutsideTheSquareAndNaNCoordinatesAreDefined) {
   EXPECT_TRUE(std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z));
 }
 
+TEST(TerrainDesc, GrownToCoverAddsWholeCellsAndKeepsEveryVertex) {
+  const TerrainDesc hills = TerrainDesc::hills(7);          // 64 m, 0.5 m cells
+  EXPECT_EQ(hills.grown_to_cover(31.0f).size, hills.size);  // already covered: unchanged
+  // 40 m from the centre needs 8 m more on each side: 16 cells of 0.5 m per edge.
+  const TerrainDesc grown = hills.grown_to_cover(40.0f);
+  EXPECT_EQ(grown.cells_per_side, 128 + 2 * 16);
+  EXPECT_FLOAT_EQ(grown.size, 80.0f);
+  const Heightfield before(hills);
+  const Heightfield after(grown);
+  for (int iz = 0; iz <= 128; iz += 9) {
+    for (int ix = 0; ix <= 128; ix += 7) {
+      EXPECT_EQ(after.vertex_position(ix + 16, iz + 16), before.vertex_position(ix, iz));
+      EXPECT_EQ(after.vertex_height(ix + 16, iz + 16), before.vertex_height(ix, iz));
+    }
+  }
+  // 40.1 m rounds up to whole cells.
+  EXPECT_EQ(hills.grown_to_cover(40.1f).cells_per_side, 128 + 2 * 17);
+  EXPECT_THROW((void)hills.grown_to_cover(std::nanf("")), physics::Error);
+  EXPECT_THROW((void)hills.grown_to_cover(1.0e6f), physics::Error);
+}
+
 TEST(TerrainDesc, PresetsByName) {
   EXPECT_TRUE(terrain_desc_from_name("flat", 3).is_flat());
   EXPECT_GT(terrain_desc_from_name("hills", 3).noise.amplitude, 0.0f);

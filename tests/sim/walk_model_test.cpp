@@ -129,10 +129,11 @@ std::string scaled_glb(const std::string& source, const std::string& node, doubl
   return out;
 }
 
-// The small example: the hexapod scaled to 5 cm legs walks its course over the (unscaled)
-// hills within the bars relative to its own leg length.
-TEST(WalkModel, AFiveCentimetreCreatureWalksItsCourse) {
-  for (const double target_leg : {0.05}) {
+// The two examples: the hexapod scaled to 5 cm and to 2 m legs walks its course over the
+// (unscaled) hills within the bars relative to its own leg length. The 2 m one's course is 63 m
+// long, so the hills grow to hold it (its rear feet used to start off the 64 m square).
+TEST(WalkModel, FiveCentimetreAndTwoMetreCreaturesWalkTheirCourse) {
+  for (const double target_leg : {0.05, 2.0}) {
     const double factor = target_leg / 0.196;  // the hexapod's mean leg length
     const std::string file = scaled_glb(
         kRigs + "/hexapod_cm.glb", "HexapodArmature", factor,

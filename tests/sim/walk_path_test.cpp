@@ -51,6 +51,14 @@ TEST(WalkPath, CircleKeepsItsRadiusAndFacesAlongTheTangent) {
   EXPECT_NEAR(path.distance_to(glm::vec2(0, 1)), 3.0f, 1e-6f);
 }
 
+TEST(WalkPath, HalfExtentIsTheFarthestCoordinateOfTheScaledCourse) {
+  EXPECT_FLOAT_EQ(WalkPath(PathShape::kLine, 0.8f).half_extent(), 12.0f);
+  EXPECT_FLOAT_EQ(WalkPath(PathShape::kSquare, 0.8f, 2.0f).half_extent(), 6.0f);
+  EXPECT_FLOAT_EQ(WalkPath(PathShape::kCircle, 0.8f, 0.5f).half_extent(), 2.0f);
+  const WalkPath demo(std::vector<glm::vec2>{{1.0f, -7.5f}, {3.0f, 2.0f}});
+  EXPECT_FLOAT_EQ(demo.half_extent(), 7.5f);
+}
+
 TEST(WalkPath, UnknownShapeNamesAreRejected) {
   EXPECT_EQ(path_shape_from_name("circle"), PathShape::kCircle);
   EXPECT_THROW(path_shape_from_name("zigzag"), cli::UsageError);

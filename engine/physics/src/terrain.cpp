@@ -140,6 +140,26 @@ void TerrainDesc::validate() const {
   }
 }
 
+TerrainDesc TerrainDesc::grown_to_cover(float half_extent) const {
+  validate();
+  if (!std::isfinite(half_extent)) fail("the extent to cover is not finite");
+  const double cell = static_cast<double>(size) / cells_per_side;
+  const double missing = static_cast<double>(half_extent) - 0.5 * static_cast<double>(size);
+  if (!(missing > 0.0)) return *this;
+  const double cells_per_edge = std::ceil(missing / cell);
+  const double cells = cells_per_side + 2.0 * cells_per_edge;
+  if (cells > kMaxCellsPerSide || cells * cell > kMaxSize) {
+    fail("cannot grow the terrain to cover " + std::to_string(half_extent) +
+         " m from its centre: it would need " + std::to_string(cells * cell) + " m in " +
+         std::to_string(static_cast<long long>(cells)) + " cells (limits " +
+         std::to_string(kMaxSize) + " m, " + std::to_string(kMaxCellsPerSide) + " cells)");
+  }
+  TerrainDesc grown = *this;
+  grown.cells_per_side = static_cast<int>(cells);
+  grown.size = static_cast<float>(cells * cell);
+  return grown;
+}
+
 TerrainDesc TerrainDesc::flat() {
   TerrainDesc desc;
   desc.size = 64.0f;

@@ -71,6 +71,13 @@ struct TerrainDesc {
   /// large, cells_per_side out of range, a zero direction, octaves/count out of range, ...).
   void validate() const;
 
+  /// The same terrain over a square whose half side is at least `half_extent` metres: whole cells
+  /// are added on every side, so every vertex already there keeps its position and height (exactly
+  /// when the cell size is a binary fraction, as in the presets). A square that already covers it
+  /// is returned unchanged. Throws physics::Error if the grown square would pass kMaxSize or
+  /// kMaxCellsPerSide, or half_extent is not finite.
+  TerrainDesc grown_to_cover(float half_extent) const;
+
   /// Presets, 64 m squares of 0.5 m cells (flat: 1 m cells).
   static TerrainDesc flat();
   static TerrainDesc hills(std::uint64_t seed);  ///< rolling hills, up to 1.5 m
