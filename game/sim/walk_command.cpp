@@ -110,7 +110,15 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   // --model: the bound rig's procedural legs walk, and the course scales with its size.
   std::optional<assets::Model> model;
   std::optional<rig::RigCreature> rigged;
+  // The model is --model, or the one the --creature file's rig.model names.
+  std::optional<std::filesystem::path> model_file;
   if (cli.has("model")) {
+    model_file = cli.required_text("model");
+  } else if (cli.has("creature") &&
+             !cli.has("legs")) {  // (--legs with --creature is refused below)
+    model_file = rig::model_named_in(cli.required_text("creature"));
+  }
+  if (model_file) {
     if (cli.has("legs")) throw cli::UsageError("give --legs or --model, not both");
     if (cli.text("path", "line") == "demo") {
       throw cli::UsageError(
@@ -119,7 +127,7 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
     }
     std::optional<std::filesystem::path> creature_file;
     if (cli.has("creature")) creature_file = cli.required_text("creature");
-    model = assets::load_gltf(cli.required_text("model"));
+    model = assets::load_gltf(*model_file);
     rigged = rig::bind_creature(*model, creature_file);
     if (cli.has("explain")) (cli.has("json") ? std::cerr : out) << rig::explain(rigged->rig);
   } else if (cli.has("explain")) {

@@ -130,7 +130,10 @@ GameSession::GameSession(render::Renderer& renderer, const GameConfig& config)
   anim::add_locomotion_systems(schedule_, context_);
   if (config.demo) autopilot_.emplace(demo_course());
   const glm::vec3 start(demo_start().x, 0.0f, demo_start().y);
-  if (config_.creature_file) creature_stamp_ = stamp_creature_file();
+  if (config_.creature_file) {
+    creature_stamp_ = stamp_creature_file();
+    if (!config_.model_file) config_.model_file = rig::model_named_in(*config_.creature_file);
+  }
   if (config_.model_file) {
     load_model(start);
   } else if (config_.creature_file) {

@@ -116,6 +116,22 @@ TEST_F(CreatureSessionTest, AStarfishFromACreatureFileWalksAndDraws) {
   draw();
 }
 
+// Without --model, the creature file's rig.model names the model the player walks as.
+TEST_F(CreatureSessionTest, ACreatureFileNamingAModelWalksThatModel) {
+  const std::filesystem::path fox = std::string(SKITTER_SHARED_DIR) + "/testdata/models/Fox.glb";
+  const std::filesystem::path file = dir / "fox_named.json";
+  std::ofstream(file) << R"({"rig": {"model": ")" << fox.string() << R"("}})";
+  GameConfig c = spider_config(4, 1, SKITTER_ASSETS_DIR, true);
+  c.creature_file = file;
+  c.threads = 1;
+  session = std::make_unique<GameSession>(*renderer, c);
+  ASSERT_NE(session->bound_rig(), nullptr);
+  EXPECT_EQ(session->bound_rig()->legs.size(), 4u);
+  EXPECT_GT(session->camera_scale(), 1.0f);
+  run_frames(5);
+  EXPECT_GE(skinned_instances(draw(true)), 1u);
+}
+
 // --model: Fox.glb bound into a creature walks the demo course, drawn skinned from the retargeted
 // rig; a creature file is merged over the derived creature, and its edits re-bind it.
 TEST_F(CreatureSessionTest, ARiggedModelWalksSkinnedWithItsCreatureFileMergedOver) {

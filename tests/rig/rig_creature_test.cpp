@@ -76,5 +76,26 @@ TEST(RigCreature, CreatureFileErrorsNameTheFile) {
                anim::CreatureFileError);
 }
 
+TEST(RigCreature, ModelNamedInACreatureFileIsRelativeToItsFolder) {
+  const auto none = write_file("no_model.json", R"({"format": "skitter-creature", "version": 1})");
+  EXPECT_EQ(model_named_in(none), std::nullopt);
+  const auto empty = write_file("empty_model.json", R"({"rig": {"model": ""}})");
+  EXPECT_EQ(model_named_in(empty), std::nullopt);
+  const auto relative = write_file("relative_model.json", R"({"rig": {"model": "rigs/fox.glb"}})");
+  EXPECT_EQ(model_named_in(relative), relative.parent_path() / "rigs/fox.glb");
+  const auto absolute = write_file("absolute_model.json", R"({"rig": {"model": "/srv/fox.glb"}})");
+  EXPECT_EQ(model_named_in(absolute), std::filesystem::path("/srv/fox.glb"));
+  const auto number = write_file("number_model.json", R"({"rig": {"model": 3}})");
+  try {
+    (void)model_named_in(number);
+    ADD_FAILURE() << "expected CreatureFileError";
+  } catch (const anim::CreatureFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("/rig/model: must be a string"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW((void)model_named_in(write_file("syntax2.json", "{")), anim::CreatureFileError);
+  EXPECT_THROW((void)model_named_in("/nonexistent/creature.json"), anim::CreatureFileError);
+}
+
 }  // namespace
 }  // namespace skitter::rig

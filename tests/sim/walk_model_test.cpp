@@ -166,6 +166,31 @@ TEST(WalkModel, ModelsThatCannotBeBoundExit3) {
   EXPECT_TRUE(unskinned.out.empty());
 }
 
+// A creature file's rig.model, relative to the file, names the model when --model does not; its
+// other keys are merged over the derived creature as with --model.
+TEST(WalkModel, ACreatureFileNamesItsModel) {
+  const std::filesystem::path dir = temp_path("named_model");
+  std::filesystem::create_directories(dir / "rigs");
+  std::filesystem::copy_file(kRigs + "/octopod_ik.glb", dir / "rigs/octopod.glb",
+                             std::filesystem::copy_options::overwrite_existing);
+  std::ofstream(dir / "octopod.json") << R"({"rig": {"model": "rigs/octopod.glb"}})";
+  const RunResult named = run_sim("walk --creature " + (dir / "octopod.json").string() +
+                                  " --terrain flat --path line --seconds 2 --json");
+  ASSERT_EQ(named.exit_code, 0) << named.err;
+  const RunResult direct = run_sim("walk --model " + kRigs +
+                                   "/octopod_ik.glb --terrain flat --path line --seconds 2 --json");
+  ASSERT_EQ(direct.exit_code, 0) << direct.err;
+  EXPECT_EQ(json_field(named.out, "legs"), "8");
+  EXPECT_EQ(json_field(named.out, "state_hash"), json_field(direct.out, "state_hash"));
+  // A model that is not there is the loader's error, exit 3.
+  std::ofstream(dir / "missing.json") << R"({"rig": {"model": "rigs/none.glb"}})";
+  const RunResult missing = run_sim("walk --creature " + (dir / "missing.json").string() +
+                                    " --terrain flat --path line --seconds 2 --json");
+  EXPECT_EQ(missing.exit_code, 3) << missing.err;
+  EXPECT_NE(missing.err.find("none.glb"), std::string::npos) << missing.err;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(WalkModel, BadCombinationsAreUsageErrors) {
   EXPECT_EQ(run_sim("walk --model " + kFox + " --legs 6 --seconds 1").exit_code, 2);
   EXPECT_EQ(run_sim("walk --model " + kFox + " --path demo --seconds 1").exit_code, 2);

@@ -96,6 +96,17 @@ std::string read_text(const std::filesystem::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+// The whole file as JSON; its syntax errors are the full parser's, precise ones.
+Json parse_file(const std::filesystem::path& path) {
+  const std::string text = read_text(path);
+  try {
+    return Json::parse(text);
+  } catch (const Json::exception&) {
+    anim::parse_creature_json(text, path.string());  // throws the file's own, precise error
+    throw;
+  }
+}
+
 // The `rig` section's names, checked only as far as binding needs; the full creature-file checks
 // run on the merged file.
 anim::RigBinding rig_names(const Json& file, const std::string& name) {
@@ -106,6 +117,10 @@ anim::RigBinding rig_names(const Json& file, const std::string& name) {
     throw anim::CreatureFileError(name, key, why);
   };
   if (!r.is_object()) fail("/rig", "must be an object");
+  if (r.contains("model")) {
+    if (!r["model"].is_string()) fail("/rig/model", "must be a string");
+    names.model = r["model"].get<std::string>();
+  }
   if (r.contains("body")) {
     if (!r["body"].is_string()) fail("/rig/body", "must be a string");
     names.body_joint = r["body"].get<std::string>();
@@ -128,20 +143,21 @@ anim::RigBinding rig_names(const Json& file, const std::string& name) {
 
 }  // namespace
 
+std::optional<std::filesystem::path> model_named_in(const std::filesystem::path& creature_file) {
+  const anim::RigBinding names = rig_names(parse_file(creature_file), creature_file.string());
+  if (names.model.empty()) return std::nullopt;
+  const std::filesystem::path model(names.model);
+  return model.is_absolute() ? model : creature_file.parent_path() / model;
+}
+
 RigCreature bind_creature(const assets::Model& model,
                           const std::optional<std::filesystem::path>& creature_file) {
   Json file = Json::object();
   std::string file_name;
   if (creature_file) {
     file_name = creature_file->string();
-    const std::string text = read_text(*creature_file);
-    try {
-      // Duplicate keys, syntax and everything else are reported by the full parse below.
-      file = Json::parse(text);
-    } catch (const Json::exception&) {
-      anim::parse_creature_json(text, file_name);  // throws the file's own, precise error
-      throw;
-    }
+    // Duplicate keys and everything else are reported by the full parse of the merged file below.
+    file = parse_file(*creature_file);
   }
   RigCreature out;
   const anim::RigBinding names = rig_names(file, file_name);

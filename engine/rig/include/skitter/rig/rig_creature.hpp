@@ -38,6 +38,11 @@ struct RigCreature {
   anim::CreatureHandle creature;
 };
 
+/// The glTF model a creature file's `rig.model` names, relative to the creature file's folder
+/// (an absolute path as given); nullopt when the file names none. Throws anim::CreatureFileError
+/// for a file that cannot be read or parsed, or whose `rig.model` is not a string.
+std::optional<std::filesystem::path> model_named_in(const std::filesystem::path& creature_file);
+
 /// Binds `model` and builds its creature. With a creature file, its `rig` section names the body
 /// and leg joints (rig_binding.hpp), and every other key the file gives wins over the derived
 /// value (the file is applied to the derived creature as a JSON merge patch, RFC 7386: objects
