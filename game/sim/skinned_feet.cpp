@@ -12,8 +12,9 @@ namespace skitter::sim {
 
 SkinnedFeetRecorder::SkinnedFeetRecorder(const assets::Model& model, const rig::BoundRig& rig,
                                          const anim::Spider& spider,
-                                         const rig::Retargeter& retargeter)
-    : model_(&model), skin_(rig.skin) {
+                                         const rig::Retargeter& retargeter,
+                                         const physics::MeshCollider& ground)
+    : model_(&model), ground_(&ground), skin_(rig.skin) {
   const std::vector<rig::FootVertex> feet = rig::find_foot_vertices(model, rig);
   for (std::size_t l = 0; l < feet.size(); ++l) {
     const rig::FootVertex& f = feet[l];
@@ -58,6 +59,9 @@ void SkinnedFeetRecorder::record(const anim::Spider& spider, const rig::Retarget
     if (!was_planted_[k]) touchdown_[k] = tips_[i];  // touched down this step
     was_planted_[k] = true;
     max_slide_ = std::max(max_slide_, glm::length(tips_[i] - touchdown_[k]));
+    const physics::Ray down{tips_[i] + glm::vec3(0, 5, 0), glm::vec3(0, -1, 0), 10.0f};
+    if (const auto hit = ground_->closest_hit(down))
+      max_penetration_ = std::max(max_penetration_, hit->point.y - tips_[i].y);
   }
 }
 

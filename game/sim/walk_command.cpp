@@ -90,7 +90,7 @@ void write_trace_row(std::ostream& trace, double t, const anim::Spider& spider) 
         << body.z << "," << spider.airborne_count();
   for (int i = 0; i < spider.config().leg_count; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const glm::vec3 f = spider.pose().legs[k].foot();
+    const glm::vec3 f = solved_contact(spider, k);
     trace << "," << f.x << "," << f.y << "," << f.z << "," << (spider.legs()[k].airborne() ? 0 : 1);
   }
   trace << "\n";
@@ -202,7 +202,7 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   if (rigged) {
     retargeter.emplace(*model, rigged->rig);
     retargeter->apply(spider.pose());
-    skinned_feet.emplace(*model, rigged->rig, spider, *retargeter);
+    skinned_feet.emplace(*model, rigged->rig, spider, *retargeter, ground);
     if (bake_file) {
       clip.emplace(*retargeter, static_cast<std::size_t>(total_steps) + 1);
       clip->record(*retargeter, 0.0f);
@@ -275,7 +275,8 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
     r << "], \"leg_length_mean\": " << json_number(rigged->rig.leg_length_mean)
       << ", \"body_joint\": \"" << json_escape(rigged->rig.body_joint) << "\""
       << ", \"max_skinned_planted_slide\": " << json_number(skinned_feet->max_planted_slide())
-      << "}";
+      << ", \"max_skinned_foot_penetration\": "
+      << json_number(skinned_feet->max_planted_penetration()) << "}";
     rig_json = r.str();
   }
 

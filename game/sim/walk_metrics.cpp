@@ -7,13 +7,20 @@
 
 namespace skitter::sim {
 
+glm::vec3 solved_contact(const anim::Spider& spider, std::size_t leg) {
+  const anim::LegLayout& layout = spider.config().legs[leg];
+  const glm::vec3 tip = spider.pose().legs[leg].foot();
+  if (!(layout.tip_clearance > 0.0f)) return tip;
+  return tip - layout.tip_offset(spider.pose().body_orientation);
+}
+
 WalkMetricsRecorder::WalkMetricsRecorder(const anim::Spider& spider,
                                          const physics::MeshCollider& ground)
     : ground_(&ground) {
   for (int i = 0; i < spider.config().leg_count; ++i) {
     const auto k = static_cast<std::size_t>(i);
     was_planted_[k] = !spider.legs()[k].airborne();
-    touchdown_tip_[k] = spider.pose().legs[k].foot();
+    touchdown_tip_[k] = solved_contact(spider, k);
   }
 }
 
@@ -29,7 +36,7 @@ void WalkMetricsRecorder::record(const anim::Spider& spider, float path_error) {
   int airborne = 0;
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const glm::vec3 tip = pose.legs[k].foot();
+    const glm::vec3 tip = solved_contact(spider, k);
     if (legs[k].airborne()) {
       ++airborne;
       was_planted_[k] = false;

@@ -5,6 +5,7 @@
 // body strays from the course.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 #include <glm/vec3.hpp>
@@ -14,10 +15,14 @@
 
 namespace skitter::sim {
 
+// Where the solved leg puts its foot on the ground: the chain's tip, or tip_clearance below it
+// (along the body's down) for a rig whose leaf joint is held above the paw it carries.
+glm::vec3 solved_contact(const anim::Spider& spider, std::size_t leg);
+
 struct WalkMetrics {
   std::uint64_t steps = 0;
-  float max_planted_slide = 0.0f;             // m, largest drift of a solved foot tip while planted
-  float max_swing_fraction = 0.0f;            // largest share of legs in the air at once
+  float max_planted_slide = 0.0f;   // m, largest drift of a solved foot contact while planted
+  float max_swing_fraction = 0.0f;  // largest share of legs in the air at once
   std::uint64_t adjacent_swing_overlaps = 0;  // steps in which two neighbours were both in the air
   float body_height_error_max = 0.0f;     // m, |height above planted feet's plane - rest height|
   std::uint64_t body_height_samples = 0;  // steps with >= 3 planted feet, where that is defined

@@ -39,6 +39,7 @@ void expect_same_config(const SpiderConfig& a, const SpiderConfig& b) {
     EXPECT_EQ(la.home_local, lb.home_local);
     EXPECT_EQ(la.knee_direction, lb.knee_direction);
     EXPECT_EQ(la.coxa, lb.coxa);
+    EXPECT_EQ(la.tip_clearance, lb.tip_clearance);
     ASSERT_EQ(la.bone_count, lb.bone_count);
     for (int k = 0; k < la.bone_count; ++k) {
       EXPECT_EQ(la.bone_lengths[static_cast<std::size_t>(k)],
@@ -162,6 +163,7 @@ TEST(CreatureFile, RoundTripKeepsEveryFieldNameAndRig) {
   c.legs[1].bone_count = 5;
   c.legs[1].bone_lengths = {0.05f, 0.2f, 0.15f, 0.12f, 0.1f};
   c.legs[2].knee_direction = {0.1f, 0.7f, -0.3f};
+  c.legs[3].tip_clearance = 0.0375f;
   c.body_radius = 0.2345678f;
   c.step.threshold = 0.2f + 1e-7f;
   c.step.lead_seconds = 0.0f;
@@ -398,7 +400,7 @@ TEST(CreatureFile, UnknownKeysAreRefusedAtEveryLevel) {
                "dynamics, speeds, rig)");
   expect_error(replaced(text, "\"radius\"", "\"Radius\""), "/body/Radius", "unknown key");
   expect_error(replaced(text, "\"knee\"", "\"knees\"", 2), "/legs/2/knees",
-               "unknown key (expected one of: hip, home, bones, knee, coxa)");
+               "unknown key (expected one of: hip, home, bones, knee, coxa, tip_clearance)");
   expect_error(replaced(text, "{\"length\": 0.3}", "{\"length\": 0.3, \"width\": 0.1}", 1),
                "/legs/1/bones/1/width", "unknown key (expected one of: length)");
   expect_error(replaced(text, "\"rest_speed\"", "\"rest_sped\""), "/gait/rest_sped", "unknown key");
@@ -560,7 +562,7 @@ TEST(CreatureFile, SyntaxErrorsGiveLineAndColumn) {
               "crab.json: line 3, column 7: syntax error whil");
   }
   expect_error(replaced(spider4_text(), "\"height\": 0.1,", "\"height\": 0.1,,"), "",
-               "line 38, column 19: syntax error while parsing object key - unexpected ','");
+               "line 42, column 19: syntax error while parsing object key - unexpected ','");
   expect_error(R"({"format": "skitter-creature"} trailing)", "", "expected end of input");
   expect_error("{\"format\": 'skitter-creature'}", "", "line 1, column 12: syntax error");
 }

@@ -182,6 +182,36 @@ TEST(LocomotionSystems, CrowdEqualsSteppingEachCreatureAlone) {
   }
 }
 
+// A leg with tip_clearance c holds its tip c above its foothold along the body's up: standing
+// on flat ground, straight above it; the feet themselves stay on the ground.
+TEST(LocomotionSystems, TipClearanceHoldsTheTipAboveTheFoothold) {
+  static const physics::MeshCollider flat(
+      physics::Heightfield(physics::TerrainDesc::flat()).to_mesh());
+  SpiderConfig config = default_spider_config(4);
+  for (int i = 0; i < 4; ++i) config.legs[static_cast<std::size_t>(i)].tip_clearance = 0.05f;
+  core::Registry registry;
+  const core::Entity e = spawn_creature(registry, make_creature(config), flat, glm::vec3(1, 0, 2));
+  const CreaturePose& pose = registry.get<CreaturePose>(e);
+  const CreatureLegs& legs = registry.get<CreatureLegs>(e);
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_NEAR(legs.legs[k].foot.y, 0.0f, 1e-6f);
+    const glm::vec3 d = pose.legs[k].foot() - legs.legs[k].foot;
+    EXPECT_NEAR(d.x, 0.0f, 1e-5f);
+    EXPECT_NEAR(d.y, 0.05f, 1e-5f);
+    EXPECT_NEAR(d.z, 0.0f, 1e-5f);
+  }
+  // Tilted by 90 degrees about z, the offset turns with the body: up becomes -x.
+  const glm::quat roll = glm::angleAxis(1.5707963f, glm::vec3(0, 0, 1));
+  const glm::vec3 offset = config.legs[0].tip_offset(roll);
+  EXPECT_NEAR(offset.x, -0.05f, 1e-6f);
+  EXPECT_NEAR(offset.y, 0.0f, 1e-6f);
+  SpiderConfig bad = config;
+  bad.legs[2].tip_clearance = -0.01f;
+  EXPECT_THROW(bad.validate(), ConfigError);
+  bad.legs[2].tip_clearance = 0.5f * bad.legs[2].reach();
+  EXPECT_THROW(bad.validate(), ConfigError);
+}
+
 TEST(LocomotionSystems, RedefineWithSameLegsKeepsTheFeetAndNewLegsRespawnInPlace) {
   core::Registry registry;
   const core::Entity e = spawn_creature(registry, make_creature(default_spider_config(6)), hills(),

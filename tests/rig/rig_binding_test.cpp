@@ -23,6 +23,7 @@ namespace {
 
 using testing::add_leg;
 using testing::add_toed_leg;
+using testing::add_vertex;
 using testing::JointSpec;
 using testing::make_rig_model;
 
@@ -136,6 +137,11 @@ TEST(RigBinding, FoxBindsItsFourLegs) {
             {{"b_RightUpperArm", "b_RightForeArm", "b_RightHand"}, -1, "backward"},
             {{"b_LeftLeg01", "b_LeftLeg02", "b_LeftFoot01", "b_LeftFoot02"}, 1, "forward"},
             {{"b_RightLeg01", "b_RightLeg02", "b_RightFoot01", "b_RightFoot02"}, -1, "forward"}});
+  // Blender dropped the bone tails: the front leaves are wrists well above the paws they carry,
+  // so the feet stand on the lowest skinned geometry, not on the lowest leaf joint.
+  EXPECT_NEAR(rig.ground_y, rig.lowest_skinned_y, 1e-6f);
+  EXPECT_GT(rig.legs[0].layout.tip_clearance, 0.1f * rig.legs[0].length);
+  EXPECT_GT(rig.legs[1].layout.tip_clearance, 0.1f * rig.legs[1].length);
 }
 
 TEST(RigBinding, ExplainNamesTheBodyEveryLegAndEveryRejectedChain) {
@@ -232,6 +238,36 @@ TEST(RigBinding, BipedHasTwoLegsAndNoArms) {
   EXPECT_NEAR(rig.rest_height, 1.0f, 1e-5f);
   EXPECT_NEAR(rig.legs[0].length, 2.0f * std::sqrt(0.5f * 0.5f + 0.05f * 0.05f), 1e-5f);
   EXPECT_EQ(rig.rejected.size(), 3u) << explain(rig);  // two arms, the head
+}
+
+// Paws: the front legs' leaf joints (wrists) stand 0.1 m above the ground and each carries a
+// paw vertex on it; the hind legs end on the ground. The front tips are held 0.1 m up, the
+// ground is the paws' and the hind legs', and the contact point is the paw's.
+TEST(RigBinding, APawBelowTheLeafJointIsTheTipClearance) {
+  std::vector<JointSpec> j{{"body", "", {0.0f, 0.5f, 0.0f}}};
+  add_leg(j, "front_l", "body", {0.1f, 0.5f, 0.3f}, 1.0f);
+  add_leg(j, "front_r", "body", {-0.1f, 0.5f, 0.3f}, -1.0f);
+  add_leg(j, "hind_l", "body", {0.1f, 0.5f, -0.3f}, 1.0f);
+  add_leg(j, "hind_r", "body", {-0.1f, 0.5f, -0.3f}, -1.0f);
+  for (JointSpec& s : j)
+    if (s.name.rfind("front", 0) == 0 && s.name.back() == '3') s.world.y = 0.1f;
+  assets::Model model = make_rig_model("pawed", j);
+  add_vertex(model, "front_l_3", {0.45f, 0.0f, 0.32f});
+  add_vertex(model, "front_r_3", {-0.45f, 0.0f, 0.32f});
+  add_vertex(model, "hind_l_3", {0.45f, 0.004f, -0.3f});  // 4 mm: under 1% of the leg, ignored
+  const BoundRig rig = bind_rig(model);
+  ASSERT_EQ(rig.legs.size(), 4u) << explain(rig);
+  EXPECT_NEAR(rig.ground_y, 0.0f, 1e-6f);
+  EXPECT_NEAR(rig.rest_height, 0.5f, 1e-6f);
+  for (const BoundLeg& leg : rig.legs) {
+    const bool front = leg.joints[0].rfind("front", 0) == 0;
+    EXPECT_NEAR(leg.layout.tip_clearance, front ? 0.1f : 0.0f, 1e-6f) << leg.joints[0];
+    // The home point is the foothold under the tip: the tip's body-space y less the clearance.
+    EXPECT_NEAR(leg.layout.home_local.y, -0.5f, 1e-6f) << leg.joints[0];
+    EXPECT_NEAR(leg.rest_height, 0.5f, 1e-6f);
+  }
+  EXPECT_NE(explain(rig).find("its tip carries a paw reaching 0.1 m lower"), std::string::npos)
+      << explain(rig);
 }
 
 // Branched feet: each foot's 3 toes lie on the ground. A leg is hip, knee, ankle and its lowest

@@ -66,6 +66,15 @@ inline assets::Model make_rig_model(const std::string& name, const std::vector<J
   return m;
 }
 
+// One more vertex at `world` (bind pose), weighted wholly to `joint`: a paw below a leaf joint.
+inline void add_vertex(assets::Model& m, const std::string& joint, const glm::vec3& world) {
+  assets::Primitive& prim = m.meshes[0].primitives[0];
+  prim.positions.push_back(world);
+  prim.joints.push_back(glm::u16vec4(static_cast<unsigned short>(m.find_node(joint)), 0, 0, 0));
+  prim.weights.push_back(glm::vec4(1.0f, 0.0f, 0.0f, 0.0f));
+  prim.indices.push_back(static_cast<std::uint32_t>(prim.indices.size()));
+}
+
 // A two-bone leg from `hip` out along `out` (x sign) and down to the ground, knee up.
 inline void add_leg(std::vector<JointSpec>& joints, const std::string& prefix,
                     const std::string& parent, const glm::vec3& hip, float side) {

@@ -65,6 +65,9 @@ TEST_P(WalkModel, WalksTheHillsWithinTheBars) {
     EXPECT_LE(number(r.out, "max_skinned_planted_slide"), 0.01 * leg) << path << ": " << r.out;
     EXPECT_EQ(number(r.out, "adjacent_swing_overlaps"), 0.0) << path << ": " << r.out;
     EXPECT_LE(number(r.out, "foot_penetration_max"), 0.02 * leg) << path << ": " << r.out;
+    // ...and the mesh's feet stand on the ground, not in it (Fox's front paws hang 0.17 m below
+    // their leaf joints, the wrists, and sank that deep before tip_clearance held the wrists up).
+    EXPECT_LE(number(r.out, "max_skinned_foot_penetration"), 0.02 * leg) << path << ": " << r.out;
     EXPECT_GT(number(r.out, "leg_steps"), 0.0);
   }
 }

@@ -420,7 +420,7 @@ void read_legs(const ObjectReader& root, SpiderConfig& config) {
   config.leg_count = static_cast<int>(legs.size());
   for (std::size_t i = 0; i < legs.size(); ++i) {
     const ObjectReader leg(root.source(), legs[i], index_path(path, i),
-                           {"hip", "home", "bones", "knee", "coxa"});
+                           {"hip", "home", "bones", "knee", "coxa", "tip_clearance"});
     LegLayout& out = config.legs[i];
     out = LegLayout{};
     leg.read_required("hip", out.hip_local);
@@ -428,6 +428,7 @@ void read_legs(const ObjectReader& root, SpiderConfig& config) {
     read_bones(leg, out);
     leg.read("knee", out.knee_direction);
     leg.read("coxa", out.coxa);
+    leg.read("tip_clearance", out.tip_clearance);
   }
 }
 
@@ -540,6 +541,7 @@ Json leg_json(const LegLayout& leg) {
   j["bones"] = std::move(bones);
   j["knee"] = vec3_json(leg.knee_direction);
   j["coxa"] = leg.coxa;
+  j["tip_clearance"] = float_json(leg.tip_clearance);
   return j;
 }
 

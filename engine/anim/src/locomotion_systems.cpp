@@ -261,6 +261,8 @@ void solve_pose(const CreatureDefinition& def, const SpiderBody& body, const Cre
     job.body_position = pose.body_position;
     job.body_orientation = pose.body_orientation;
     job.foot_target = legs.legs[k].foot;
+    if (job.layout->tip_clearance > 0.0f)
+      job.foot_target += job.layout->tip_offset(pose.body_orientation);
     // A failed run is reported, never dropped: the leg keeps its previous joints, is marked
     // unsolved and counted, and debug builds stop here since finite state never fails.
     pose.solved[k] = job.Run();

@@ -53,7 +53,13 @@ void validate_leg(const LegLayout& leg, const std::string& path, float overreach
     require_positive(leg.bone_lengths[static_cast<std::size_t>(b)],
                      path + "/bones/" + std::to_string(b) + "/length");
   }
-  const float hip_to_home = glm::length(leg.home_local - leg.hip_local);
+  require(std::isfinite(leg.tip_clearance) && leg.tip_clearance >= 0.0f &&
+              leg.tip_clearance < 0.5f * leg.reach(),
+          path + "/tip_clearance", "must be >= 0 and under half the leg's reach",
+          leg.tip_clearance);
+  // The tip is held tip_clearance above the home point.
+  const float hip_to_home =
+      glm::length(leg.home_local + glm::vec3(0.0f, leg.tip_clearance, 0.0f) - leg.hip_local);
   require(hip_to_home < leg.reach() * overreach_fraction, path + "/home",
           "must be within " + number_text(overreach_fraction) + " of the leg's reach of " +
               number_text(leg.reach()) + " m from the hip; it is at",

@@ -30,6 +30,10 @@ std::vector<FootVertex> find_foot_vertices(const assets::Model& model, const Bou
         foot_joint[l][static_cast<std::size_t>(it - skin.joints.begin())] = true;
     }
   }
+  // Where each foot touches: its leaf joint, or the paw below it.
+  std::vector<glm::vec3> contact(rig.legs.size());
+  for (std::size_t l = 0; l < rig.legs.size(); ++l)
+    contact[l] = rig.legs[l].foot_world - glm::vec3(0.0f, rig.legs[l].layout.tip_clearance, 0.0f);
   for (std::size_t n = 0; n < model.nodes.size(); ++n) {
     const assets::Node& node = model.nodes[n];
     if (node.mesh < 0 || node.skin != rig.skin) continue;
@@ -47,7 +51,7 @@ std::vector<FootVertex> find_foot_vertices(const assets::Model& model, const Bou
             if (j < skin.joints.size() && foot_joint[l][j]) weight += prim.weights[v][c];
           }
           if (weight < 0.5f) continue;
-          const float d = glm::distance(skinned[v], rig.legs[l].foot_world);
+          const float d = glm::distance(skinned[v], contact[l]);
           if (d < best[l]) {
             best[l] = d;
             out[l] = {static_cast<int>(n), node.mesh, static_cast<int>(p), static_cast<int>(v),

@@ -295,6 +295,15 @@ std::vector<std::vector<int>> foot_toes(const Skeleton& sk, int ankle,
   return toes;
 }
 
+// How far the leaf joint stands above the lowest vertex it weighs most: the paw an exported leaf
+// carries (exporters drop bone tails, so a paw's leaf joint is its wrist or ankle). Under 1% of
+// the chain's length it is modelling noise, and 0.
+float paw_clearance(const Skeleton& sk, const Candidate& c) {
+  const int leaf = c.joints.back();
+  const float clearance = sk.at(leaf).y - sk.lowest_vertex[static_cast<std::size_t>(leaf)];
+  return std::isfinite(clearance) && clearance > 0.01f * c.length ? clearance : 0.0f;
+}
+
 // Unbranched runs of bones ending at a leaf; a foot's toes give one run, through its lowest toe.
 std::vector<Candidate> leaf_chains(const Skeleton& sk) {
   std::vector<Candidate> out;
@@ -657,6 +666,10 @@ BoundRig bind_rig(const assets::Model& model, const anim::RigBinding& names) {
   const glm::quat to_body = glm::conjugate(rig.body_orientation);
   auto body_space = [&](const glm::vec3& w) { return to_body * (w - centre); };
   rig.body_joint_local = body_space(sk.at(body_joint));
+  // The feet stand where the lowest paw (or leaf) touches.
+  rig.ground_y = std::numeric_limits<float>::infinity();
+  for (const Candidate& c : legs)
+    rig.ground_y = std::min(rig.ground_y, sk.at(c.joints.back()).y - paw_clearance(sk, c));
   rig.rest_height = centre.y - rig.ground_y;
   if (!(rig.rest_height > 1e-4f * rig.size)) {
     throw RigBindError(mname, "degenerate bind pose (the hips are not above the feet)");
@@ -737,6 +750,8 @@ BoundRig bind_rig(const assets::Model& model, const anim::RigBinding& names) {
       }
       layout.hip_local = p.front();
       layout.home_local = p.back();
+      layout.tip_clearance = paw_clearance(sk, c);
+      layout.home_local.y -= layout.tip_clearance;
       layout.knee_direction = knee_direction(p, leg.length);
       layout.coxa = false;  // a rig's first bone is a real joint, not a yaw-only spider coxa
       leg.hip_world = sk.at(c.joints.front());
@@ -763,8 +778,9 @@ std::string explain(const BoundRig& rig) {
       << vec_text(rig.body_orientation * glm::vec3(0, 0, 1)) << ", left "
       << vec_text(rig.body_orientation * glm::vec3(1, 0, 0)) << " (world, bind pose)\n";
   out << "  ground: y = " << rig.ground_y
-      << " (the lowest leg tip; lowest skinned vertex y = " << rig.lowest_skinned_y
-      << "), rest height " << metres(rig.rest_height) << ", size " << metres(rig.size) << "\n";
+      << " (the lowest foot: a leg tip or the paw it carries; lowest skinned vertex y = "
+      << rig.lowest_skinned_y << "), rest height " << metres(rig.rest_height) << ", size "
+      << metres(rig.size) << "\n";
   out << "  legs: " << rig.legs.size() << ", mean length " << metres(rig.leg_length_mean) << "\n";
   for (std::size_t i = 0; i < rig.legs.size(); ++i) {
     const BoundLeg& leg = rig.legs[i];
@@ -781,6 +797,10 @@ std::string explain(const BoundRig& rig) {
     out << ", length " << metres(leg.length) << ", hip " << metres(leg.rest_height)
         << " above the ground, knee towards " << vec_text(leg.layout.knee_direction)
         << " (body space), " << leg.why << "\n";
+    if (leg.layout.tip_clearance > 0.0f) {
+      out << "      its tip carries a paw reaching " << metres(leg.layout.tip_clearance)
+          << " lower: the tip is held that far above the foothold\n";
+    }
     if (!leg.toes.empty()) {
       out << "      toes of leg " << i << " (unbound, they follow the foot's joint):";
       for (std::size_t t = 0; t < leg.toes.size(); ++t)

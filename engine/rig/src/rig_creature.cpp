@@ -48,7 +48,8 @@ anim::SpiderConfig derive_config(const BoundRig& rig) {
     float least = std::numeric_limits<float>::infinity();
     for (int i = 0; i < config.leg_count; ++i) {
       const anim::LegLayout& leg = config.legs[static_cast<std::size_t>(i)];
-      const glm::vec3 d = leg.home_local + glm::vec3(0.0f, crouch, 0.0f) - leg.hip_local;
+      const glm::vec3 d =
+          leg.home_local + glm::vec3(0.0f, crouch + leg.tip_clearance, 0.0f) - leg.hip_local;
       const float r = limit * leg.reach();
       const float horizontal = glm::length(glm::vec2(d.x, d.z));
       const float m = d.y * d.y < r * r ? std::sqrt(r * r - d.y * d.y) - horizontal : -r;

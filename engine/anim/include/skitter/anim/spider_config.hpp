@@ -10,6 +10,7 @@
 #include <span>
 #include <string>
 
+#include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
 #include "skitter/anim/dynamics_params.hpp"
@@ -40,12 +41,21 @@ struct LegLayout {
   /// Body-space direction the knees bend towards; zero means up and outward (a spider's arch).
   glm::vec3 knee_direction{0.0f};
   bool coxa = true;  ///< the first bone is a coxa (ignored with 2 bones)
+  /// How far above the foothold, along the body's up, the chain's tip is held, metres. 0 for a
+  /// leg whose tip touches the ground; a rig whose leaf joint is a wrist or an ankle above the paw
+  /// it carries (exporters drop bone tails) holds the joint that high, so the paw stands on the
+  /// ground instead of sinking into it.
+  float tip_clearance = 0.0f;
 
   std::span<const float> bones() const {
     return {bone_lengths.data(), static_cast<std::size_t>(bone_count)};
   }
   bool has_coxa() const { return coxa && bone_count >= 3; }
   bool operator==(const LegLayout&) const = default;
+  /// Where the held tip is from the foothold: tip_clearance along the body's up.
+  glm::vec3 tip_offset(const glm::quat& body_orientation) const {
+    return body_orientation * glm::vec3(0.0f, tip_clearance, 0.0f);
+  }
   float reach() const {
     float sum = 0.0f;
     for (const float length : bones()) sum += length;

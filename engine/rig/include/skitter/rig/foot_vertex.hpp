@@ -22,7 +22,8 @@ struct FootVertex {
 
 /// For each leg of `rig` (in its order): among the vertices of the primitives skinned to the
 /// rig's skin that are weighted at least half to the leg's last solved bone (its joints from the
-/// last solved bone's head down to the leaf), the one nearest the leaf joint in the bind pose.
+/// last solved bone's head down to the leaf), the one nearest where the foot touches in the bind
+/// pose: the leaf joint, or tip_clearance below it for a leaf that carries a paw.
 /// A leg with no such vertex gets vertex -1.
 std::vector<FootVertex> find_foot_vertices(const assets::Model& model, const BoundRig& rig);
 
