@@ -84,6 +84,19 @@ TwoBoneLeg make_two_bone_leg() {
   return t;
 }
 
+// The one leg's solved joints hip, knee, foot, under the body at (0, 1, 0), unturned.
+anim::CreaturePose one_leg_pose(const glm::vec3& hip, const glm::vec3& knee,
+                                const glm::vec3& foot) {
+  anim::CreaturePose pose;
+  pose.body_position = {0, 1, 0};
+  pose.leg_count = 1;
+  pose.legs[0].joint_count = 3;
+  pose.legs[0].joints[0] = hip;
+  pose.legs[0].joints[1] = knee;
+  pose.legs[0].joints[2] = foot;
+  return pose;
+}
+
 glm::vec3 world_position(const Retargeter& r, int node) {
   return glm::vec3(r.globals()[static_cast<std::size_t>(node)][3]);
 }
@@ -91,14 +104,7 @@ glm::vec3 world_position(const Retargeter& r, int node) {
 TEST(Retarget, TheBindPoseGivesTheBindLocals) {
   const TwoBoneLeg t = make_two_bone_leg();
   Retargeter r(t.model, t.rig);
-  anim::CreaturePose pose;
-  pose.body_position = {0, 1, 0};
-  pose.leg_count = 1;
-  pose.legs[0].joint_count = 3;
-  pose.legs[0].joints[0] = {1, 1, 0};
-  pose.legs[0].joints[1] = {2, 1, 0};
-  pose.legs[0].joints[2] = {2, 0, 0};
-  r.apply(pose);
+  r.apply(one_leg_pose({1, 1, 0}, {2, 1, 0}, {2, 0, 0}));
   for (std::size_t i = 0; i < t.model.nodes.size(); ++i) {
     const assets::Trs& want = t.model.nodes[i].trs;
     const assets::Trs& got = r.pose().local[i];
@@ -110,15 +116,8 @@ TEST(Retarget, TheBindPoseGivesTheBindLocals) {
 TEST(Retarget, ABoneTurnedBy90DegreesKeepsItsTwist) {
   const TwoBoneLeg t = make_two_bone_leg();
   Retargeter r(t.model, t.rig);
-  anim::CreaturePose pose;
-  pose.body_position = {0, 1, 0};
-  pose.leg_count = 1;
-  pose.legs[0].joint_count = 3;
   // The thigh turns from +X to +Z (90 degrees about -Y); the shin still hangs straight down.
-  pose.legs[0].joints[0] = {1, 1, 0};
-  pose.legs[0].joints[1] = {1, 1, 1};
-  pose.legs[0].joints[2] = {1, 0, 1};
-  r.apply(pose);
+  r.apply(one_leg_pose({1, 1, 0}, {1, 1, 1}, {1, 0, 1}));
   // Hand-worked: hip = rot(-Y, 90) * rot(X, 90): local X -> world +Z (the bone), local Y (bind
   // world +Z, the twist) -> world -X, local Z (bind world -Y) -> world -Y.
   const glm::quat hip = r.pose().local[1].rotation;
@@ -142,15 +141,10 @@ TEST(Retarget, ABoneTurnedBy90DegreesKeepsItsTwist) {
 TEST(Retarget, TheBodyJointFollowsTheSimulatedBody) {
   const TwoBoneLeg t = make_two_bone_leg();
   Retargeter r(t.model, t.rig);
-  anim::CreaturePose pose;
   // Moved to (5, 1.5, 0) and turned 90 degrees about +Y; the leg moves along rigidly: +X -> -Z.
+  anim::CreaturePose pose = one_leg_pose({5, 1.5f, -1}, {5, 1.5f, -2}, {5, 0.5f, -2});
   pose.body_position = {5, 1.5f, 0};
   pose.body_orientation = glm::angleAxis(kHalfPi, glm::vec3(0, 1, 0));
-  pose.leg_count = 1;
-  pose.legs[0].joint_count = 3;
-  pose.legs[0].joints[0] = {5, 1.5f, -1};
-  pose.legs[0].joints[1] = {5, 1.5f, -2};
-  pose.legs[0].joints[2] = {5, 0.5f, -2};
   r.apply(pose);
   const glm::quat body = r.pose().local[0].rotation;
   EXPECT_NEAR(std::abs(glm::dot(body, pose.body_orientation)), 1.0f, 1e-6f);
