@@ -7,6 +7,10 @@ endif()
 if(SKITTER_BUILD_RENDER)
   add_subdirectory(render)
 endif()
+# Drawing glTF models needs both.
+if(SKITTER_HAVE_GRAPHICS)
+  add_subdirectory(model)
+endif()
 # Rig binding needs the glTF model types.
 if(SKITTER_BUILD_ASSETS)
   add_subdirectory(rig)

@@ -158,7 +158,7 @@ GameSession::SpiderAsset& GameSession::builtin_asset(int legs) {
       spider_assets_.erase(legs);
       throw AssetError(std::string("spider asset: ") + e.what());
     }
-    asset.view = std::make_unique<view::ModelView>(*renderer_, *asset.model);
+    asset.view = std::make_unique<model::ModelView>(*renderer_, *asset.model);
   }
   return asset;
 }
@@ -194,7 +194,7 @@ GameSession::Drawing GameSession::make_drawing(const anim::SpiderConfig& config)
   } catch (const core::Error& e) {  // anim's or assets' error: the config or the mesh
     throw AssetError(std::string("generated creature mesh: ") + e.what());
   }
-  generated.view = std::make_unique<view::ModelView>(*renderer_, *generated.model);
+  generated.view = std::make_unique<model::ModelView>(*renderer_, *generated.model);
   drawing.view = generated.view.get();
   generated_.push_back(std::move(generated));
   return drawing;
@@ -212,8 +212,8 @@ void GameSession::load_model(const glm::vec3& start) {
     if (node.skin < 0) node.mesh = -1;
   }
   try {
-    bound->view = std::make_unique<view::ModelView>(*renderer_, *bound->drawn);
-  } catch (const view::ModelUploadError& e) {
+    bound->view = std::make_unique<model::ModelView>(*renderer_, *bound->drawn);
+  } catch (const model::ModelUploadError& e) {
     throw AssetError(bound->model->source_name + ": " + e.what());
   }
   player_ = anim::spawn_creature(registry_, bound->creature->creature, collider_, start,

@@ -30,7 +30,6 @@
 #include "autopilot.hpp"
 #include "follow_camera.hpp"
 #include "input_state.hpp"
-#include "model_view.hpp"
 #include "skitter/anim/creature.hpp"
 #include "skitter/anim/creature_components.hpp"
 #include "skitter/anim/locomotion_systems.hpp"
@@ -40,6 +39,7 @@
 #include "skitter/core/registry.hpp"
 #include "skitter/core/system_schedule.hpp"
 #include "skitter/core/worker_pool.hpp"
+#include "skitter/model/model_view.hpp"
 #include "skitter/physics/mesh_collider.hpp"
 #include "skitter/rig/retarget.hpp"
 #include "skitter/rig/rig_creature.hpp"
@@ -142,12 +142,12 @@ class GameSession {
   // How a creature is drawn: a skinned mesh driven by a rig, or (legs the rig cannot drive) a
   // static body mesh and the legs as lines.
   struct Drawing {
-    view::ModelView* view = nullptr;       // in spider_assets_ or generated_
+    model::ModelView* view = nullptr;      // in spider_assets_ or generated_
     std::unique_ptr<anim::SpiderRig> rig;  // null: static body, legs as lines
   };
   struct SpiderAsset {
     std::unique_ptr<assets::Model> model;
-    std::unique_ptr<view::ModelView> view;
+    std::unique_ptr<model::ModelView> view;
   };
   // The player's model: bound once, drawn from a copy without its unskinned meshes.
   struct BoundModel {
@@ -155,7 +155,7 @@ class GameSession {
     std::unique_ptr<assets::Model> drawn;  // the same without the meshes not skinned to the rig
     std::unique_ptr<rig::RigCreature> creature;  // the retargeter points into it
     std::unique_ptr<rig::Retargeter> retargeter;
-    std::unique_ptr<view::ModelView> view;
+    std::unique_ptr<model::ModelView> view;
   };
   struct CreatureStamp {
     bool exists = false;

@@ -18,7 +18,6 @@
 #include <utility>
 #include <vector>
 
-#include "model_view.hpp"
 #include "skitter/assets/animation_sampling.hpp"
 #include "skitter/assets/bounds.hpp"
 #include "skitter/assets/gltf_loader.hpp"
@@ -29,6 +28,8 @@
 #include "skitter/cli/renderer_asan_options.hpp"
 #include "skitter/cli/tool.hpp"
 #include "skitter/core/atomic_file.hpp"
+#include "skitter/model/framing.hpp"
+#include "skitter/model/model_view.hpp"
 #include "skitter/render/device.hpp"
 #include "skitter/render/error.hpp"
 #include "skitter/render/frame_target.hpp"
@@ -84,19 +85,6 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-// A camera that sees the whole box from the front, a little above and to the right.
-render::Camera frame_camera(const assets::Aabb& box, float aspect) {
-  const glm::vec3 center = box.empty ? glm::vec3(0.0f) : box.center();
-  const float radius = std::max(box.empty ? 1.0f : 0.5f * glm::length(box.extent()), 1e-3f);
-  const float fov = 0.7f;  // 40 degrees vertically
-  const float fit = std::min(fov, 2.0f * std::atan(std::tan(0.5f * fov) * aspect));
-  const float distance = radius / std::sin(0.5f * fit) * 1.05f;
-  const glm::vec3 eye = center + glm::normalize(glm::vec3(0.35f, 0.3f, 1.0f)) * distance;
-  return render::Camera::perspective(eye, center, glm::vec3(0, 1, 0), fov, aspect,
-                                     std::max(distance - 2.0f * radius, distance * 0.01f),
-                                     distance + 2.0f * radius);
-}
-
 void light_scene(render::Scene& scene) {
   scene.ambient = glm::vec3(0.3f);
   scene.clear_color = glm::vec4(0.55f, 0.62f, 0.7f, 1.0f);
@@ -113,10 +101,10 @@ int run(const Options& o) {
     return cli::kExitBadInput;
   }
   // Converted before any device starts: a model the bridge refuses could not be loaded (exit 3).
-  view::ModelUpload upload;
+  model::ModelUpload upload;
   try {
-    upload = view::convert_model(model);
-  } catch (const view::ModelUploadError& e) {
+    upload = model::convert_model(model);
+  } catch (const model::ModelUploadError& e) {
     std::cerr << "skitter-view: " << model.source_name << ": " << e.what() << "\n";
     return 3;
   }
@@ -131,7 +119,7 @@ int run(const Options& o) {
   int status = cli::kExitOk;
   {
     render::Renderer renderer(*device);
-    view::ModelView view(renderer, model, std::move(upload));
+    model::ModelView view(renderer, model, std::move(upload));
     for (const std::string& s : view.skipped()) std::cerr << "skitter-view: skipped " << s << "\n";
     render::OffscreenTarget target(*device, o.width, o.height);
     render::Scene scene;
@@ -149,7 +137,8 @@ int run(const Options& o) {
     const assets::Aabb box = model.default_scene >= 0
                                  ? assets::compute_bounds(model, model.default_scene, globals)
                                  : assets::Aabb{};
-    scene.camera = frame_camera(box, static_cast<float>(o.width) / static_cast<float>(o.height));
+    scene.camera =
+        model::frame_camera(box, static_cast<float>(o.width) / static_cast<float>(o.height));
     render::RgbaImage image;
     const int frames = std::max(o.frames, 1);
     if (o.frames > 0) std::filesystem::create_directories(o.out_dir);

@@ -24,7 +24,8 @@ target_link_libraries(skitter_assets_tests PRIVATE TinyGLTF::TinyGLTF)
 
 # libFuzzer target (clang only): cmake -DCMAKE_CXX_COMPILER=clang++ -DSKITTER_BUILD_FUZZERS=ON.
 # The library is rebuilt with the sanitizers from its sources so the loader itself is instrumented.
-# It also fuzzes the view bridge's device-free conversion (game/view, skitter::model_upload), built
+# It also fuzzes the glTF bridge's device-free conversion (skitter::model's model_upload.cpp and
+# pose_instances.cpp), built
 # here from its sources with render's Vulkan-free input types (mesh_data.cpp), so no Vulkan, GPU or
 # tools build is needed.
 option(SKITTER_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
@@ -36,17 +37,17 @@ if(SKITTER_BUILD_FUZZERS AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   get_target_property(core_sources skitter_core SOURCES)
   get_target_property(core_source_dir skitter_core SOURCE_DIR)
   list(TRANSFORM core_sources PREPEND "${core_source_dir}/")
-  set(bridge_dir ${PROJECT_SOURCE_DIR}/game/view)
+  set(bridge_dir ${PROJECT_SOURCE_DIR}/engine/model)
   set(render_dir ${PROJECT_SOURCE_DIR}/engine/render)
   set(bridge_sources
-    ${bridge_dir}/model_upload.cpp
-    ${bridge_dir}/pose_instances.cpp
+    ${bridge_dir}/src/model_upload.cpp
+    ${bridge_dir}/src/pose_instances.cpp
     ${render_dir}/src/mesh_data.cpp)
   add_executable(skitter_assets_fuzz fuzz/gltf_loader_fuzz.cpp ${assets_sources} ${core_sources}
                                     ${bridge_sources})
   target_include_directories(skitter_assets_fuzz PRIVATE ${assets_source_dir}/include
                                                          ${core_source_dir}/include
-                                                         ${bridge_dir} ${render_dir}/include)
+                                                         ${bridge_dir}/include ${render_dir}/include)
   target_link_libraries(skitter_assets_fuzz PRIVATE glm::glm TinyGLTF::TinyGLTF ${SKITTER_STB_LIBRARY})
   target_include_directories(skitter_assets_fuzz PRIVATE ${SKITTER_STB_INCLUDE_DIR})
   target_compile_options(skitter_assets_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -g)

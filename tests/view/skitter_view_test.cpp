@@ -117,4 +117,24 @@ TEST(SkitterView, NoVulkanDriverIsOneClearError) {
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
 }
 
+// skitter-view names each fallback once and renders cleanly; a model the bridge refuses is bad
+// input (exit 3, one line), not a crash or exit 1.
+TEST(SkitterView, FallbacksAreNamedOnceAndRefusalsExit3) {
+  const std::string seeds = std::string(SKITTER_FUZZ_SEEDS_DIR) + "/";
+  for (const char* file : {"texcoord1.gltf", "texture_no_source.gltf"}) {
+    const auto r = run_tool("skitter-view", "'" + seeds + file + "' --size 32x32 --out '" +
+                                                temp_path("fallback.png") + "' --validate");
+    EXPECT_EQ(r.exit_code, 0) << file << ": " << r.err;
+    EXPECT_EQ(r.out, "validation: 0 errors, 0 warnings\n") << file;
+    EXPECT_EQ(r.err.rfind("skitter-view: skipped material 0: base colour texture", 0), 0u)
+        << file << ": " << r.err;
+  }
+  // The old seed's primitive has one index: not a whole triangle.
+  const auto r = run_tool("skitter-view",
+                          "'" + seeds + "skin_anim.gltf' --out '" + temp_path("none.png") + "'");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("not a multiple of 3"), std::string::npos) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+}
+
 }  // namespace

@@ -1,9 +1,9 @@
 // libFuzzer target for the whole path a user's glTF takes, short of the GPU: every input is tried
 // as-is (GLB when it starts with the magic, JSON otherwise) and, wrapped in a GLB container, as
-// the JSON chunk. Each model that loads then goes through the view bridge's device-free conversion
-// (game/view/model_upload.hpp), animation sampling, global transforms, the bridge's pose
+// the JSON chunk. Each model that loads then goes through the glTF bridge's device-free conversion
+// (skitter/model/model_upload.hpp), animation sampling, global transforms, the bridge's pose
 // instances, joint matrices, CPU skinning and bounds. The only acceptable outcomes are a Model or
-// an assets::LoadError, then a ModelUpload or a view::ModelUploadError; anything else (another
+// an assets::LoadError, then a ModelUpload or a model::ModelUploadError; anything else (another
 // exception, a broken invariant, a sanitizer report) is a finding.
 #include <algorithm>
 #include <cmath>
@@ -16,18 +16,18 @@
 #include <string>
 #include <vector>
 
-#include "model_upload.hpp"
-#include "pose_instances.hpp"
 #include "skitter/assets/animation_sampling.hpp"
 #include "skitter/assets/bounds.hpp"
 #include "skitter/assets/gltf_loader.hpp"
 #include "skitter/assets/scene_pose.hpp"
 #include "skitter/assets/skinning.hpp"
+#include "skitter/model/model_upload.hpp"
+#include "skitter/model/pose_instances.hpp"
 
 namespace {
 
 namespace assets = skitter::assets;
-namespace view = skitter::view;
+namespace model = skitter::model;
 
 assets::LoadLimits fuzz_limits() {
   assets::LoadLimits limits;
@@ -50,21 +50,21 @@ void require(bool ok, const char* what) {
 }
 
 // What the renderer would be handed: every index in range, every input accepted by its checks.
-void check_upload(const assets::Model& model, const view::ModelUpload& upload) {
+void check_upload(const assets::Model& model, const model::ModelUpload& upload) {
   for (const skitter::render::MeshData& mesh : upload.meshes) mesh.validate();
-  for (const view::TextureUpload& texture : upload.textures) {
+  for (const model::TextureUpload& texture : upload.textures) {
     texture.data.validate();
     require(texture.image >= 0 && static_cast<std::size_t>(texture.image) < model.images.size(),
             "texture upload names an image");
   }
   require(upload.materials.size() == model.materials.size(), "one material upload per material");
-  for (const view::MaterialUpload& material : upload.materials) {
+  for (const model::MaterialUpload& material : upload.materials) {
     material.desc.validate();
     require(material.base_color_texture >= -1 &&
                 material.base_color_texture < static_cast<int>(upload.textures.size()),
             "material texture in range");
   }
-  for (const view::DrawUpload& draw : upload.draws) {
+  for (const model::DrawUpload& draw : upload.draws) {
     require(draw.mesh >= 0 && static_cast<std::size_t>(draw.mesh) < upload.meshes.size(),
             "draw mesh in range");
     require(draw.material >= -1 && draw.material < static_cast<int>(upload.materials.size()),
@@ -84,21 +84,21 @@ void check_upload(const assets::Model& model, const view::ModelUpload& upload) {
 }
 
 // One pose through the bridge and the assets functions the tools run on it.
-void check_pose(const assets::Model& model, const view::ModelUpload& upload,
-                const assets::Pose& pose, view::PoseInstances& instances) {
+void check_pose(const assets::Model& model, const model::ModelUpload& upload,
+                const assets::Pose& pose, model::PoseInstances& instances) {
   if (model.default_scene < 0) return;
   const std::vector<glm::mat4> globals =
       assets::compute_global_transforms(model, model.default_scene, pose);
-  view::pose_instances(model, upload, globals, glm::mat4(1.0f), instances);
+  model::pose_instances(model, upload, globals, glm::mat4(1.0f), instances);
   require(instances.instances.size() == upload.draws.size(), "one instance per draw");
   // CPU skinning is the costly part: a bounded number of vertices per input.
   std::size_t skin_budget = std::size_t{1} << 15;
   std::vector<glm::vec3> positions, normals;
-  for (const view::DrawInstance& instance : instances.instances) {
+  for (const model::DrawInstance& instance : instances.instances) {
     require(instance.draw < upload.draws.size(), "instance draw in range");
     require(instance.joint_offset + instance.joint_count <= instances.joints.size(),
             "instance joints in range");
-    const view::DrawUpload& draw = upload.draws[instance.draw];
+    const model::DrawUpload& draw = upload.draws[instance.draw];
     if (draw.skin < 0) continue;
     require(instance.joint_count >= draw.joints_used, "instance has every joint its mesh reads");
     const auto& mesh = upload.meshes[static_cast<std::size_t>(draw.mesh)];
@@ -116,20 +116,20 @@ void check_pose(const assets::Model& model, const view::ModelUpload& upload,
   (void)assets::compute_bounds(model, model.default_scene, globals);
   // The same draws driven by an outside rig with the skin's joint count.
   std::size_t joints = 0;
-  for (const view::DrawUpload& draw : upload.draws) joints = std::max(joints, draw.joints_used);
+  for (const model::DrawUpload& draw : upload.draws) joints = std::max(joints, draw.joints_used);
   const std::vector<glm::mat4> rig(joints, glm::mat4(1.0f));
-  view::pose_instances_with_joints(upload, rig, glm::mat4(1.0f), instances);
+  model::pose_instances_with_joints(upload, rig, glm::mat4(1.0f), instances);
 }
 
 void exercise(const assets::Model& model) {
-  view::ModelUpload upload;
+  model::ModelUpload upload;
   try {
-    upload = view::convert_model(model);
-  } catch (const view::ModelUploadError&) {
+    upload = model::convert_model(model);
+  } catch (const model::ModelUploadError&) {
     return;
   }
   check_upload(model, upload);
-  view::PoseInstances instances;
+  model::PoseInstances instances;
   assets::Pose pose = assets::make_rest_pose(model);
   check_pose(model, upload, pose, instances);
   // Bounds skin every vertex on the CPU for each pose: big models get the rest pose only, so one

@@ -17,7 +17,7 @@ fuzzer starts from inputs that reach every branch of the loader and the view bri
   texture_no_source.gltf   regression: a texture without a `source` image
   texture_unresolved_sampler.gltf  regression: a texture whose sampler index does not resolve
 
-The three regression files are also the view tests' fixtures (tests/view/model_upload_test.cpp):
+The three regression files are also the bridge tests' fixtures (tests/model/model_upload_test.cpp):
 a green base colour factor (0.2, 0.8, 0.2) and a pure red 2x2 texture, on a quad facing +z.
 """
 

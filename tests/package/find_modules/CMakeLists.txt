@@ -22,7 +22,7 @@ else()
 endif()
 
 set(report "")
-foreach(module core physics anim assets render engine fakerender)
+foreach(module core physics anim assets render model engine fakerender)
   if(TARGET skitter::${module})
     string(APPEND report "target ${module}\n")
   endif()

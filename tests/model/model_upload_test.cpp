@@ -2,20 +2,19 @@
 // fallbacks for valid files the renderer cannot show as written (issue 9), one clear error for
 // every index it follows that is out of range, and the instances of a pose.
 
-#include "model_upload.hpp"
+#include "skitter/model/model_upload.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <string>
 
-#include "pose_instances.hpp"
-#include "process_runner.hpp"
 #include "skitter/assets/gltf_loader.hpp"
 #include "skitter/assets/scene_pose.hpp"
 #include "skitter/assets/skinning.hpp"
+#include "skitter/model/pose_instances.hpp"
 
-namespace skitter::view {
+namespace skitter::model {
 namespace {
 
 // The regression seeds written by tests/assets/fuzz/make_seeds.py: a quad with base colour factor
@@ -162,34 +161,11 @@ TEST(ModelUpload, SkinnedInstancesGetTheirSkinsJointMatrices) {
 
   // A rig with fewer joints than the mesh reads is refused, not read past.
   const std::vector<glm::mat4> one_joint(1, glm::mat4(1.0f));
-  EXPECT_THROW(pose_instances_with_joints(upload, one_joint, glm::mat4(1.0f), instances),
-               std::invalid_argument);
+  EXPECT_THROW(pose_instances_with_joints(upload, one_joint, glm::mat4(1.0f), instances), Error);
   EXPECT_THROW(
       pose_instances(model, upload, std::span(globals).first(1), glm::mat4(1.0f), instances),
-      std::invalid_argument);
-}
-
-// skitter-view names each fallback once and renders cleanly; a model the bridge refuses is bad
-// input (exit 3, one line), not a crash or exit 1.
-TEST(ModelUploadInSkitterView, FallbacksAreNamedOnceAndRefusalsExit3) {
-  using skitter::testing::run_tool;
-  using skitter::testing::temp_path;
-  const std::string seeds = std::string(SKITTER_FUZZ_SEEDS_DIR) + "/";
-  for (const char* file : {"texcoord1.gltf", "texture_no_source.gltf"}) {
-    const auto r = run_tool("skitter-view", "'" + seeds + file + "' --size 32x32 --out '" +
-                                                temp_path("fallback.png") + "' --validate");
-    EXPECT_EQ(r.exit_code, 0) << file << ": " << r.err;
-    EXPECT_EQ(r.out, "validation: 0 errors, 0 warnings\n") << file;
-    EXPECT_EQ(r.err.rfind("skitter-view: skipped material 0: base colour texture", 0), 0u)
-        << file << ": " << r.err;
-  }
-  // The old seed's primitive has one index: not a whole triangle.
-  const auto r = run_tool("skitter-view",
-                          "'" + seeds + "skin_anim.gltf' --out '" + temp_path("none.png") + "'");
-  EXPECT_EQ(r.exit_code, 3) << r.err;
-  EXPECT_NE(r.err.find("not a multiple of 3"), std::string::npos) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+      Error);
 }
 
 }  // namespace
-}  // namespace skitter::view
+}  // namespace skitter::model

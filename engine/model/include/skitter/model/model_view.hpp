@@ -1,8 +1,9 @@
 #pragma once
-// The bridge from a loaded glTF model (skitter::assets) to the renderer (skitter::render): converts
-// the model without a device (convert_model, model_upload.hpp, where the checks and fallbacks are
-// documented), uploads every mesh, texture and material once, then adds the model's mesh instances
-// to a Scene for any pose (pose_instances.hpp).
+/// @file
+/// The bridge from a loaded glTF model (skitter::assets) to the renderer (skitter::render):
+/// converts the model without a device (convert_model, model_upload.hpp, where the checks and
+/// fallbacks are documented), uploads every mesh, texture and material once, then adds the model's
+/// mesh instances to a Scene for any pose (pose_instances.hpp).
 
 #include <span>
 #include <string>
@@ -10,13 +11,13 @@
 
 #include <glm/mat4x4.hpp>
 
-#include "model_upload.hpp"
-#include "pose_instances.hpp"
 #include "skitter/assets/model.hpp"
+#include "skitter/model/model_upload.hpp"
+#include "skitter/model/pose_instances.hpp"
 #include "skitter/render/renderer.hpp"
 #include "skitter/render/scene.hpp"
 
-namespace skitter::view {
+namespace skitter::model {
 
 class ModelView {
  public:
@@ -55,4 +56,4 @@ class ModelView {
   PoseInstances instances_;
 };
 
-}  // namespace skitter::view
+}  // namespace skitter::model

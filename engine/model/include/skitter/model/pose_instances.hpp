@@ -1,7 +1,8 @@
 #pragma once
-// The draws of a converted model (ModelUpload) for one pose, still without a device: a model
-// matrix per draw and, for skinned draws, a range of joint matrices. ModelView hands these to a
-// render::Scene; the fuzzer checks them.
+/// @file
+/// The draws of a converted model (ModelUpload) for one pose, still without a device: a model
+/// matrix per draw and, for skinned draws, a range of joint matrices. ModelView hands these to a
+/// render::Scene; the fuzzer checks them.
 
 #include <cstddef>
 #include <span>
@@ -9,10 +10,10 @@
 
 #include <glm/mat4x4.hpp>
 
-#include "model_upload.hpp"
 #include "skitter/assets/model.hpp"
+#include "skitter/model/model_upload.hpp"
 
-namespace skitter::view {
+namespace skitter::model {
 
 struct DrawInstance {
   std::size_t draw = 0;  // into ModelUpload::draws
@@ -35,7 +36,7 @@ struct PoseInstances {
 // The pose whose node global transforms are `globals` (assets::compute_global_transforms of the
 // model `upload` was converted from). Static draws get placement * global(node); skinned draws
 // get `placement` and their skin's joint matrices global(joint) * IBM (the skinned node's own
-// transform is ignored, as glTF says). Throws std::invalid_argument when globals does not have one
+// transform is ignored, as glTF says). Throws model::Error when globals does not have one
 // matrix per node.
 void pose_instances(const assets::Model& model, const ModelUpload& upload,
                     std::span<const glm::mat4> globals, const glm::mat4& placement,
@@ -43,10 +44,10 @@ void pose_instances(const assets::Model& model, const ModelUpload& upload,
 
 // Skinning driven from outside (e.g. a procedural rig whose joint j is the skin's joint j):
 // skinned draws get `joint_matrices` and `placement`; static ones placement * their rest-pose
-// global transform. Throws std::invalid_argument when a skinned draw reads a joint beyond
+// global transform. Throws model::Error when a skinned draw reads a joint beyond
 // joint_matrices (the GPU would read another instance's matrices).
 void pose_instances_with_joints(const ModelUpload& upload,
                                 std::span<const glm::mat4> joint_matrices,
                                 const glm::mat4& placement, PoseInstances& out);
 
-}  // namespace skitter::view
+}  // namespace skitter::model

@@ -1,39 +1,34 @@
 #pragma once
-// The device-free half of the glTF-to-renderer bridge: an assets::Model becomes the plain inputs
-// the renderer takes (render::MeshData, TextureData, MaterialDesc), which ModelView then uploads.
-// Nothing here needs Vulkan, so tests and the fuzzer run the same conversion a user's file takes.
-//
-// Every index the bridge follows is checked here (material -> texture -> image, texCoord set,
-// primitive -> material, scene -> node -> mesh / skin -> joints), not trusted from the loader, so
-// a hand-built Model gets the same guarantees. Valid glTF the renderer cannot show gets a fallback,
-// named once in ModelUpload::skipped:
-//  - a base colour texture read through TEXCOORD_n, n != 0: only TEXCOORD_0 is loaded, so the
-//    texture is dropped and the material shows its base colour factor. (Set 0 is usually a
-//    different unwrap, so sampling it would paint the image in the wrong place.)
-//  - a texture with no `source` image: no texture, the factor alone (glTF leaves it undefined).
-//  - samplers: the loader keeps none, so every texture uses the default sampler, trilinear with
-//    repeat wrapping; that is also what a texture whose sampler is absent or unresolved gets.
-//  - a primitive that is not a triangle list: not drawn.
-// Genuinely invalid input (an index out of range, a primitive or image the renderer would refuse)
-// throws ModelUploadError naming the object and what is wrong.
+/// @file
+/// The device-free half of the glTF-to-renderer bridge: an assets::Model becomes the plain inputs
+/// the renderer takes (render::MeshData, TextureData, MaterialDesc), which ModelView then uploads.
+/// Nothing here needs Vulkan, so tests and the fuzzer run the same conversion a user's file takes.
+///
+/// Every index the bridge follows is checked here (material -> texture -> image, texCoord set,
+/// primitive -> material, scene -> node -> mesh / skin -> joints), not trusted from the loader, so
+/// a hand-built Model gets the same guarantees. Valid glTF the renderer cannot show gets a
+/// fallback, named once in ModelUpload::skipped:
+///  - a base colour texture read through TEXCOORD_n, n != 0: only TEXCOORD_0 is loaded, so the
+///    texture is dropped and the material shows its base colour factor. (Set 0 is usually a
+///    different unwrap, so sampling it would paint the image in the wrong place.)
+///  - a texture with no `source` image: no texture, the factor alone (glTF leaves it undefined).
+///  - samplers: the loader keeps none, so every texture uses the default sampler, trilinear with
+///    repeat wrapping; that is also what a texture whose sampler is absent or unresolved gets.
+///  - a primitive that is not a triangle list: not drawn.
+/// Genuinely invalid input (an index out of range, a primitive or image the renderer would refuse)
+/// throws ModelUploadError naming the object and what is wrong.
 
 #include <cstdint>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
 
 #include "skitter/assets/model.hpp"
+#include "skitter/model/error.hpp"
 #include "skitter/render/mesh_data.hpp"
 
-namespace skitter::view {
-
-// The one error the bridge throws, for a Model it cannot convert.
-class ModelUploadError : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
+namespace skitter::model {
 
 struct TextureUpload {
   int image = -1;  // the assets::Model::images entry the pixels come from
@@ -74,4 +69,4 @@ render::MeshData to_mesh_data(const assets::Primitive& primitive);
 // The whole model's default scene. Throws ModelUploadError (see above).
 ModelUpload convert_model(const assets::Model& model);
 
-}  // namespace skitter::view
+}  // namespace skitter::model

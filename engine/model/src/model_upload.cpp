@@ -1,4 +1,4 @@
-#include "model_upload.hpp"
+#include "skitter/model/model_upload.hpp"
 
 #include <algorithm>
 #include <array>
@@ -8,7 +8,7 @@
 
 #include "skitter/assets/scene_pose.hpp"
 
-namespace skitter::view {
+namespace skitter::model {
 namespace {
 
 // "material 2 'Skin'": the index always, the file's name only as short printable ASCII, so a
@@ -239,4 +239,4 @@ ModelUpload convert_model(const assets::Model& model) {
   return out;
 }
 
-}  // namespace skitter::view
+}  // namespace skitter::model

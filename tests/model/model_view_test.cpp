@@ -3,7 +3,7 @@
 // their goldens at fixed animation times. Files with features the renderer lacks (issue 9) render
 // with their documented fallback and no validation message.
 
-#include "model_view.hpp"
+#include "skitter/model/model_view.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,7 +20,7 @@
 #include "skitter/assets/scene_pose.hpp"
 #include "skitter/assets/skinning.hpp"
 
-namespace skitter::view {
+namespace skitter::model {
 namespace {
 
 using render::testing::matches_golden;
@@ -182,8 +182,8 @@ TEST(ModelViewMeshData, RejectsNonTriangleModes) {
   p.positions = {glm::vec3(0), glm::vec3(1)};
   p.indices = {0, 1};
   p.mode = assets::PrimitiveMode::kLines;
-  EXPECT_THROW(to_mesh_data(p), std::invalid_argument);
+  EXPECT_THROW(to_mesh_data(p), ModelUploadError);
 }
 
 }  // namespace
-}  // namespace skitter::view
+}  // namespace skitter::model

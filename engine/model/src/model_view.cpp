@@ -1,8 +1,8 @@
-#include "model_view.hpp"
+#include "skitter/model/model_view.hpp"
 
 #include <utility>
 
-namespace skitter::view {
+namespace skitter::model {
 
 ModelView::ModelView(render::Renderer& renderer, const assets::Model& model)
     : model_(&model), upload_(convert_model(model)) {
@@ -60,4 +60,4 @@ void ModelView::add_to_scene_with_joints(render::Scene& scene,
   add_instances(scene);
 }
 
-}  // namespace skitter::view
+}  // namespace skitter::model

@@ -1,12 +1,11 @@
-#include "pose_instances.hpp"
+#include "skitter/model/pose_instances.hpp"
 
 #include <limits>
-#include <stdexcept>
 #include <string>
 
 #include "skitter/assets/skinning.hpp"
 
-namespace skitter::view {
+namespace skitter::model {
 namespace {
 
 constexpr std::size_t kNotComputed = std::numeric_limits<std::size_t>::max();
@@ -17,9 +16,8 @@ void pose_instances(const assets::Model& model, const ModelUpload& upload,
                     std::span<const glm::mat4> globals, const glm::mat4& placement,
                     PoseInstances& out) {
   if (globals.size() != model.nodes.size()) {
-    throw std::invalid_argument("pose_instances: " + std::to_string(globals.size()) +
-                                " global transforms for " + std::to_string(model.nodes.size()) +
-                                " nodes");
+    throw Error("pose_instances: " + std::to_string(globals.size()) + " global transforms for " +
+                std::to_string(model.nodes.size()) + " nodes");
   }
   out.instances.clear();
   out.joints.clear();
@@ -62,9 +60,9 @@ void pose_instances_with_joints(const ModelUpload& upload,
       instance.transform = placement * upload.rest_globals.at(static_cast<std::size_t>(draw.node));
     } else {
       if (joint_matrices.size() < draw.joints_used) {
-        throw std::invalid_argument("pose_instances_with_joints: the mesh reads joint " +
-                                    std::to_string(draw.joints_used - 1) + " of " +
-                                    std::to_string(joint_matrices.size()) + " joint matrices");
+        throw Error("pose_instances_with_joints: the mesh reads joint " +
+                    std::to_string(draw.joints_used - 1) + " of " +
+                    std::to_string(joint_matrices.size()) + " joint matrices");
       }
       instance.transform = placement;
       instance.joint_count = joint_matrices.size();
@@ -73,4 +71,4 @@ void pose_instances_with_joints(const ModelUpload& upload,
   }
 }
 
-}  // namespace skitter::view
+}  // namespace skitter::model
