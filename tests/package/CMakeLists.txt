@@ -106,3 +106,31 @@ add_test(NAME skitter.package.readme_example
 set_tests_properties(skitter.package.consumer_build_tree skitter.package.consumer_install
   skitter.package.consumer_add_subdirectory
   PROPERTIES LABELS package TIMEOUT 300)
+
+# --- The README's "Draw a glTF model" example ----------------------------------------------------
+# Built and run against the build tree and an install like the consumer above: it draws Fox (a
+# model by other tools) offscreen under validation, and skitter-frame-check looks at the frame.png
+# it writes; bad arguments, a file that cannot be loaded and no Vulkan driver must each fail.
+if(SKITTER_HAVE_GRAPHICS)
+  add_executable(skitter-frame-check frame_check.cpp)
+  target_link_libraries(skitter-frame-check PRIVATE skitter::render)
+  skitter_set_warnings(skitter-frame-check)
+  set(draw_model_arguments ${consumer_arguments} -DEXAMPLE=draw_model
+    -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/draw_model
+    -DMODEL_FILE=${SKITTER_SHARED_DIR}/testdata/models/Fox.glb
+    -DFRAME_CHECK=$<TARGET_FILE:skitter-frame-check>)
+  add_test(NAME skitter.package.draw_model_build_tree
+    COMMAND ${CMAKE_COMMAND} ${draw_model_arguments} -DMODE=build-tree
+            -DWORK_DIR=${consumer_work}/draw-model-build-tree
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
+  add_test(NAME skitter.package.draw_model_install
+    COMMAND ${CMAKE_COMMAND} ${draw_model_arguments} -DMODE=install
+            -DWORK_DIR=${consumer_work}/draw-model-install
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
+  set_tests_properties(skitter.package.draw_model_build_tree skitter.package.draw_model_install
+    PROPERTIES LABELS package TIMEOUT 300)
+  add_test(NAME skitter.package.readme_draw_model
+    COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+            -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/draw_model "-DSECTION=### Draw a glTF model"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_readme.cmake)
+endif()

@@ -1,12 +1,16 @@
-# cmake -DREADME=<README.md> -DCONSUMER_DIR=<tests/package/consumer> -P check_readme.cmake
-# The README's "Use from another project" section must show the consumer's files verbatim, so the
-# example users copy is the one ctest builds and runs.
+# cmake -DREADME=<README.md> -DCONSUMER_DIR=<tests/package/consumer> [-DSECTION=<heading line>]
+#       -P check_readme.cmake
+# The README section (default "## Use from another project") must show the consumer's files
+# verbatim, after its heading, so the example users copy is the one ctest builds and runs.
 cmake_minimum_required(VERSION 3.25)
+if(NOT SECTION)
+  set(SECTION "## Use from another project")
+endif()
 file(READ "${README}" readme)
 set(errors "")
-string(FIND "${readme}" "## Use from another project" section)
+string(FIND "${readme}" "\n${SECTION}\n" section)
 if(section EQUAL -1)
-  string(APPEND errors "  no section \"## Use from another project\"\n")
+  string(APPEND errors "  no section \"${SECTION}\"\n")
 endif()
 foreach(file CMakeLists.txt main.cpp)
   file(READ "${CONSUMER_DIR}/${file}" text)
@@ -20,4 +24,4 @@ endforeach()
 if(errors)
   message(FATAL_ERROR "${README}:\n${errors}")
 endif()
-message(STATUS "README.md shows the consumer example verbatim")
+message(STATUS "README.md shows ${CONSUMER_DIR} verbatim under \"${SECTION}\"")

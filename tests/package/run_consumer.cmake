@@ -1,10 +1,13 @@
 # cmake -DMODE=build-tree|install|add-subdirectory -DCONSUMER_DIR=... -DWORK_DIR=...
 #       -DSKITTER_SOURCE_DIR=... -DSKITTER_BUILD_DIR=... -DGENERATOR=... -DMAKE_PROGRAM=...
 #       -DCXX_COMPILER=... -DBUILD_TYPE=... -DSKITTER_VERSION=... [-DBUILD_CONSUMER=ON|OFF]
+#       [-DEXAMPLE=spider_walk|draw_model -DMODEL_FILE=... -DFRAME_CHECK=...]
 #       -P run_consumer.cmake
 #
 # Configures, builds and runs a consumer project against Skitter, with the generator and compiler
-# of the Skitter build, in WORK_DIR (wiped first):
+# of the Skitter build, in WORK_DIR (wiped first). EXAMPLE names the program the project builds
+# and how its run is checked: spider_walk (the default, the walking example) or draw_model (the
+# README's "Draw a glTF model": it draws MODEL_FILE, and FRAME_CHECK checks the frame it writes).
 #   build-tree        find_package through the build tree's export() files
 #   install           cmake --install into WORK_DIR/stage first, checks the installed files, then
 #                     find_package from there
@@ -13,6 +16,9 @@
 cmake_minimum_required(VERSION 3.25)
 
 include(${CMAKE_CURRENT_LIST_DIR}/script_helpers.cmake)
+if(NOT EXAMPLE)
+  set(EXAMPLE spider_walk)
+endif()
 
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
@@ -38,6 +44,17 @@ elseif(MODE STREQUAL "install")
       include/skitter/anim.hpp include/skitter/anim/spider.hpp include/skitter/physics/terrain.hpp
       lib/libskitter_core.a lib/libskitter_physics.a lib/libskitter_anim.a
       lib/cmake/skitter/skitterConfig.cmake lib/cmake/skitter/skitterConfigVersion.cmake)
+    if(NOT EXISTS "${stage}/${path}")
+      message(FATAL_ERROR "the install lacks ${path}")
+    endif()
+  endforeach()
+  if(EXAMPLE STREQUAL "draw_model")
+    set(model_files include/skitter/model.hpp include/skitter/model/model_view.hpp
+      lib/libskitter_model.a lib/libskitter_render.a lib/libskitter_assets.a)
+  else()
+    set(model_files "")
+  endif()
+  foreach(path IN LISTS model_files)
     if(NOT EXISTS "${stage}/${path}")
       message(FATAL_ERROR "the install lacks ${path}")
     endif()
@@ -98,15 +115,51 @@ endif()
 run("${CMAKE_COMMAND}" --build "${build}" ${build_arguments})
 
 set(program "")
-foreach(candidate "${build}/spider_walk" "${build}/${BUILD_TYPE}/spider_walk")
+foreach(candidate "${build}/${EXAMPLE}" "${build}/${BUILD_TYPE}/${EXAMPLE}")
   if(EXISTS "${candidate}" AND NOT IS_DIRECTORY "${candidate}")
     set(program "${candidate}")
     break()
   endif()
 endforeach()
 if(NOT program)
-  message(FATAL_ERROR "the consumer built no spider_walk in ${build}")
+  message(FATAL_ERROR "the consumer built no ${EXAMPLE} in ${build}")
 endif()
+
+if(EXAMPLE STREQUAL "draw_model")
+  # run_expect(<exit code> <text stderr must contain> <command>...): a run that must fail.
+  function(run_expect code text)
+    execute_process(COMMAND ${ARGN} WORKING_DIRECTORY "${WORK_DIR}"
+      RESULT_VARIABLE result OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    string(REPLACE ";" " " command "${ARGN}")
+    if(NOT result EQUAL code)
+      message(FATAL_ERROR "${command}: exit ${result}, expected ${code}:\n${out}${err}")
+    endif()
+    string(FIND "${err}" "${text}" at)
+    if(at EQUAL -1)
+      message(FATAL_ERROR "${command}: stderr does not say '${text}':\n${err}")
+    endif()
+    if(EXISTS "${WORK_DIR}/frame.png")
+      message(FATAL_ERROR "${command} failed but wrote frame.png")
+    endif()
+  endfunction()
+  run_expect(2 "usage: draw_model" "${program}")
+  run_expect(2 "usage: draw_model" "${program}" a.gltf b.gltf)
+  run_expect(3 "no-such-model.glb" "${program}" "${WORK_DIR}/no-such-model.glb")
+  file(WRITE "${WORK_DIR}/broken.gltf" "{ not json")
+  run_expect(3 "broken.gltf" "${program}" "${WORK_DIR}/broken.gltf")
+  run_expect(4 "Vulkan" "${CMAKE_COMMAND}" -E env VK_DRIVER_FILES=/nonexistent/icd.json
+    VK_ICD_FILENAMES=/nonexistent/icd.json "${program}" "${MODEL_FILE}")
+
+  run("${program}" "${MODEL_FILE}" --validate)
+  if(NOT run_output MATCHES "validation: 0 errors, 0 warnings\nwrote frame.png")
+    message(FATAL_ERROR "unexpected output: ${run_output}")
+  endif()
+  # The frame: 640x480, the model in the middle, nothing cut off at the border.
+  run("${FRAME_CHECK}" "${WORK_DIR}/frame.png" 640 480)
+  message(STATUS "${program}: ${run_output}")
+  return()
+endif()
+
 run("${program}")
 message(STATUS "${program}: ${run_output}")
 
