@@ -95,7 +95,7 @@ asan_test_programs="skitter_core_tests skitter_core_no_allocation_tests skitter_
 # These render through Vulkan in their own process: Mesa's lavapipe keeps a few allocations past its
 # dlclose, which LeakSanitizer can only attribute to "<unknown module>", so leak checking is off for
 # them (memory errors and undefined behaviour are still fatal).
-asan_vulkan_test_programs="skitter_view_tests skitter_game_cli_tests"
+asan_vulkan_test_programs="skitter_model_tests skitter_view_tests skitter_game_cli_tests"
 asan_tools="skitter-sim skitter-view skitter skitter-spider-gen"
 run_asan() {
   local asan_build=${SKITTER_ASAN_BUILD_DIR:-$root/build-asan}

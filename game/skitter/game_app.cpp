@@ -30,6 +30,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// The game owns its process, so it opts in to the Device's malloc tuning for CPU devices
+// (DeviceDesc::tune_malloc_for_cpu_device): 32 skinned meshes render 2 to 3 times faster with it
+// on lavapipe (BENCHMARKS.md, "malloc tuning as an opt-in").
+constexpr bool kTuneMallocForCpuDevice = true;
+
 double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
@@ -90,7 +95,9 @@ int run_headless(const GameOptions& o, const std::filesystem::path& asset_dir) {
   render::ValidationCounter validation;
   std::optional<render::Device> device;
   try {
-    device.emplace(render::DeviceDesc{.validation = o.validate, .validation_counter = &validation});
+    device.emplace(render::DeviceDesc{.validation = o.validate,
+                                      .tune_malloc_for_cpu_device = kTuneMallocForCpuDevice,
+                                      .validation_counter = &validation});
   } catch (const render::VulkanUnavailableError& e) {
     std::cerr << "skitter: " << e.what() << "\n";
     return cli::kExitNoDevice;
@@ -246,8 +253,10 @@ int run_windowed(const GameOptions& o, const std::filesystem::path& asset_dir) {
   std::optional<render::Device> device;
   std::optional<render::Window> window;
   try {
-    device.emplace(render::DeviceDesc{
-        .validation = o.validate, .window_support = true, .validation_counter = &validation});
+    device.emplace(render::DeviceDesc{.validation = o.validate,
+                                      .window_support = true,
+                                      .tune_malloc_for_cpu_device = kTuneMallocForCpuDevice,
+                                      .validation_counter = &validation});
     window.emplace(render::WindowDesc{"Skitter", o.width, o.height, true});
   } catch (const render::VulkanUnavailableError& e) {
     std::cerr << "skitter: " << e.what() << "\n";

@@ -149,7 +149,8 @@ render::MeshData make_terrain_mesh() {
 }
 
 struct Bench {
-  render::Device device{render::DeviceDesc{}};
+  // As the game does: the numbers in BENCHMARKS.md are with malloc tuned for CPU devices.
+  render::Device device{render::DeviceDesc{.tune_malloc_for_cpu_device = true}};
   render::Renderer renderer{device};
   render::OffscreenTarget target{device, 1280, 720};
   SpiderRig spider = make_spider();

@@ -12,6 +12,7 @@
 
 #include "image_compare.hpp"
 #include "process_runner.hpp"
+#include "skitter/render/device.hpp"
 #include "skitter/render/image.hpp"
 
 namespace {
@@ -105,9 +106,11 @@ TEST_F(HeadlessDemo, SameArgumentsGiveIdenticalFrames) {
 
 TEST_F(HeadlessDemo, FramesMatchTheirGoldens) {
   ASSERT_EQ(run_a_->exit_code, 0) << run_a_->err;
-  // lavapipe's name, as the device reports it: goldens are per driver.
+  // Goldens are per driver, as in the render suites: the game picks its device as a Device made
+  // with the default description does, so that device's driver names the folder.
+  const std::string driver = skitter::render::Device().info().driver_slug;
   for (const int i : {0, 12, 23}) {
-    EXPECT_TRUE(skitter::render::testing::matches_golden(read_png(frame(*dir_a_, i)), "llvmpipe",
+    EXPECT_TRUE(skitter::render::testing::matches_golden(read_png(frame(*dir_a_, i)), driver,
                                                          "demo_frame_" + std::to_string(i)));
   }
 }

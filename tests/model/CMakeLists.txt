@@ -7,7 +7,9 @@ skitter_add_test(skitter_model_tests
     model_upload_test.cpp
     model_view_test.cpp
   DEPENDS skitter::model)
-target_include_directories(skitter_model_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
+# engine/render/src: the renderer's test hooks (capture_skinning), kept out of its public headers.
+target_include_directories(skitter_model_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/render
+                                                       ${PROJECT_SOURCE_DIR}/engine/render/src)
 target_compile_definitions(skitter_model_tests PRIVATE
   SKITTER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   SKITTER_FUZZ_SEEDS_DIR="${PROJECT_SOURCE_DIR}/tests/assets/fuzz/seeds"

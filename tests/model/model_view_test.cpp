@@ -19,6 +19,7 @@
 #include "skitter/assets/gltf_loader.hpp"
 #include "skitter/assets/scene_pose.hpp"
 #include "skitter/assets/skinning.hpp"
+#include "test_hooks.hpp"  // engine/render/src
 
 namespace skitter::model {
 namespace {
@@ -89,7 +90,8 @@ TEST_F(ModelViewTest, GpuSkinningEqualsCpuReferenceOnRealModels) {
     assets::skin_vertices_cpu(*sp.primitive, joints, cpu_positions, cpu_normals);
 
     const render::MeshHandle mesh = renderer->create_mesh(to_mesh_data(*sp.primitive));
-    const render::SkinningCapture gpu = renderer->capture_skinning(mesh, joints);
+    const render::detail::SkinningCapture gpu =
+        render::detail::capture_skinning(*renderer, mesh, joints);
     ASSERT_EQ(gpu.positions.size(), cpu_positions.size());
     float scale = 0.0f;  // the model's size, for a relative tolerance
     for (const glm::vec3& p : cpu_positions) scale = std::max(scale, glm::length(p));

@@ -19,8 +19,13 @@ skitter_add_test(skitter_render_tests
     texture_test.cpp
   DEPENDS skitter::render Vulkan::Vulkan)
 target_compile_definitions(skitter_render_tests PRIVATE ${skitter_render_test_definitions})
+# engine/render/src: the internal headers (test_hooks.hpp, device_impl.hpp) that tests reach past the
+# public API with, as tests/physics does for engine/physics/src.
+target_include_directories(skitter_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/render/src)
 
 skitter_add_test(skitter_render_no_allocation_tests SOURCES no_allocation_test.cpp DEPENDS skitter::render)
+# Defines mallopt to count the Device's calls to it, so it needs a binary of its own.
+skitter_add_test(skitter_render_malloc_tests SOURCES device_malloc_test.cpp DEPENDS skitter::render)
 
 # A tiny tool run by the tests in a process of its own (e.g. with VK_DRIVER_FILES=/nonexistent).
 add_executable(skitter-render-probe render_probe.cpp)

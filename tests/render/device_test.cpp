@@ -7,11 +7,14 @@
 
 #include <algorithm>
 #include <memory>
+#include <string>
+#include <vector>
 
-#include "../../engine/render/src/device_impl.hpp"
+#include "device_impl.hpp"     // engine/render/src
 #include "process_runner.hpp"  // tests/support
 #include "skitter/render/device.hpp"
 #include "skitter/render/error.hpp"
+#include "vk_check.hpp"
 
 namespace skitter::render {
 namespace {
@@ -42,8 +45,8 @@ TEST(Device, ValidationCounterCountsARealError) {
     info.size = 0;
     info.usage = VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
     VkBuffer buffer = VK_NULL_HANDLE;
-    vkCreateBuffer(device.impl().device, &info, nullptr, &buffer);
-    if (buffer) vkDestroyBuffer(device.impl().device, buffer, nullptr);
+    vkCreateBuffer(detail::impl(device).device, &info, nullptr, &buffer);
+    if (buffer) vkDestroyBuffer(detail::impl(device).device, buffer, nullptr);
   }
   EXPECT_GE(counter.errors(), 1u);
   ASSERT_FALSE(counter.problems().empty());
@@ -59,7 +62,7 @@ TEST(Device, LeakAtShutdownIsReported) {
     VkSemaphoreCreateInfo info{};
     info.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO;
     VkSemaphore leaked = VK_NULL_HANDLE;
-    ASSERT_EQ(vkCreateSemaphore(device.impl().device, &info, nullptr, &leaked), VK_SUCCESS);
+    ASSERT_EQ(vkCreateSemaphore(detail::impl(device).device, &info, nullptr, &leaked), VK_SUCCESS);
   }
   EXPECT_GE(counter.errors(), 1u);
 }
@@ -94,6 +97,47 @@ TEST(Device, ProbeSucceedsWithTheNormalDriver) {
   EXPECT_EQ(result.exit_code, 0) << result.err;
   EXPECT_NE(result.out.find("device: "), std::string::npos) << result.out;
   EXPECT_NE(result.out.find("validation: 0 errors, 0 warnings"), std::string::npos) << result.out;
+}
+
+// detail::enumerate, which every vkEnumerate* call in the Device goes through, on scripted
+// results: a list that grows between the count and the fill is asked for again, and a failed
+// call is a VulkanError naming it, never a partial list.
+TEST(Device, EnumerationRetriesAnIncompleteListAndRefusesAFailedOne) {
+  int calls = 0;
+  // The list has 2 items at the count, 3 by the first fill (VK_INCOMPLETE), then stays at 3.
+  const auto grows = [&](std::uint32_t* count, int* items) {
+    ++calls;
+    const std::uint32_t size = calls == 1 ? 2 : 3;
+    if (!items) {
+      *count = size;
+      return VK_SUCCESS;
+    }
+    const std::uint32_t written = std::min(*count, size);
+    for (std::uint32_t i = 0; i < written; ++i) items[i] = int(10 + i);
+    *count = written;
+    return written < size ? VK_INCOMPLETE : VK_SUCCESS;
+  };
+  EXPECT_EQ(detail::enumerate<int>("vkEnumerateGrowing", grows), (std::vector<int>{10, 11, 12}));
+  EXPECT_EQ(calls, 4);  // count and fill, twice
+
+  const auto fails = [](std::uint32_t* count, int* items) {
+    if (!items) *count = 1;
+    return items ? VK_ERROR_OUT_OF_HOST_MEMORY : VK_SUCCESS;
+  };
+  try {
+    detail::enumerate<int>("vkEnumerateFailing", fails);
+    FAIL() << "expected VulkanError";
+  } catch (const VulkanError& e) {
+    EXPECT_NE(std::string(e.what()).find("vkEnumerateFailing failed: VK_ERROR_OUT_OF_HOST_MEMORY"),
+              std::string::npos)
+        << e.what();
+  }
+  // A list that never settles is an error too, not a loop.
+  const auto never_settles = [](std::uint32_t* count, int* items) {
+    *count = 1;
+    return items ? VK_INCOMPLETE : VK_SUCCESS;
+  };
+  EXPECT_THROW(detail::enumerate<int>("vkEnumerateCount", never_settles), VulkanError);
 }
 
 }  // namespace

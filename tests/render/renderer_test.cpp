@@ -9,6 +9,7 @@
 
 #include "image_compare.hpp"
 #include "render_fixture.hpp"
+#include "test_hooks.hpp"  // engine/render/src
 #include "test_meshes.hpp"
 
 namespace skitter::render {
@@ -130,7 +131,8 @@ TEST_F(RenderTest, StagingUploadsGiveTheSameImage) {
     return render(scene);
   };
   const RgbaImage mapped = draw_scene();
-  make(kSize, kSize, DeviceDesc{.force_staging_uploads = true});
+  make(kSize, kSize);
+  detail::test_options(*device).force_staging_uploads = true;
   const RgbaImage staged = draw_scene();
   EXPECT_EQ(mapped.pixels, staged.pixels);
   // And it is not an empty frame.

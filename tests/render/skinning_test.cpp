@@ -17,6 +17,7 @@
 
 #include "image_compare.hpp"
 #include "render_fixture.hpp"
+#include "test_hooks.hpp"  // engine/render/src
 #include "test_meshes.hpp"
 
 namespace skitter::render {
@@ -44,7 +45,8 @@ class SkinningTest : public testing::RenderTest {};
 TEST_F(SkinningTest, CaptureMatchesCpuReference) {
   const MeshData beam = testing::make_two_bone_beam();
   const std::vector<glm::mat4> joints = bent_joint_matrices();
-  const SkinningCapture capture = renderer->capture_skinning(renderer->create_mesh(beam), joints);
+  const detail::SkinningCapture capture =
+      detail::capture_skinning(*renderer, renderer->create_mesh(beam), joints);
   ASSERT_EQ(capture.positions.size(), beam.positions.size());
   for (std::size_t v = 0; v < beam.positions.size(); ++v) {
     glm::mat4 skin(0.0f);
@@ -62,7 +64,8 @@ TEST_F(SkinningTest, HandWorkedRightAngleBend) {
   // joint 1, goes to (1 - 0.2, 1, 0.2); the root (0, -0.2, -0.2), fully on joint 0, stays.
   const MeshData beam = testing::make_two_bone_beam();
   const auto joints = bent_joint_matrices(0.0f, 90.0f, glm::vec3(1.0f));
-  const SkinningCapture capture = renderer->capture_skinning(renderer->create_mesh(beam), joints);
+  const detail::SkinningCapture capture =
+      detail::capture_skinning(*renderer, renderer->create_mesh(beam), joints);
   bool saw_tip = false, saw_root = false;
   for (std::size_t v = 0; v < beam.positions.size(); ++v) {
     const glm::vec3 p = beam.positions[v];
@@ -89,10 +92,11 @@ TEST_F(SkinningTest, SixteenBitJointIndices) {
   std::vector<glm::mat4> joints(301, glm::translate(glm::mat4(1.0f), {100, 100, 100}));
   joints[0] = bent[0];
   joints[300] = bent[1];
-  const SkinningCapture capture = renderer->capture_skinning(renderer->create_mesh(beam), joints);
+  const detail::SkinningCapture capture =
+      detail::capture_skinning(*renderer, renderer->create_mesh(beam), joints);
   const MeshData reference_beam = testing::make_two_bone_beam(8, 1);
-  const SkinningCapture reference =
-      renderer->capture_skinning(renderer->create_mesh(reference_beam), bent);
+  const detail::SkinningCapture reference =
+      detail::capture_skinning(*renderer, renderer->create_mesh(reference_beam), bent);
   for (std::size_t v = 0; v < beam.positions.size(); ++v) {
     for (int c = 0; c < 3; ++c) ASSERT_EQ(capture.positions[v][c], reference.positions[v][c]);
   }
@@ -102,12 +106,13 @@ TEST_F(SkinningTest, RejectsBadCaptureInput) {
   const MeshHandle beam = renderer->create_mesh(testing::make_two_bone_beam());
   const MeshHandle quad = renderer->create_mesh(testing::make_quad(1.0f));
   const auto joints = bent_joint_matrices();
-  EXPECT_THROW(renderer->capture_skinning(quad, joints), render::Error);
-  EXPECT_THROW(renderer->capture_skinning(beam, std::span(joints).first(1)), render::Error);
-  EXPECT_THROW(renderer->capture_skinning(MeshHandle{}, joints), render::Error);
+  EXPECT_THROW(detail::capture_skinning(*renderer, quad, joints), render::Error);
+  EXPECT_THROW(detail::capture_skinning(*renderer, beam, std::span(joints).first(1)),
+               render::Error);
+  EXPECT_THROW(detail::capture_skinning(*renderer, MeshHandle{}, joints), render::Error);
   auto projective = joints;
   projective[1][0][3] = 0.5f;
-  EXPECT_THROW(renderer->capture_skinning(beam, projective), render::Error);
+  EXPECT_THROW(detail::capture_skinning(*renderer, beam, projective), render::Error);
 }
 
 TEST_F(SkinningTest, DrawRejectsTooFewJointsAndStaticMeshes) {

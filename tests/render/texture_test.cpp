@@ -12,6 +12,7 @@
 
 #include "image_compare.hpp"
 #include "render_fixture.hpp"
+#include "test_hooks.hpp"  // engine/render/src
 #include "test_meshes.hpp"
 
 namespace skitter::render {
@@ -49,7 +50,8 @@ TEST_F(TextureTest, TrilinearMinificationAveragesToGrey) {
 
 TEST_F(TextureTest, CpuMipChainAlsoAveragesToGrey) {
   // The fallback for formats without linear blits: box-filtered levels uploaded one by one.
-  make(32, 32, DeviceDesc{.force_cpu_mip_generation = true});
+  make(32, 32);
+  detail::test_options(*device).force_cpu_mip_generation = true;
   const RgbaImage image = render_checkerboard(TextureFilter::kTrilinear);
   for (std::uint32_t y = 0; y < 32; ++y) {
     for (std::uint32_t x = 0; x < 32; ++x) {

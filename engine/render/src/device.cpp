@@ -88,10 +88,11 @@ int type_rank(VkPhysicalDeviceType type) {
 }
 
 bool has_extension(VkPhysicalDevice physical, const char* name) {
-  std::uint32_t count = 0;
-  vkEnumerateDeviceExtensionProperties(physical, nullptr, &count, nullptr);
-  std::vector<VkExtensionProperties> extensions(count);
-  vkEnumerateDeviceExtensionProperties(physical, nullptr, &count, extensions.data());
+  const auto extensions = detail::enumerate<VkExtensionProperties>(
+      "vkEnumerateDeviceExtensionProperties",
+      [&](std::uint32_t* count, VkExtensionProperties* out) {
+        return vkEnumerateDeviceExtensionProperties(physical, nullptr, count, out);
+      });
   return std::any_of(extensions.begin(), extensions.end(), [&](const VkExtensionProperties& e) {
     return std::strcmp(e.extensionName, name) == 0;
   });
@@ -152,6 +153,191 @@ Candidate evaluate(VkPhysicalDevice physical, const DeviceDesc& desc) {
   return c;
 }
 
+const char* const kLookedFor =
+    "looked for a Vulkan 1.2+ device with dynamic rendering and a graphics+compute queue";
+
+// The instance, with GLFW's surface extensions for window support and, for validation, the
+// Khronos layer and debug utils. Throws VulkanUnavailableError when there is no driver or layer.
+void create_instance(Device::Impl& d) {
+  const DeviceDesc& desc = d.desc;
+  std::vector<const char*> extensions;
+  if (desc.window_support) {
+    detail::acquire_glfw();
+    d.glfw_acquired = true;
+    std::uint32_t count = 0;
+    const char** glfw_extensions = glfwGetRequiredInstanceExtensions(&count);
+    if (!glfw_extensions) {
+      throw VulkanUnavailableError(
+          "no Vulkan window support: GLFW found no surface extensions for this display");
+    }
+    extensions.assign(glfw_extensions, glfw_extensions + count);
+  }
+  std::vector<const char*> layers;
+  if (desc.validation) {
+    const auto available = detail::enumerate<VkLayerProperties>(
+        "vkEnumerateInstanceLayerProperties", [](std::uint32_t* count, VkLayerProperties* out) {
+          return vkEnumerateInstanceLayerProperties(count, out);
+        });
+    const bool found = std::any_of(
+        available.begin(), available.end(),
+        [](const VkLayerProperties& l) { return std::strcmp(l.layerName, kValidationLayer) == 0; });
+    if (!found) {
+      throw VulkanUnavailableError(std::string("validation was requested but the layer ") +
+                                   kValidationLayer +
+                                   " is not installed (Debian: vulkan-validationlayers)");
+    }
+    layers.push_back(kValidationLayer);
+    extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  }
+
+  VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+  app.pApplicationName = "skitter";
+  app.pEngineName = "skitter";
+  app.apiVersion = VK_API_VERSION_1_3;
+  VkInstanceCreateInfo instance_info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+  instance_info.pApplicationInfo = &app;
+  instance_info.enabledLayerCount = std::uint32_t(layers.size());
+  instance_info.ppEnabledLayerNames = layers.data();
+  instance_info.enabledExtensionCount = std::uint32_t(extensions.size());
+  instance_info.ppEnabledExtensionNames = extensions.data();
+  // Chained so that vkCreateInstance and vkDestroyInstance themselves are validated too.
+  VkDebugUtilsMessengerCreateInfoEXT debug_info = messenger_info(d.counter);
+  if (desc.validation) instance_info.pNext = &debug_info;
+
+  const VkResult created = vkCreateInstance(&instance_info, nullptr, &d.instance);
+  if (created == VK_ERROR_INCOMPATIBLE_DRIVER || created == VK_ERROR_INITIALIZATION_FAILED) {
+    d.instance = VK_NULL_HANDLE;
+    throw VulkanUnavailableError(
+        std::string("no Vulkan driver: vkCreateInstance returned ") + detail::result_name(created) +
+        "; " + kLookedFor +
+        " (is a driver installed, e.g. mesa-vulkan-drivers? VK_DRIVER_FILES selects one)");
+  }
+  SKITTER_VK_CHECK(created);
+}
+
+// The debug utils messenger that counts validation messages (only with validation).
+void create_messenger(Device::Impl& d) {
+  auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+      vkGetInstanceProcAddr(d.instance, "vkCreateDebugUtilsMessengerEXT"));
+  if (!create) throw VulkanUnavailableError("VK_EXT_debug_utils is not available");
+  const VkDebugUtilsMessengerCreateInfoEXT info = messenger_info(d.counter);
+  SKITTER_VK_CHECK(create(d.instance, &info, nullptr, &d.messenger));
+}
+
+// The best usable physical device: discrete before integrated, virtual and CPU. Throws
+// VulkanUnavailableError naming every device found and why each was refused.
+Candidate choose_physical_device(const Device::Impl& d) {
+  const DeviceDesc& desc = d.desc;
+  const auto physicals = detail::enumerate<VkPhysicalDevice>(
+      "vkEnumeratePhysicalDevices", [&](std::uint32_t* count, VkPhysicalDevice* out) {
+        return vkEnumeratePhysicalDevices(d.instance, count, out);
+      });
+  Candidate best;
+  std::string found;
+  for (VkPhysicalDevice physical : physicals) {
+    Candidate c = evaluate(physical, desc);
+    if (desc.window_support && c.rejection.empty() &&
+        !glfwGetPhysicalDevicePresentationSupport(d.instance, physical, c.queue_family)) {
+      c.rejection = "cannot present to this display";
+    }
+    found += std::string(found.empty() ? "" : "; ") + c.properties.deviceName + " (" +
+             type_name(c.properties.deviceType) + (c.rejection.empty() ? "" : ": " + c.rejection) +
+             ")";
+    if (!c.rejection.empty()) continue;
+    if (best.physical == VK_NULL_HANDLE ||
+        type_rank(c.properties.deviceType) > type_rank(best.properties.deviceType)) {
+      best = c;
+    }
+  }
+  if (best.physical == VK_NULL_HANDLE) {
+    throw VulkanUnavailableError(std::string("no usable Vulkan device: ") + kLookedFor +
+                                 (desc.window_support ? " and swapchain support" : "") +
+                                 "; found " + (found.empty() ? "no devices" : found));
+  }
+  return best;
+}
+
+// Records the chosen device and what DeviceInfo says about it.
+void use_physical_device(Device::Impl& d, const Candidate& chosen) {
+  d.physical = chosen.physical;
+  d.properties = chosen.properties;
+  d.queue_family = chosen.queue_family;
+  vkGetPhysicalDeviceMemoryProperties(d.physical, &d.memory);
+  d.info.name = d.properties.deviceName;
+  d.info.type = type_name(d.properties.deviceType);
+  d.info.api_version = d.properties.apiVersion;
+  for (char ch : d.info.name) {
+    if (!std::isalnum(static_cast<unsigned char>(ch))) break;
+    d.info.driver_slug += char(std::tolower(static_cast<unsigned char>(ch)));
+  }
+}
+
+// The logical device with one graphics+compute queue, dynamic rendering (core or the KHR
+// extension) and, for windows, the swapchain extension.
+void create_logical_device(Device::Impl& d, const Candidate& chosen) {
+  const float priority = 1.0f;
+  VkDeviceQueueCreateInfo queue_info{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+  queue_info.queueFamilyIndex = d.queue_family;
+  queue_info.queueCount = 1;
+  queue_info.pQueuePriorities = &priority;
+  std::vector<const char*> device_extensions;
+  if (!chosen.dynamic_rendering_is_core)
+    device_extensions.push_back(VK_KHR_DYNAMIC_RENDERING_EXTENSION_NAME);
+  if (d.desc.window_support) device_extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+  VkPhysicalDeviceDynamicRenderingFeatures dynamic{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DYNAMIC_RENDERING_FEATURES};
+  dynamic.dynamicRendering = VK_TRUE;
+  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+  features.pNext = &dynamic;
+  VkDeviceCreateInfo device_info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+  device_info.pNext = &features;
+  device_info.queueCreateInfoCount = 1;
+  device_info.pQueueCreateInfos = &queue_info;
+  device_info.enabledExtensionCount = std::uint32_t(device_extensions.size());
+  device_info.ppEnabledExtensionNames = device_extensions.data();
+  SKITTER_VK_CHECK(vkCreateDevice(d.physical, &device_info, nullptr, &d.device));
+  vkGetDeviceQueue(d.device, d.queue_family, 0, &d.queue);
+
+  const char* begin_name =
+      chosen.dynamic_rendering_is_core ? "vkCmdBeginRendering" : "vkCmdBeginRenderingKHR";
+  const char* end_name =
+      chosen.dynamic_rendering_is_core ? "vkCmdEndRendering" : "vkCmdEndRenderingKHR";
+  d.cmd_begin_rendering =
+      reinterpret_cast<PFN_vkCmdBeginRenderingKHR>(vkGetDeviceProcAddr(d.device, begin_name));
+  d.cmd_end_rendering =
+      reinterpret_cast<PFN_vkCmdEndRenderingKHR>(vkGetDeviceProcAddr(d.device, end_name));
+  if (!d.cmd_begin_rendering || !d.cmd_end_rendering) {
+    throw VulkanUnavailableError("dynamic rendering entry points are missing");
+  }
+}
+
+// The command pool, buffer and fence for one-off submissions (uploads, readback).
+void create_upload_commands(Device::Impl& d) {
+  VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+  pool_info.queueFamilyIndex = d.queue_family;
+  SKITTER_VK_CHECK(vkCreateCommandPool(d.device, &pool_info, nullptr, &d.upload_pool));
+  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  alloc.commandPool = d.upload_pool;
+  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  alloc.commandBufferCount = 1;
+  SKITTER_VK_CHECK(vkAllocateCommandBuffers(d.device, &alloc, &d.upload_cmd));
+  VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  SKITTER_VK_CHECK(vkCreateFence(d.device, &fence_info, nullptr, &d.upload_fence));
+}
+
+// Opted in with DeviceDesc::tune_malloc_for_cpu_device (see there): process-wide, so never by
+// default.
+void tune_malloc_for_cpu_device(const Device::Impl& d) {
+#ifdef __GLIBC__
+  if (d.desc.tune_malloc_for_cpu_device && d.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU) {
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  }
+#else
+  (void)d;
+#endif
+}
 }  // namespace
 
 void ValidationCounter::record(MessageSeverity severity, std::string_view message) {
@@ -187,165 +373,20 @@ Device::Device(const DeviceDesc& desc) : impl_(std::make_unique<Impl>()) {
   Impl& d = *impl_;
   d.desc = desc;
   if (desc.validation_counter) d.counter = desc.validation_counter;
-
-  std::vector<const char*> extensions;
-  if (desc.window_support) {
-    detail::acquire_glfw();
-    d.glfw_acquired = true;
-    std::uint32_t count = 0;
-    const char** glfw_extensions = glfwGetRequiredInstanceExtensions(&count);
-    if (!glfw_extensions) {
-      throw VulkanUnavailableError(
-          "no Vulkan window support: GLFW found no surface extensions for this display");
-    }
-    extensions.assign(glfw_extensions, glfw_extensions + count);
-  }
-  std::vector<const char*> layers;
-  if (desc.validation) {
-    std::uint32_t count = 0;
-    vkEnumerateInstanceLayerProperties(&count, nullptr);
-    std::vector<VkLayerProperties> available(count);
-    vkEnumerateInstanceLayerProperties(&count, available.data());
-    const bool found = std::any_of(
-        available.begin(), available.end(),
-        [](const VkLayerProperties& l) { return std::strcmp(l.layerName, kValidationLayer) == 0; });
-    if (!found) {
-      throw VulkanUnavailableError(std::string("validation was requested but the layer ") +
-                                   kValidationLayer +
-                                   " is not installed (Debian: vulkan-validationlayers)");
-    }
-    layers.push_back(kValidationLayer);
-    extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
-  }
-
-  VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
-  app.pApplicationName = "skitter";
-  app.pEngineName = "skitter";
-  app.apiVersion = VK_API_VERSION_1_3;
-  VkInstanceCreateInfo instance_info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
-  instance_info.pApplicationInfo = &app;
-  instance_info.enabledLayerCount = std::uint32_t(layers.size());
-  instance_info.ppEnabledLayerNames = layers.data();
-  instance_info.enabledExtensionCount = std::uint32_t(extensions.size());
-  instance_info.ppEnabledExtensionNames = extensions.data();
-  // Chained so that vkCreateInstance and vkDestroyInstance themselves are validated too.
-  VkDebugUtilsMessengerCreateInfoEXT debug_info = messenger_info(d.counter);
-  if (desc.validation) instance_info.pNext = &debug_info;
-
-  const char* looked_for =
-      "looked for a Vulkan 1.2+ device with dynamic rendering and a graphics+compute queue";
-  const VkResult created = vkCreateInstance(&instance_info, nullptr, &d.instance);
-  if (created == VK_ERROR_INCOMPATIBLE_DRIVER || created == VK_ERROR_INITIALIZATION_FAILED) {
-    d.instance = VK_NULL_HANDLE;
-    throw VulkanUnavailableError(
-        std::string("no Vulkan driver: vkCreateInstance returned ") + detail::result_name(created) +
-        "; " + looked_for +
-        " (is a driver installed, e.g. mesa-vulkan-drivers? VK_DRIVER_FILES selects one)");
-  }
-  SKITTER_VK_CHECK(created);
-
-  if (desc.validation) {
-    auto create_messenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(d.instance, "vkCreateDebugUtilsMessengerEXT"));
-    if (!create_messenger) throw VulkanUnavailableError("VK_EXT_debug_utils is not available");
-    SKITTER_VK_CHECK(create_messenger(d.instance, &debug_info, nullptr, &d.messenger));
-  }
-
-  std::uint32_t device_count = 0;
-  vkEnumeratePhysicalDevices(d.instance, &device_count, nullptr);
-  std::vector<VkPhysicalDevice> physicals(device_count);
-  vkEnumeratePhysicalDevices(d.instance, &device_count, physicals.data());
-  Candidate best;
-  std::string found;
-  for (VkPhysicalDevice physical : physicals) {
-    Candidate c = evaluate(physical, desc);
-    if (desc.window_support && c.rejection.empty() &&
-        !glfwGetPhysicalDevicePresentationSupport(d.instance, physical, c.queue_family)) {
-      c.rejection = "cannot present to this display";
-    }
-    found += std::string(found.empty() ? "" : "; ") + c.properties.deviceName + " (" +
-             type_name(c.properties.deviceType) + (c.rejection.empty() ? "" : ": " + c.rejection) +
-             ")";
-    if (!c.rejection.empty()) continue;
-    if (best.physical == VK_NULL_HANDLE ||
-        type_rank(c.properties.deviceType) > type_rank(best.properties.deviceType)) {
-      best = c;
-    }
-  }
-  if (best.physical == VK_NULL_HANDLE) {
-    throw VulkanUnavailableError(std::string("no usable Vulkan device: ") + looked_for +
-                                 (desc.window_support ? " and swapchain support" : "") +
-                                 "; found " + (found.empty() ? "no devices" : found));
-  }
-  d.physical = best.physical;
-  d.properties = best.properties;
-  d.queue_family = best.queue_family;
-  vkGetPhysicalDeviceMemoryProperties(d.physical, &d.memory);
-
-  d.info.name = d.properties.deviceName;
-  d.info.type = type_name(d.properties.deviceType);
-  d.info.api_version = d.properties.apiVersion;
-  for (char ch : d.info.name) {
-    if (!std::isalnum(static_cast<unsigned char>(ch))) break;
-    d.info.driver_slug += char(std::tolower(static_cast<unsigned char>(ch)));
-  }
-
-#ifdef __GLIBC__
-  if (desc.tune_malloc_for_cpu_device && d.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU) {
-    mallopt(M_MMAP_THRESHOLD, 32 << 20);
-    mallopt(M_TRIM_THRESHOLD, 256 << 20);
-  }
-#endif
-
-  const float priority = 1.0f;
-  VkDeviceQueueCreateInfo queue_info{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
-  queue_info.queueFamilyIndex = d.queue_family;
-  queue_info.queueCount = 1;
-  queue_info.pQueuePriorities = &priority;
-  std::vector<const char*> device_extensions;
-  if (!best.dynamic_rendering_is_core)
-    device_extensions.push_back(VK_KHR_DYNAMIC_RENDERING_EXTENSION_NAME);
-  if (desc.window_support) device_extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
-  VkPhysicalDeviceDynamicRenderingFeatures dynamic{
-      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DYNAMIC_RENDERING_FEATURES};
-  dynamic.dynamicRendering = VK_TRUE;
-  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
-  features.pNext = &dynamic;
-  VkDeviceCreateInfo device_info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
-  device_info.pNext = &features;
-  device_info.queueCreateInfoCount = 1;
-  device_info.pQueueCreateInfos = &queue_info;
-  device_info.enabledExtensionCount = std::uint32_t(device_extensions.size());
-  device_info.ppEnabledExtensionNames = device_extensions.data();
-  SKITTER_VK_CHECK(vkCreateDevice(d.physical, &device_info, nullptr, &d.device));
-  vkGetDeviceQueue(d.device, d.queue_family, 0, &d.queue);
-
-  const char* begin_name =
-      best.dynamic_rendering_is_core ? "vkCmdBeginRendering" : "vkCmdBeginRenderingKHR";
-  const char* end_name =
-      best.dynamic_rendering_is_core ? "vkCmdEndRendering" : "vkCmdEndRenderingKHR";
-  d.cmd_begin_rendering =
-      reinterpret_cast<PFN_vkCmdBeginRenderingKHR>(vkGetDeviceProcAddr(d.device, begin_name));
-  d.cmd_end_rendering =
-      reinterpret_cast<PFN_vkCmdEndRenderingKHR>(vkGetDeviceProcAddr(d.device, end_name));
-  if (!d.cmd_begin_rendering || !d.cmd_end_rendering) {
-    throw VulkanUnavailableError("dynamic rendering entry points are missing");
-  }
-
-  VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-  pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-  pool_info.queueFamilyIndex = d.queue_family;
-  SKITTER_VK_CHECK(vkCreateCommandPool(d.device, &pool_info, nullptr, &d.upload_pool));
-  VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  alloc.commandPool = d.upload_pool;
-  alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  alloc.commandBufferCount = 1;
-  SKITTER_VK_CHECK(vkAllocateCommandBuffers(d.device, &alloc, &d.upload_cmd));
-  VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  SKITTER_VK_CHECK(vkCreateFence(d.device, &fence_info, nullptr, &d.upload_fence));
+  create_instance(d);
+  if (desc.validation) create_messenger(d);
+  const Candidate chosen = choose_physical_device(d);
+  use_physical_device(d, chosen);
+  tune_malloc_for_cpu_device(d);
+  create_logical_device(d, chosen);
+  create_upload_commands(d);
 }
 
 Device::~Device() = default;
+
+detail::DeviceTestOptions& detail::test_options(Device& device) {
+  return impl(device).test_options;
+}
 
 Device::Impl::~Impl() {
   // Reverse order of creation.

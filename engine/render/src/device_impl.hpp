@@ -5,12 +5,15 @@
 
 #include <memory>
 
+#include "impl_access.hpp"  // every source that uses an Impl reaches it through detail::impl
 #include "skitter/render/device.hpp"
+#include "test_hooks.hpp"
 
 namespace skitter::render {
 
 struct Device::Impl {
   DeviceDesc desc;
+  detail::DeviceTestOptions test_options;  // set by tests after construction (test_hooks.hpp)
   DeviceInfo info;
   ValidationCounter own_counter;
   ValidationCounter* counter = &own_counter;

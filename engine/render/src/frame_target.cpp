@@ -210,10 +210,10 @@ class WindowImpl final : public detail::TargetImpl {
 
  private:
   void choose_format() {
-    std::uint32_t count = 0;
-    vkGetPhysicalDeviceSurfaceFormatsKHR(d_.physical, surface_, &count, nullptr);
-    std::vector<VkSurfaceFormatKHR> formats(count);
-    vkGetPhysicalDeviceSurfaceFormatsKHR(d_.physical, surface_, &count, formats.data());
+    const auto formats = detail::enumerate<VkSurfaceFormatKHR>(
+        "vkGetPhysicalDeviceSurfaceFormatsKHR", [&](std::uint32_t* count, VkSurfaceFormatKHR* out) {
+          return vkGetPhysicalDeviceSurfaceFormatsKHR(d_.physical, surface_, count, out);
+        });
     if (formats.empty()) throw VulkanUnavailableError("the window surface offers no formats");
     // UNORM like the offscreen target, so a window shows the same values a golden image holds.
     format_ = formats[0];
@@ -279,10 +279,10 @@ class WindowImpl final : public detail::TargetImpl {
     needs_rebuild_ = false;
     ++generation_;
 
-    std::uint32_t count = 0;
-    vkGetSwapchainImagesKHR(d_.device, swapchain_, &count, nullptr);
-    images_.resize(count);
-    vkGetSwapchainImagesKHR(d_.device, swapchain_, &count, images_.data());
+    images_ = detail::enumerate<VkImage>(
+        "vkGetSwapchainImagesKHR", [&](std::uint32_t* count, VkImage* out) {
+          return vkGetSwapchainImagesKHR(d_.device, swapchain_, count, out);
+        });
     VkSemaphoreCreateInfo semaphore_info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
     for (VkImage image : images_) {
       VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
@@ -334,7 +334,7 @@ std::unique_ptr<detail::TargetImpl> make_offscreen(Device& device, std::uint32_t
     throw Error("OffscreenTarget: size " + std::to_string(width) + "x" + std::to_string(height) +
                 " is outside 1.." + std::to_string(OffscreenTarget::kMaxSize));
   }
-  return std::make_unique<OffscreenImpl>(device.impl(), width, height);
+  return std::make_unique<OffscreenImpl>(detail::impl(device), width, height);
 }
 }  // namespace
 
@@ -352,7 +352,7 @@ void OffscreenTarget::read_pixels(RgbaImage& out) {
 }
 
 WindowTarget::WindowTarget(Device& device, Window& window)
-    : FrameTarget(std::make_unique<WindowImpl>(device.impl(), window)) {}
+    : FrameTarget(std::make_unique<WindowImpl>(detail::impl(device), window)) {}
 
 std::uint32_t WindowTarget::swapchain_generation() const {
   return static_cast<const WindowImpl&>(*impl_).generation();

@@ -48,7 +48,7 @@ void GpuBuffer::destroy(VkDevice device) {
 GpuBuffer create_buffer_with_data(Device::Impl& d, const void* bytes, VkDeviceSize size,
                                   VkBufferUsageFlags usage) {
   GpuBuffer target = GpuBuffer::create(d, size, usage | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
-  if (target.mapped && !d.desc.force_staging_uploads) {
+  if (target.mapped && !d.test_options.force_staging_uploads) {
     std::memcpy(target.mapped, bytes, size);
     return target;
   }

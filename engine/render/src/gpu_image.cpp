@@ -115,7 +115,7 @@ GpuImage create_texture(Device::Impl& d, const TextureData& texture) {
                                           VK_FORMAT_FEATURE_BLIT_DST_BIT |
                                           VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
   const bool gpu_mips =
-      (props.optimalTilingFeatures & blit_needs) == blit_needs && !d.desc.force_cpu_mip_generation;
+      (props.optimalTilingFeatures & blit_needs) == blit_needs && !d.test_options.force_cpu_mip_generation;
 
   // Staging data: the base level only (GPU mips) or every level (CPU mips), packed one after
   // another.

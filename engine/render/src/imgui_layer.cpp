@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "imgui_layer_impl.hpp"
+#include "impl_access.hpp"
 #include "skitter/render/frame_target.hpp"
 #include "skitter/render/renderer.hpp"
 #include "skitter/render/window.hpp"
@@ -130,8 +131,8 @@ ImGuiLayer::ImGuiLayer(Renderer& renderer, FrameTarget& target, Window* window)
   }
   Impl& l = *impl_;
   Device::Impl& d = l.d;
-  l.color_format = target.impl().color_format();
-  l.target_generation = target.impl().generation();
+  l.color_format = detail::impl(target).color_format();
+  l.target_generation = detail::impl(target).generation();
   l.render_pass = create_overlay_render_pass(d.device, l.color_format);
 
   // The font atlas is ImGui's only texture: one combined image sampler set.

@@ -385,7 +385,7 @@ struct Renderer::Impl {
   }
 };
 
-Renderer::Renderer(Device& device) : impl_(std::make_unique<Impl>(device.impl())) {
+Renderer::Renderer(Device& device) : impl_(std::make_unique<Impl>(detail::impl(device))) {
   impl_->create_layouts();
   impl_->create_shaders();
   impl_->create_samplers();
@@ -493,7 +493,7 @@ MaterialHandle Renderer::create_material(const MaterialDesc& material) {
 }
 
 Device::Impl& device_of(Renderer& renderer) {
-  return renderer.impl().d;
+  return detail::impl(renderer).d;
 }
 
 bool Renderer::draw(FrameTarget& target, const Scene& scene) {
@@ -504,7 +504,7 @@ bool Renderer::draw(FrameTarget& target, const Scene& scene, ImGuiLayer* overlay
   Impl& r = *impl_;
   const auto instances = scene.instances();
   // Validate before touching any GPU state, so a bad scene leaves the renderer usable.
-  if (overlay && overlay->impl().color_format != target.impl().color_format()) {
+  if (overlay && detail::impl(*overlay).color_format != detail::impl(target).color_format()) {
     throw Error("Renderer::draw: the overlay was made for a target of another colour format");
   }
   const Fog& fog = scene.fog;
@@ -544,7 +544,7 @@ bool Renderer::draw(FrameTarget& target, const Scene& scene, ImGuiLayer* overlay
   stats_ = {};
   FrameResources& frame = r.frames[r.frame_index];
   SKITTER_VK_CHECK(vkWaitForFences(r.d.device, 1, &frame.fence, VK_TRUE, UINT64_MAX));
-  detail::TargetImpl& t = target.impl();
+  detail::TargetImpl& t = detail::impl(target);
   detail::AcquiredImage image;
   if (!t.acquire(r.frame_index, image)) return false;
   SKITTER_VK_CHECK(vkResetFences(r.d.device, 1, &frame.fence));
@@ -701,7 +701,7 @@ bool Renderer::draw(FrameTarget& target, const Scene& scene, ImGuiLayer* overlay
     stats_.lines = std::uint32_t(lines.size() / 2);
   }
   r.d.cmd_end_rendering(cmd);
-  if (overlay) overlay->impl().record(cmd, image, t);
+  if (overlay) detail::impl(*overlay).record(cmd, image, t);
   detail::transition(cmd, image.color, VK_IMAGE_ASPECT_COLOR_BIT,
                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, t.final_layout(),
                      VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
@@ -736,9 +736,9 @@ void Renderer::wait_idle() {
   SKITTER_VK_CHECK(vkDeviceWaitIdle(impl_->d.device));
 }
 
-SkinningCapture Renderer::capture_skinning(MeshHandle handle,
-                                           std::span<const glm::mat4> joint_matrices) {
-  Impl& r = *impl_;
+detail::SkinningCapture detail::capture_skinning(Renderer& renderer, MeshHandle handle,
+                                                 std::span<const glm::mat4> joint_matrices) {
+  Renderer::Impl& r = detail::impl(renderer);
   if (handle.index >= r.meshes.size()) throw Error("capture_skinning: unknown mesh handle");
   const GpuMesh& mesh = r.meshes[handle.index];
   if (!mesh.skinned) throw Error("capture_skinning: the mesh is not skinned");

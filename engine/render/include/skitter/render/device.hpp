@@ -12,24 +12,24 @@
 
 namespace skitter::render {
 
+namespace detail {
+struct Access;  // src/impl_access.hpp: how the renderer's sources reach the implementation
+}
+
 struct DeviceDesc {
   // Enable VK_LAYER_KHRONOS_validation and a debug_utils messenger counting messages by severity.
   bool validation = false;
   // Enable the surface and swapchain extensions so a WindowTarget can be made (initialises GLFW).
   bool window_support = false;
-  // Upload meshes through a staging buffer even when device memory is host visible (lavapipe's
-  // only memory type is), so the staging path a discrete GPU takes gets exercised too.
-  bool force_staging_uploads = false;
-  // Build texture mip chains on the CPU (box filter) instead of with linear blits, as is done
-  // anyway where the format cannot be blitted linearly; lets tests cover that path on lavapipe.
-  bool force_cpu_mip_generation = false;
   // When not empty, only devices whose name contains this string are considered.
   std::string device_name_filter{};
-  // On a CPU device (lavapipe) with glibc: raise malloc's trim and mmap thresholds for the whole
-  // process. The driver mallocs and frees tens of MB of vertex data every frame; with glibc's
-  // defaults those pages go back to the OS and are faulted in again each frame, which made 8
-  // skinned meshes 4x slower here. The cost: freed memory stays in the process.
-  bool tune_malloc_for_cpu_device = true;
+  // Opt-in, for a program that owns its process (the game does; a library should not): on a CPU
+  // device (lavapipe) with glibc, raise malloc's mmap threshold to 32 MB and its trim threshold to
+  // 256 MB with mallopt, which changes them for the whole process. Why it exists: the driver
+  // mallocs and frees tens of MB of vertex data every frame; with glibc's defaults those pages go
+  // back to the OS and are faulted in again each frame, which made 8 skinned meshes 4x slower here
+  // (BENCHMARKS.md). The cost: freed memory stays in the process. Off: malloc is left alone.
+  bool tune_malloc_for_cpu_device = false;
   // Where validation messages are counted. Must outlive the Device so that messages sent while it
   // shuts down (leak reports) are seen. Null: the Device keeps its own counter.
   ValidationCounter* validation_counter = nullptr;
@@ -56,10 +56,10 @@ class Device {
   const ValidationCounter& validation() const;
   void wait_idle();
 
-  struct Impl;  // defined in src/device_impl.hpp
-  Impl& impl() { return *impl_; }
+  struct Impl;  // opaque; defined in src/device_impl.hpp
 
  private:
+  friend struct detail::Access;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -16,7 +16,8 @@ class Device;
 class Window;
 namespace detail {
 class TargetImpl;  // src/frame_target_impl.hpp
-}
+struct Access;     // src/impl_access.hpp
+}  // namespace detail
 
 class FrameTarget {
  public:
@@ -27,11 +28,12 @@ class FrameTarget {
   // Current size in pixels; (0, 0) for a minimised window.
   glm::uvec2 extent() const;
 
-  detail::TargetImpl& impl() { return *impl_; }
-
  protected:
   explicit FrameTarget(std::unique_ptr<detail::TargetImpl> impl);
   std::unique_ptr<detail::TargetImpl> impl_;
+
+ private:
+  friend struct detail::Access;
 };
 
 // A colour (RGBA8 UNORM) and depth image that frames are drawn into and read back from.

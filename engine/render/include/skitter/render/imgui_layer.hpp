@@ -24,6 +24,9 @@ namespace skitter::render {
 class FrameTarget;
 class Renderer;
 class Window;
+namespace detail {
+struct Access;  // src/impl_access.hpp
+}
 
 class ImGuiLayer {
  public:
@@ -53,10 +56,10 @@ class ImGuiLayer {
   void forward_mouse_button(int button, int action, int mods);
   void forward_scroll(double x_offset, double y_offset);
 
-  struct Impl;  // src/imgui_layer_impl.hpp
-  Impl& impl() { return *impl_; }
+  struct Impl;  // opaque; defined in src/imgui_layer_impl.hpp
 
  private:
+  friend struct detail::Access;
   std::unique_ptr<Impl> impl_;
 };
 

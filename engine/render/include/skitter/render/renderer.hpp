@@ -7,11 +7,6 @@
 
 #include <cstdint>
 #include <memory>
-#include <span>
-#include <vector>
-
-#include <glm/mat4x4.hpp>
-#include <glm/vec4.hpp>
 
 #include "skitter/render/error.hpp"
 #include "skitter/render/frame_target.hpp"
@@ -23,6 +18,9 @@ namespace skitter::render {
 
 class Device;
 class ImGuiLayer;
+namespace detail {
+struct Access;  // src/impl_access.hpp
+}
 
 struct FrameStats {
   bool drawn = false;  // false: the target had nothing to draw into (minimised), frame skipped
@@ -38,13 +36,6 @@ struct ResourceCounts {
   std::size_t textures = 0;  // including the plain white one every renderer makes
   std::size_t materials = 0;
   bool operator==(const ResourceCounts&) const = default;
-};
-
-// The skinning function of the vertex shader applied to a mesh: model-space positions (w = 1) and
-// normals (not normalised, w = 0), one each per vertex.
-struct SkinningCapture {
-  std::vector<glm::vec4> positions;
-  std::vector<glm::vec4> normals;
 };
 
 // The Renderer and every FrameTarget must be destroyed before their Device.
@@ -78,14 +69,10 @@ class Renderer {
   const FrameStats& last_frame_stats() const { return stats_; }
   ResourceCounts resource_counts() const;
 
-  // Runs the vertex shader's skinning function (shaders/include/skinning.glsl) on the uploaded
-  // mesh in a compute pass and reads the result back. For tests; allocates.
-  SkinningCapture capture_skinning(MeshHandle mesh, std::span<const glm::mat4> joint_matrices);
-
-  struct Impl;
-  Impl& impl() { return *impl_; }
+  struct Impl;  // opaque; defined in src/renderer.cpp
 
  private:
+  friend struct detail::Access;
   std::unique_ptr<Impl> impl_;
   FrameStats stats_;
 };
