@@ -156,6 +156,22 @@ Candidate evaluate(VkPhysicalDevice physical, const DeviceDesc& desc) {
 const char* const kLookedFor =
     "looked for a Vulkan 1.2+ device with dynamic rendering and a graphics+compute queue";
 
+// Throws VulkanUnavailableError when the Khronos validation layer is not installed.
+void require_validation_layer() {
+  const auto available = detail::enumerate<VkLayerProperties>(
+      "vkEnumerateInstanceLayerProperties", [](std::uint32_t* count, VkLayerProperties* out) {
+        return vkEnumerateInstanceLayerProperties(count, out);
+      });
+  const bool found = std::any_of(
+      available.begin(), available.end(),
+      [](const VkLayerProperties& l) { return std::strcmp(l.layerName, kValidationLayer) == 0; });
+  if (!found) {
+    throw VulkanUnavailableError(std::string("validation was requested but the layer ") +
+                                 kValidationLayer +
+                                 " is not installed (Debian: vulkan-validationlayers)");
+  }
+}
+
 // The instance, with GLFW's surface extensions for window support and, for validation, the
 // Khronos layer and debug utils. Throws VulkanUnavailableError when there is no driver or layer.
 void create_instance(Device::Impl& d) {
@@ -174,18 +190,7 @@ void create_instance(Device::Impl& d) {
   }
   std::vector<const char*> layers;
   if (desc.validation) {
-    const auto available = detail::enumerate<VkLayerProperties>(
-        "vkEnumerateInstanceLayerProperties", [](std::uint32_t* count, VkLayerProperties* out) {
-          return vkEnumerateInstanceLayerProperties(count, out);
-        });
-    const bool found = std::any_of(
-        available.begin(), available.end(),
-        [](const VkLayerProperties& l) { return std::strcmp(l.layerName, kValidationLayer) == 0; });
-    if (!found) {
-      throw VulkanUnavailableError(std::string("validation was requested but the layer ") +
-                                   kValidationLayer +
-                                   " is not installed (Debian: vulkan-validationlayers)");
-    }
+    require_validation_layer();
     layers.push_back(kValidationLayer);
     extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
   }
