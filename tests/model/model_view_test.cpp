@@ -3,7 +3,7 @@
 // their goldens at fixed animation times. Files with features the renderer lacks (issue 9) render
 // with their documented fallback and no validation message.
 
-#include "model_view.hpp"
+#include "skitter/model/model_view.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,8 +19,9 @@
 #include "skitter/assets/gltf_loader.hpp"
 #include "skitter/assets/scene_pose.hpp"
 #include "skitter/assets/skinning.hpp"
+#include "test_hooks.hpp"  // engine/render/src
 
-namespace skitter::view {
+namespace skitter::model {
 namespace {
 
 using render::testing::matches_golden;
@@ -89,7 +90,8 @@ TEST_F(ModelViewTest, GpuSkinningEqualsCpuReferenceOnRealModels) {
     assets::skin_vertices_cpu(*sp.primitive, joints, cpu_positions, cpu_normals);
 
     const render::MeshHandle mesh = renderer->create_mesh(to_mesh_data(*sp.primitive));
-    const render::SkinningCapture gpu = renderer->capture_skinning(mesh, joints);
+    const render::detail::SkinningCapture gpu =
+        render::detail::capture_skinning(*renderer, mesh, joints);
     ASSERT_EQ(gpu.positions.size(), cpu_positions.size());
     float scale = 0.0f;  // the model's size, for a relative tolerance
     for (const glm::vec3& p : cpu_positions) scale = std::max(scale, glm::length(p));
@@ -182,8 +184,8 @@ TEST(ModelViewMeshData, RejectsNonTriangleModes) {
   p.positions = {glm::vec3(0), glm::vec3(1)};
   p.indices = {0, 1};
   p.mode = assets::PrimitiveMode::kLines;
-  EXPECT_THROW(to_mesh_data(p), std::invalid_argument);
+  EXPECT_THROW(to_mesh_data(p), ModelUploadError);
 }
 
 }  // namespace
-}  // namespace skitter::view
+}  // namespace skitter::model
