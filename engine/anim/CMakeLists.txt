@@ -27,6 +27,7 @@ skitter_add_module(anim
     src/spider_pose_blend.cpp
     src/spider_rig.cpp
     src/step_arc.cpp
+    src/surface_locomotion.cpp
     src/two_bone_ik.cpp
   HEADERS
     include/skitter/anim.hpp
@@ -53,6 +54,7 @@ skitter_add_module(anim
     include/skitter/anim/spider_pose_blend.hpp
     include/skitter/anim/spider_rig.hpp
     include/skitter/anim/step_arc.hpp
+    include/skitter/anim/surface_locomotion.hpp
     include/skitter/anim/two_bone_ik.hpp
   PACKAGES glm
   DEPENDS skitter::core skitter::physics glm::glm)

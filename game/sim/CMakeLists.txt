@@ -1,5 +1,6 @@
 # The walk course, metrics and CLI plumbing as a library, so tests can exercise them directly.
 add_library(skitter_sim_lib STATIC
+  climb_room.cpp
   creature_args.cpp
   crowd_command.cpp
   response_command.cpp

@@ -2,6 +2,7 @@
 // and reports the walk's quality metrics.
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
@@ -11,6 +12,7 @@
 #include <string>
 
 #include "autopilot.hpp"
+#include "climb_room.hpp"
 #include "commands.hpp"
 #include "creature_args.hpp"
 #include "json_number.hpp"
@@ -91,7 +93,7 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   const cli::Args cli(args,
                       {"legs", "creature", "model", "terrain", "path", "seconds", "hz", "seed",
                        "trace", "export-gltf"},
-                      {"json", "explain"});
+                      {"json", "explain", "climbing"});
   if (cli.help()) {
     out << kUsage;
     return 0;
@@ -116,16 +118,35 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   } else if (cli.has("export-gltf")) {
     throw cli::UsageError("--export-gltf bakes a --model's walk");
   }
-  const anim::CreatureHandle creature = rigged ? rigged->creature : creature_from_args(cli);
+  anim::CreatureHandle creature = rigged ? rigged->creature : creature_from_args(cli);
+  // --climbing: the same creature walking relative to the surface (SpiderConfig::climbing).
+  if (cli.has("climbing") && !creature->config.climbing) {
+    anim::CreatureDefinition climber = *creature;
+    climber.config.climbing = true;
+    creature = std::make_shared<const anim::CreatureDefinition>(std::move(climber));
+  }
   const float course_scale = rigged ? rig::size_scale(rigged->rig) : 1.0f;
   const int legs = creature->config.leg_count;
   const std::string terrain_name = cli.text("terrain", "flat");
   if (terrain_name != "flat" && terrain_name != "hills" && terrain_name != "steps" &&
-      terrain_name != "world") {
-    throw cli::UsageError("--terrain must be flat, hills, steps or world (got " +
+      terrain_name != "world" && terrain_name != "climb") {
+    throw cli::UsageError("--terrain must be flat, hills, steps, world or climb (got " +
                           core::quoted_excerpt(terrain_name) + ")");
   }
-  const PathShape shape = path_shape_from_name(cli.text("path", "line"));
+  const std::string path_name = cli.text("path", "line");
+  // The climbing room's courses, steered in the body's surface frame (climb_room.hpp).
+  std::optional<ClimbCourse> climb_course;
+  if (path_name == "climb" || path_name == "pillar") {
+    if (terrain_name != "climb") {
+      throw cli::UsageError("--path " + path_name + " is a course of --terrain climb");
+    }
+    if (rigged) throw cli::UsageError("--path " + path_name + " walks --legs or --creature");
+    climb_course.emplace(path_name == "climb" ? ClimbCourseKind::kClimb : ClimbCourseKind::kPillar);
+  } else if (terrain_name == "climb") {
+    throw cli::UsageError("--terrain climb walks --path climb or pillar");
+  }
+  const PathShape shape =
+      climb_course ? PathShape::kLine : path_shape_from_name(path_name);
   const double seconds = cli.number("seconds", 20.0);
   if (!(seconds > 0.0 && seconds <= 3600.0))
     throw cli::UsageError("--seconds must be in (0, 3600]");
@@ -146,9 +167,10 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
 
   const auto useed = static_cast<std::uint64_t>(seed);
   const physics::MeshCollider ground =
-      terrain_name == "world" ? game::world_collider(game::build_world_geometry(useed))
-                              : physics::MeshCollider(physics::Heightfield(
-                                    physics::terrain_desc_from_name(terrain_name, useed)));
+      terrain_name == "world"   ? game::world_collider(game::build_world_geometry(useed))
+      : terrain_name == "climb" ? physics::MeshCollider(build_climb_room())
+                                : physics::MeshCollider(physics::Heightfield(
+                                      physics::terrain_desc_from_name(terrain_name, useed)));
   const anim::SpiderConfig& config = creature->config;
   // The demo course is steered by the game's autopilot, through the same input a player gives.
   std::optional<game::Autopilot> autopilot;
@@ -160,9 +182,11 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   const WalkPath path = shape == PathShape::kDemo
                             ? WalkPath(demo_points)
                             : WalkPath(shape, config.walk_speed, course_scale);
-  const PathSample start = shape == PathShape::kDemo
-                               ? PathSample{game::demo_start(), game::demo_start_yaw()}
-                               : path.sample(0.0f);
+  const PathSample start =
+      climb_course ? PathSample{glm::vec2(climb_course->start().x, climb_course->start().z),
+                                climb_course->start_yaw()}
+      : shape == PathShape::kDemo ? PathSample{game::demo_start(), game::demo_start_yaw()}
+                                  : path.sample(0.0f);
   anim::Spider spider(creature, ground, glm::vec3(start.position.x, 0.0f, start.position.y),
                       start.heading);
   WalkMetricsRecorder recorder(spider, ground);
@@ -191,7 +215,9 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   }
   for (std::uint64_t i = 1; i <= total_steps; ++i) {
     const double t = static_cast<double>(i) * step_seconds;
-    if (autopilot) {
+    if (climb_course) {
+      spider.set_input(climb_course->steer(spider));
+    } else if (autopilot) {
       spider.set_input(autopilot->steer(spider.controller()));
     } else {
       const PathSample target = path.sample(static_cast<float>(t));
@@ -201,13 +227,21 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
     }
     spider.step(dt);
     const glm::vec3 body = spider.pose().body_position;
-    recorder.record(spider, path.distance_to(glm::vec2(body.x, body.z)));
+    recorder.record(spider, climb_course ? climb_course->path_error(body)
+                                         : path.distance_to(glm::vec2(body.x, body.z)));
     if (retargeter) {
       retargeter->apply(spider.pose());
       skinned_feet->record(spider, *retargeter);
       if (clip) clip->record(*retargeter, static_cast<float>(t));
     }
     if (trace_file) write_trace_row(trace_file->stream(), t, spider);
+    if (std::getenv("CLIMB_DEBUG") && i % 10 == 0) {  // DEBUG-REMOVE
+      const glm::vec3 u = spider.body().up();
+      const glm::vec3 f = spider.body().orientation() * glm::vec3(0, 0, 1);
+      std::fprintf(stderr, "t=%.1f p=(%.2f %.2f %.2f) up=(%.2f %.2f %.2f) f=(%.2f %.2f %.2f) n=(%.2f %.2f %.2f) air=%d det=%u feet:", t, body.x, body.y, body.z, u.x, u.y, u.z, f.x, f.y, f.z, spider.climb().surface_normal.x, spider.climb().surface_normal.y, spider.climb().surface_normal.z, spider.airborne_count(), spider.climb().detachments);
+      for (int k = 0; k < legs; ++k) { const auto& L = spider.legs()[k]; std::fprintf(stderr, " [%.2f %.2f %.2f%s%s]", L.foot.x, L.foot.y, L.foot.z, L.airborne() ? "*" : "", L.ground_found ? "" : "!"); }
+      std::fprintf(stderr, "\n");
+    }
   }
   if (trace_file) trace_file->commit();
   if (bake_file) {
@@ -228,6 +262,7 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   // to it within a leg length, and on the line ended within two step thresholds of its end.
   std::optional<bool> course_finished;
   if (autopilot) course_finished = autopilot->finished();
+  if (climb_course) course_finished = climb_course->finished();
   if (rigged) {
     const float leg = rigged->rig.leg_length_mean;
     const bool covered = static_cast<float>(seconds) * config.walk_speed >= path.course_length();
@@ -253,7 +288,7 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
 
   if (cli.has("json")) {
     out << "{\"steps\": " << m.steps << ", \"legs\": " << legs << ", \"terrain\": \""
-        << terrain_name << "\", \"path\": \"" << cli.text("path", "line")
+        << terrain_name << "\", \"path\": \"" << path_name
         << "\", \"hz\": " << json_number(hz) << ", \"seconds\": " << json_number(seconds)
         << ", \"seed\": " << seed << ", \"leg_steps\": " << total_leg_steps
         << ", \"max_planted_slide\": " << json_number(m.max_planted_slide)
@@ -262,6 +297,13 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
         << ", \"body_height_error_max\": " << json_number(m.body_height_error_max)
         << ", \"body_height_samples\": " << m.body_height_samples
         << ", \"foot_penetration_max\": " << json_number(m.foot_penetration_max)
+        << ", \"body_penetration_max\": " << json_number(m.body_penetration_max)
+        << ", \"climbing\": " << (config.climbing ? "true" : "false")
+        << ", \"max_up_surface_angle_deg\": " << json_number(m.max_up_surface_angle_deg)
+        << ", \"seconds_on_wall\": " << json_number(static_cast<double>(m.steps_on_wall) / hz)
+        << ", \"seconds_on_ceiling\": "
+        << json_number(static_cast<double>(m.steps_on_ceiling) / hz)
+        << ", \"detachments\": " << m.detachments
         << ", \"path_error_max\": " << json_number(m.path_error_max) << ", \"course_finished\": "
         << (course_finished ? (*course_finished ? "true" : "false") : "null")
         << ", \"final_body\": [" << json_number(body.x) << ", " << json_number(body.y) << ", "

@@ -21,10 +21,22 @@ struct WalkMetrics {
   std::uint64_t adjacent_swing_overlaps = 0;  // steps in which two neighbours were both in the air
   float body_height_error_max = 0.0f;     // m, |height above planted feet's plane - rest height|
   std::uint64_t body_height_samples = 0;  // steps with >= 3 planted feet, where that is defined
-  float foot_penetration_max = 0.0f;      // m below the surface
+  float foot_penetration_max = 0.0f;      // m inside the mesh along the hit normal, any surface
+  float body_penetration_max = 0.0f;      // m the body centre is inside the mesh (0: never)
+  // Degrees between the body's up and the surface normal under the body (the mean normal of the
+  // footprint, see walk_metrics.cpp), over steps with >= 3 planted feet.
+  float max_up_surface_angle_deg = 0.0f;
+  std::uint64_t steps_on_wall = 0;     // body up within 30 degrees of horizontal
+  std::uint64_t steps_on_ceiling = 0;  // body up within 45 degrees of straight down
+  std::uint32_t detachments = 0;       // climbing creatures: steps counted as detached
   float path_error_max = 0.0f;            // m, body to course in the XZ plane
   bool nan = false;
 };
+
+// How far p is inside the mesh: the smallest distance, along the hit normal, to a face seen from
+// behind by one of six axis rays from p (1 m long); 0 when no ray first meets a back face. For a
+// heightfield that is the depth below it, for a closed solid the distance to its nearest face.
+float penetration_depth(const physics::MeshCollider& ground, const glm::vec3& p);
 
 class WalkMetricsRecorder {
  public:

@@ -482,10 +482,12 @@ CreatureHandle read_creature(const Source& source, const Json& document) {
   check_format(source, document);  // first: a newer version may have keys this one does not know
   const ObjectReader root(
       source, document, "",
-      {"format", "version", "name", "body", "legs", "step", "gait", "dynamics", "speeds", "rig"});
+      {"format", "version", "name", "body", "legs", "step", "gait", "dynamics", "speeds", "climbing",
+       "rig"});
   std::string name;
   root.read("name", name);
   SpiderConfig config;
+  root.read("climbing", config.climbing);
   read_floats(root, "body", kBodyKeys, config);
   read_legs(root, config);
   read_floats(root, "step", kStepKeys, config.step);
@@ -570,6 +572,8 @@ Json creature_document(const CreatureDefinition& creature) {
                    {"height", floats_json(kDynamicsKeys, c.height_dynamics)},
                    {"orientation", floats_json(kDynamicsKeys, c.orientation_dynamics)}};
   j["speeds"] = floats_json(kSpeedKeys, c);
+  // Written only when set, so files of ground walkers read and write as before.
+  if (c.climbing) j["climbing"] = true;
   j["rig"] = rig_json(creature.rig);
   return j;
 }

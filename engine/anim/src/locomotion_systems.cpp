@@ -8,6 +8,7 @@
 
 #include "skitter/anim/error.hpp"
 #include "skitter/anim/landing_prediction.hpp"
+#include "step_selection.hpp"
 #include "skitter/core/math.hpp"
 
 namespace skitter::anim {
@@ -56,10 +57,6 @@ glm::vec3 home_point(const SpiderBody& body, const LegLayout& leg) {
   return body.to_world(leg.home_local);
 }
 
-float swing_duration_for_speed(const StepSettings& s, float planar_speed) {
-  const float d = s.duration / (1.0f + planar_speed / s.speed_for_half_duration);
-  return std::max(s.min_duration, d);
-}
 
 // Gives every candidate creature of the view `rays_per_creature(definition)` consecutive ray
 // slots, in candidate order, and returns how many slots there are. Grows the buffers only when the
@@ -106,21 +103,65 @@ std::size_t block_size(const LocomotionContext& context, std::size_t creatures) 
   return std::clamp<std::size_t>((creatures + threads - 1) / threads, 1, 64);
 }
 
+}  // namespace
+
+float swing_duration_for_speed(const StepSettings& s, float planar_speed) {
+  const float d = s.duration / (1.0f + planar_speed / s.speed_for_half_duration);
+  return std::max(s.min_duration, d);
+}
+
+void select_lifts(const GaitTopology& topology, const GaitSettings& gait, float step_threshold,
+                  const std::array<LegFix, kMaxLegs>& legs, std::size_t n, GaitState& state,
+                  const std::array<float, kMaxLegs>& urgency,
+                  const std::array<bool, kMaxLegs>& airborne, std::array<bool, kMaxLegs>& lift) {
+  const float threshold_join = gait.group_join_fraction;
+  select_steps(topology, state, std::span<const float>(urgency.data(), n),
+               std::span<const bool>(airborne.data(), n), std::span<bool>(lift.data(), n));
+  // A group steps together: when one of its legs lifts, group mates that are already well off
+  // their targets go with it instead of waiting a whole swing of the other groups, which would
+  // leave trailing legs stretched (most of all the rear legs of 8-legged spiders).
+  std::array<bool, kMaxLegs> up = airborne;
+  for (std::size_t i = 0; i < n; ++i) up[i] = up[i] || lift[i];
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!lift[i]) continue;
+    for (std::size_t j = 0; j < n; ++j) {
+      const LegFix& mate = legs[j];
+      if (up[j] || !mate.ground_found || topology.group[j] != topology.group[i]) continue;
+      const float off_target = glm::length(mate.planted_at - mate.ground_target);
+      if (off_target < threshold_join * step_threshold) continue;
+      if (may_lift(topology, static_cast<int>(j), std::span<const bool>(up.data(), n))) {
+        lift[j] = up[j] = true;
+      }
+    }
+  }
+}
+
+namespace {
+
 // ---- legs: the three phases of one creature's step, between the batched casts ----
 
 struct LegsStep {
   const CreatureDefinition& def;
-  const CreatureControl& control;
+  CreatureControl& control;
   const SpiderBody& body;
   CreatureLegs& legs;
   std::span<Ray> rays;
   std::span<const std::optional<RayHit>> hits;
 };
 
+// Climbing creatures cast their own probes (surface_locomotion.cpp): their slots stay empty.
+void skip_probes(const LegsStep& s) {
+  for (Ray& ray : s.rays) ray = no_ray();
+}
+
 // Swinging legs need no ground probe: their landing probe comes next, and if that misses they land
 // on the ground target found when they lifted.
 void gather_ground_probes(const LegsStep& s) {
   const SpiderConfig& c = s.def.config;
+  if (c.climbing) {
+    skip_probes(s);
+    return;
+  }
   for (int i = 0; i < c.leg_count; ++i) {
     const auto k = static_cast<std::size_t>(i);
     s.rays[k] = s.legs.legs[k].airborne()
@@ -141,6 +182,10 @@ void begin_swing(LegFix& leg, float duration, float lift_height) {
 // Ground targets, urgencies and the gait's choice of who lifts; then the landing probes.
 void choose_steps(const LegsStep& s) {
   const SpiderConfig& c = s.def.config;
+  if (c.climbing) {
+    skip_probes(s);
+    return;
+  }
   const StepSettings& st = c.step;
   const GaitTopology& topology = s.def.gait;
   const GaitRestPolicy rest = GaitRestPolicy::from(c.gait);
@@ -173,25 +218,7 @@ void choose_steps(const LegsStep& s) {
     urgency[i] = u;
   }
 
-  select_steps(topology, s.legs.gait, std::span<const float>(urgency.data(), n),
-               std::span<const bool>(airborne.data(), n), std::span<bool>(lift.data(), n));
-  // A group steps together: when one of its legs lifts, group mates that are already well off
-  // their targets go with it instead of waiting a whole swing of the other groups, which would
-  // leave trailing legs stretched (most of all the rear legs of 8-legged spiders).
-  std::array<bool, kMaxLegs> up = airborne;
-  for (std::size_t i = 0; i < n; ++i) up[i] = up[i] || lift[i];
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!lift[i]) continue;
-    for (std::size_t j = 0; j < n; ++j) {
-      const LegFix& mate = s.legs.legs[j];
-      if (up[j] || !mate.ground_found || topology.group[j] != topology.group[i]) continue;
-      const float off_target = glm::length(mate.planted_at - mate.ground_target);
-      if (off_target < c.gait.group_join_fraction * st.threshold) continue;
-      if (may_lift(topology, static_cast<int>(j), std::span<const bool>(up.data(), n))) {
-        lift[j] = up[j] = true;
-      }
-    }
-  }
+  select_lifts(topology, c.gait, st.threshold, s.legs.legs, n, s.legs.gait, urgency, airborne, lift);
 
   // Landing probes: re-aim every swinging foot at where its home point will be when it lands.
   const float duration = swing_duration_for_speed(st, planar_speed);
@@ -216,6 +243,10 @@ void choose_steps(const LegsStep& s) {
 // Lands or advances every swinging foot; then the clearance probes under the moving feet.
 void advance_swings(const LegsStep& s, float dt) {
   const SpiderConfig& c = s.def.config;
+  if (c.climbing) {
+    skip_probes(s);
+    return;
+  }
   for (int i = 0; i < c.leg_count; ++i) {
     const auto k = static_cast<std::size_t>(i);
     LegFix& leg = s.legs.legs[k];
@@ -241,6 +272,7 @@ void advance_swings(const LegsStep& s, float dt) {
 
 // Never through the ground: a swing over an edge rides up over it.
 void keep_swings_clear(const LegsStep& s) {
+  if (s.def.config.climbing) return;
   for (int i = 0; i < s.def.config.leg_count; ++i) {
     const auto k = static_cast<std::size_t>(i);
     LegFix& leg = s.legs.legs[k];
@@ -280,7 +312,10 @@ void stand(const CreatureDefinition& def, const physics::MeshCollider& ground,
   const SpiderConfig& c = def.config;
   // A long cast from high above, so any terrain under the start is found.
   glm::vec3 body_start = position;
-  if (const auto hit = ground.closest_hit(down_ray(position, 1e4f, 1e4f))) {
+  // A climber stands on the first surface under its start (which may be under a ceiling).
+  const Ray start_ray = c.climbing ? down_ray(position, c.step.cast_up, 1e4f)
+                                   : down_ray(position, 1e4f, 1e4f);
+  if (const auto hit = ground.closest_hit(start_ray)) {
     body_start.y = hit->point.y + c.rest_height;
   }
   control.controller.reset(glm::vec3(body_start.x, position.y, body_start.z), yaw);
@@ -293,14 +328,17 @@ void stand(const CreatureDefinition& def, const physics::MeshCollider& ground,
     leg.ground_found = hit.has_value();
     leg.ground_target = hit ? hit->point : home;
     leg.foot = leg.planted_at = leg.ground_target;
+    if (hit) leg.planted_normal = leg.target_normal = hit->normal;
     leg.arc = StepArc{leg.foot, leg.foot, c.step.height};
   }
+  climb_reset(control.climb, c, body_start, yaw);
   solve_pose(def, body, legs, pose);
 }
 
 }  // namespace
 
 glm::vec3 body_velocity(const CreatureControl& control, const SpiderBody& body) {
+  if (control.climb.active) return control.climb.centre.velocity();
   glm::vec3 v = planar(control.controller.body_planar_velocity());
   v.y = body.vertical_velocity();
   return v;
@@ -317,8 +355,12 @@ int airborne_count(const CreatureDefinition& definition, const CreatureLegs& leg
 void control_system(core::Registry& registry, LocomotionContext& context, float dt) {
   if (!valid_step(dt)) return;
   creatures(registry).each_parallel(
-      context.pool, [dt](std::size_t, core::Entity, CreatureRef&, CreatureControl& control,
-                         SpiderBody&, CreatureLegs&, CreaturePose&) {
+      context.pool, [dt](std::size_t, core::Entity, CreatureRef& ref, CreatureControl& control,
+                         SpiderBody& body, CreatureLegs&, CreaturePose&) {
+        if (ref.definition->config.climbing) {
+          climb_control(control.climb, ref.definition->config, control.input, body, dt);
+          return;
+        }
         control.controller.apply_input(control.input, dt);
         control.controller.update(dt);
       });
@@ -335,6 +377,10 @@ void body_system(core::Registry& registry, LocomotionContext& context, float dt)
     view.each_in(begin, end,
                  [&](std::size_t index, core::Entity, CreatureRef& ref, CreatureControl& control,
                      SpiderBody& body, CreatureLegs&, CreaturePose&) {
+                   if (ref.definition->config.climbing) {
+                     scratch.rays[scratch.first_ray[index]] = no_ray();
+                     return;
+                   }
                    const float rest = ref.definition->config.rest_height;
                    const glm::vec2 xz = control.controller.body_planar_position();
                    scratch.rays[scratch.first_ray[index]] =
@@ -345,6 +391,13 @@ void body_system(core::Registry& registry, LocomotionContext& context, float dt)
                  [&](std::size_t index, core::Entity, CreatureRef& ref, CreatureControl& control,
                      SpiderBody& body, CreatureLegs& legs, CreaturePose&) {
                    const SpiderConfig& c = ref.definition->config;
+                   if (c.climbing) {
+                     climb_body(control.climb, c, ground_of(context),
+                                std::span<const LegFix>(legs.legs.data(),
+                                                        static_cast<std::size_t>(c.leg_count)),
+                                body, dt);
+                     return;
+                   }
                    std::array<glm::vec3, kMaxLegs> support{};
                    for (int i = 0; i < c.leg_count; ++i) {
                      const auto k = static_cast<std::size_t>(i);
@@ -384,7 +437,13 @@ void legs_system(core::Registry& registry, LocomotionContext& context, float dt)
                          std::span<const std::optional<RayHit>>(scratch.hits.data() + first, n)});
                    });
     };
-    phase([](const LegsStep& s) { gather_ground_probes(s); });
+    phase([&context, dt](const LegsStep& s) {
+      if (s.def.config.climbing) {
+        climb_legs(s.control.climb, s.def, ground_of(context), s.body, s.legs.legs, s.legs.gait,
+                   dt);
+      }
+      gather_ground_probes(s);
+    });
     cast_block(context, scratch, begin, end);
     phase([](const LegsStep& s) { choose_steps(s); });
     cast_block(context, scratch, begin, end);
@@ -449,12 +508,15 @@ void redefine_creature(core::Registry& registry, core::Entity creature,
     throw Error("skitter::anim::redefine_creature: the entity is not a creature");
   }
   const SpiderConfig& c = definition->config;
-  const bool same_legs = ref->definition && ref->definition->config.leg_count == c.leg_count;
+  const bool same_legs = ref->definition && ref->definition->config.leg_count == c.leg_count &&
+                         ref->definition->config.climbing == c.climbing;
   ref->definition = definition;
   control->controller.set_speeds(c);
   control->controller.set_position_dynamics(c.position_dynamics);
   body->set_dynamics(c.height_dynamics, c.orientation_dynamics);
   body->set_rest_height(c.rest_height);
+  control->climb.follow.set_params(c.position_dynamics);
+  control->climb.centre.set_params(c.height_dynamics);
   if (same_legs) {
     solve_pose(*definition, *body, *legs, *pose);
     return;
@@ -499,6 +561,15 @@ void hash_creature(const core::Registry& registry, core::Entity creature, core::
     hash.add(static_cast<std::uint64_t>(leg.step_count));
   }
   hash.add(static_cast<std::uint64_t>(legs.gait.priority_group));
+  if (ref.definition->config.climbing) {
+    const ClimbState& climb = control.climb;
+    add3(climb.target);
+    add3(climb.forward);
+    add3(climb.follow.value());
+    add3(climb.follow.velocity());
+    add3(climb.centre.value());
+    hash.add(static_cast<std::uint64_t>(climb.detachments));
+  }
   for (int i = 0; i < pose.leg_count; ++i) {
     const LegChainPose& p = pose.legs[static_cast<std::size_t>(i)];
     for (int j = 0; j < p.joint_count; ++j) add3(p.joints[static_cast<std::size_t>(j)]);

@@ -52,6 +52,12 @@ void SpiderBody::update(float dt, float x, float z, const BodyAim& aim) {
   if (std::isfinite(x) && std::isfinite(z)) position_ = glm::vec3(x, y, z);
 }
 
+void SpiderBody::update_surface(float dt, const glm::vec3& position,
+                                const glm::quat& orientation_aim) {
+  orientation_.update(dt, orientation_aim);
+  if (core::is_finite(position)) position_ = position;
+}
+
 void SpiderBody::reset(const glm::vec3& position, const glm::quat& orientation) {
   position_ = position;
   height_.reset(position.y);

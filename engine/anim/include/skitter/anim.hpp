@@ -29,6 +29,7 @@
 #include "skitter/anim/spider_pose_blend.hpp"
 #include "skitter/anim/spider_rig.hpp"
 #include "skitter/anim/step_arc.hpp"
+#include "skitter/anim/surface_locomotion.hpp"
 #include "skitter/anim/two_bone_ik.hpp"
 
 /// Procedural animation: dynamics that make the body lag, overshoot and settle, legs that find

@@ -21,6 +21,7 @@
 #include "skitter/anim/leg_fix.hpp"
 #include "skitter/anim/spider_body.hpp"
 #include "skitter/anim/spider_controller.hpp"
+#include "skitter/anim/surface_locomotion.hpp"
 
 namespace skitter::anim {
 
@@ -33,6 +34,7 @@ struct CreatureRef {
 struct CreatureControl {
   SpiderInput input{};  ///< applied on every step until changed (the game's WASD)
   SpiderController controller;
+  ClimbState climb{};  ///< used by climbing creatures only (SpiderConfig::climbing)
 };
 
 /// Every leg's foothold state and the gait's state; legs beyond the definition's leg_count are

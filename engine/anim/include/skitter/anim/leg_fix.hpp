@@ -28,6 +28,10 @@ struct LegFix {
   float swing_duration = 0.0f;
   float urgency = 0.0f;          ///< metres beyond what the leg tolerates; > 0 wants a step
   std::uint32_t step_count = 0;  ///< completed steps
+  /// Climbing creatures only: the surface normals at planted_at and at ground_target / arc.end
+  /// (a swing between surfaces lifts along their mean).
+  glm::vec3 planted_normal{0.0f, 1.0f, 0.0f};
+  glm::vec3 target_normal{0.0f, 1.0f, 0.0f};
 
   bool airborne() const { return phase == LegPhase::kSwinging; }
   /// Progress through the current swing in [0, 1]; 0 while planted.

@@ -39,3 +39,22 @@ float height_above_plane_along_normal(const PlaneFit& plane, const glm::vec3& p)
 float height_above_plane_along_y(const PlaneFit& plane, const glm::vec3& p);
 
 }  // namespace skitter::anim
+
+namespace skitter::anim {
+
+/// A plane through points in any orientation, for creatures that walk on walls and ceilings: total
+/// least squares, so its normal is the direction in which the points spread least (it may be
+/// horizontal or point down, which the heightfield form above cannot).
+struct SurfacePlane {
+  /// False for fewer than 3 points, a non-finite point or (nearly) collinear points; the normal is
+  /// then `toward` and the point the centroid (the origin when a point is not finite).
+  bool valid = false;
+  glm::vec3 normal{0.0f, 1.0f, 0.0f};  ///< unit, on the side of `toward`
+  glm::vec3 point{0.0f};               ///< the centroid
+};
+
+/// The total least squares plane; its normal is the one of the two that has dot(normal, toward)
+/// >= 0 (toward need not be unit).
+SurfacePlane fit_surface_plane(std::span<const glm::vec3> points, const glm::vec3& toward);
+
+}  // namespace skitter::anim

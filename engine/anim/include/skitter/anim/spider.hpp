@@ -72,6 +72,8 @@ class Spider {
   std::span<const LegFix> legs() const;
   const SpiderPose& pose() const;
   int airborne_count() const;
+  /// The climbing state (meaningful when config().climbing).
+  const ClimbState& climb() const { return control().climb; }
   /// World-space linear velocity of the body centre.
   glm::vec3 body_velocity() const;
   /// A world-space point of the body frame, e.g. a leg's home point.

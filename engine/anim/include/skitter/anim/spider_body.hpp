@@ -38,6 +38,9 @@ class SpiderBody {
 
   /// Moves height and orientation towards the aim by dt; the planar position is the controller's.
   void update(float dt, float x, float z, const BodyAim& aim);
+  /// Climbing creatures: the position is placed as given (surface_locomotion.cpp computes it)
+  /// and the orientation follows orientation_aim through the rotation dynamics, untilted.
+  void update_surface(float dt, const glm::vec3& position, const glm::quat& orientation_aim);
   void reset(const glm::vec3& position, const glm::quat& orientation);
   void set_dynamics(const DynamicsParams& height, const DynamicsParams& orientation);
   void set_rest_height(float rest_height) { rest_height_ = rest_height; }

@@ -104,6 +104,11 @@ struct SpiderConfig {
   float run_speed = 1.6f;   ///< with the run modifier (Shift in the game)
   float turn_speed = 1.6f;  ///< rad/s of the target's yaw under full input
 
+  /// Walks on any surface (walls, ceilings): the body's up follows the feet's support plane with
+  /// no tilt limit, leg probes are cast in the body frame and steering is relative to the
+  /// surface (surface_locomotion.hpp). False: ground-only walking, tilt limited.
+  bool climbing = false;
+
   /// Throws ConfigError for the first field that is out of range, naming it by its creature-file
   /// key path (creature_file.hpp), e.g. "/legs/3/bones/1/length".
   void validate() const;

@@ -1,0 +1,343 @@
+#include "skitter/anim/surface_locomotion.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat3x3.hpp>
+
+#include "skitter/anim/landing_prediction.hpp"
+#include "skitter/anim/plane_fit.hpp"
+#include "skitter/anim/spider_controller.hpp"
+#include "skitter/anim/step_arc.hpp"
+#include "skitter/core/math.hpp"
+#include "step_selection.hpp"
+
+namespace skitter::anim {
+
+namespace {
+
+using physics::Ray;
+using physics::RayHit;
+
+// How much the probe along body down weighs against the feet's plane in the aim for up.
+constexpr float kProbeWeight = 0.5f;
+// The body centre keeps this far (in body radii) from any surface it moves towards.
+constexpr float kBodyMargin = 0.5f;
+// A detached body looks this far (in rest heights) along its down for a surface.
+constexpr float kRecoveryReach = 12.0f;
+
+float axis(float v) {
+  return std::isfinite(v) ? std::clamp(v, -1.0f, 1.0f) : 0.0f;
+}
+
+glm::vec3 project_on_plane(const glm::vec3& v, const glm::vec3& n) {
+  return v - n * glm::dot(v, n);
+}
+
+// The first hit of the ray when it is a front face: a back face means the ray began inside
+// geometry, where no foothold or surface is.
+std::optional<RayHit> front_hit(const physics::MeshCollider& ground, const Ray& ray) {
+  const auto hit = ground.closest_hit(ray);
+  if (!hit || glm::dot(hit->normal, ray.direction) >= 0.0f) return std::nullopt;
+  return hit;
+}
+
+Ray make_ray(const glm::vec3& origin, const glm::vec3& direction, float length) {
+  Ray ray;
+  ray.origin = origin;
+  ray.direction = direction;
+  ray.max_distance = length;
+  return ray;
+}
+
+// The body orientation with up along n and forward along the heading projected on the plane.
+glm::quat surface_orientation(const glm::vec3& n, const glm::vec3& heading,
+                              const glm::vec3& fallback_forward) {
+  glm::vec3 f = project_on_plane(heading, n);
+  if (glm::dot(f, f) < 1e-8f) f = project_on_plane(fallback_forward, n);
+  f = core::normalize_or(f, glm::vec3(0, 0, 1));
+  const glm::vec3 left = glm::normalize(glm::cross(n, f));
+  f = glm::cross(left, n);
+  return core::normalize_or_identity(glm::quat_cast(glm::mat3(left, n, f)));
+}
+
+// Where a swinging foot is at phase: the straight line from take-off to landing (progress delayed
+// at both ends, as StepArc does), lifted along the mean of the two surface normals by a sine bump
+// that grows with the turn between the surfaces, so a swing around an edge clears it.
+glm::vec3 climb_arc_position(const LegFix& leg, float phase) {
+  const float t = std::isfinite(phase) ? std::clamp(phase, 0.0f, 1.0f) : 0.0f;
+  if (t >= 1.0f) return leg.arc.end;
+  const glm::vec3 chord = leg.arc.end - leg.arc.start;
+  const glm::vec3 lift = core::normalize_or(leg.planted_normal + leg.target_normal,
+                                            leg.target_normal);
+  const float turn = 1.0f - std::clamp(glm::dot(leg.planted_normal, leg.target_normal), -1.0f, 1.0f);
+  const float height = leg.arc.lift_height + std::abs(glm::dot(chord, lift)) * 0.5f +
+                       turn * 0.5f * glm::length(chord);
+  return leg.arc.start + chord * step_arc_horizontal_progress(t) +
+         lift * (height * std::sin(core::kPi * t));
+}
+
+}  // namespace
+
+std::optional<Foothold> find_foothold(const physics::MeshCollider& ground,
+                                      const SpiderConfig& config, int leg,
+                                      const glm::vec3& body_position,
+                                      const glm::quat& body_orientation,
+                                      const glm::vec3* predicted_home) {
+  const LegLayout& layout = config.legs[static_cast<std::size_t>(leg)];
+  const StepSettings& st = config.step;
+  const glm::vec3 up = body_orientation * glm::vec3(0, 1, 0);
+  const glm::vec3 forward = body_orientation * glm::vec3(0, 0, 1);
+  const glm::vec3 hip = body_position + body_orientation * layout.hip_local;
+  const glm::vec3 home = body_position + body_orientation * layout.home_local;
+  const glm::vec3 outward_raw = project_on_plane(home - body_position, up);
+  const glm::vec3 outward = core::normalize_or(outward_raw, forward);
+  const float reach = st.overreach_fraction * layout.reach();
+  const float down_length = st.cast_up + st.cast_down;
+
+  struct Cast {
+    Ray ray;
+    FootholdCast kind;
+  };
+  std::array<Cast, 5> casts{};
+  std::size_t count = 0;
+  if (predicted_home != nullptr) {
+    casts[count++] = {make_ray(*predicted_home + up * st.cast_up, -up, down_length),
+                      FootholdCast::kPredicted};
+  }
+  casts[count++] = {make_ray(home + up * st.cast_up, -up, down_length), FootholdCast::kDown};
+  casts[count++] = {make_ray(hip, forward, reach), FootholdCast::kForward};
+  casts[count++] = {make_ray(hip, glm::normalize(outward - up), reach), FootholdCast::kOutwardDown};
+  casts[count++] = {make_ray(home - up * config.rest_height, -outward, glm::length(outward_raw)),
+                    FootholdCast::kInward};
+  for (std::size_t i = 0; i < count; ++i) {
+    const auto hit = front_hit(ground, casts[i].ray);
+    if (!hit || glm::length(hit->point - hip) > reach) continue;
+    return Foothold{hit->point, hit->normal, casts[i].kind};
+  }
+  return std::nullopt;
+}
+
+void climb_reset(ClimbState& state, const SpiderConfig& config, const glm::vec3& position,
+                 float yaw) {
+  state.target = position;
+  state.forward = forward_from_yaw(yaw);
+  state.follow = Vec3Dynamics(config.position_dynamics, position);
+  state.centre = Vec3Dynamics(config.height_dynamics, position);
+  state.surface_normal = glm::vec3(0, 1, 0);
+  state.active = config.climbing;
+  state.detachments = 0;
+  state.detached = false;
+}
+
+void climb_control(ClimbState& state, const SpiderConfig& config, const SpiderInput& input,
+                   const SpiderBody& body, float dt) {
+  if (!std::isfinite(dt) || dt <= 0.0f) return;
+  const glm::vec3 up = body.up();
+  const glm::quat q = body.orientation();
+  glm::vec3 forward = project_on_plane(state.forward, up);
+  if (glm::dot(forward, forward) < 1e-8f) forward = q * glm::vec3(0, 0, 1);
+  forward = core::normalize_or(forward, q * glm::vec3(0, 0, 1));
+  // Turning clockwise seen from above the surface is a negative rotation about up.
+  const float turn = -axis(input.turn) * config.turn_speed * dt;
+  forward = core::quat_from_rotation_vector(up * turn) * forward;
+  const glm::vec3 right = glm::cross(forward, up);
+  glm::vec2 move(axis(input.forward), axis(input.strafe));
+  const float len = glm::length(move);
+  if (len > 1.0f) move /= len;
+  const float speed = input.run ? config.run_speed : config.walk_speed;
+  state.target += (forward * move.x + right * move.y) * (speed * dt);
+  // Level with the body over the surface: a target that ran into a wall or off an edge comes back
+  // to the body's plane, which the feet then carry round the corner.
+  state.target -= up * glm::dot(state.target - body.position(), up);
+  // A body held back (by its reach or by geometry) does not let the target run away from it.
+  const glm::vec3 lead = state.target - body.position();
+  const float max_lead = 2.0f * config.step.threshold;
+  if (glm::length(lead) > max_lead) state.target = body.position() + lead * (max_lead / glm::length(lead));
+  state.forward = forward;
+  state.follow.update(dt, state.target);
+}
+
+void climb_body(ClimbState& state, const SpiderConfig& config, const physics::MeshCollider& ground,
+                std::span<const LegFix> legs, SpiderBody& body, float dt) {
+  if (!std::isfinite(dt) || dt <= 0.0f) return;
+  const glm::vec3 up0 = body.up();
+  const glm::vec3 p0 = body.position();
+  const float rest = config.rest_height;
+  std::array<glm::vec3, kMaxLegs> support{};
+  glm::vec3 normal_sum(0.0f);
+  for (int i = 0; i < config.leg_count; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    support[k] = legs[k].support_point();
+    normal_sum += legs[k].airborne() ? legs[k].target_normal : legs[k].planted_normal;
+  }
+  const SurfacePlane plane = fit_surface_plane(
+      std::span<const glm::vec3>(support.data(), static_cast<std::size_t>(config.leg_count)), up0);
+  const float probe_reach = rest * (state.detached ? kRecoveryReach : 3.0f);
+  const auto probe = front_hit(ground, make_ray(p0, -up0, probe_reach));
+
+  glm::vec3 n = plane.valid ? plane.normal : core::normalize_or(normal_sum, up0);
+  glm::vec3 base = plane.valid ? plane.point : p0 - up0 * rest;
+  if (state.detached && probe) {
+    // Recovery: the surface along down is the one to reach for.
+    n = probe->normal;
+    base = probe->point;
+  } else if (probe) {
+    n = core::normalize_or(n + kProbeWeight * probe->normal, n);
+  }
+  state.surface_normal = n;
+  const glm::quat aim_orientation = surface_orientation(n, state.forward, body.orientation() * glm::vec3(0, 0, 1));
+
+  // The followed point brought onto the support plane; over a convex edge the feet's plane cuts
+  // through the solid, so the surface found along -n there wins when it is higher.
+  const glm::vec3 followed = state.follow.value();
+  const glm::vec3 on_plane = followed - n * glm::dot(followed - base, n);
+  float height = 0.0f;
+  if (const auto under = front_hit(ground, make_ray(on_plane + n * rest, -n, 2.0f * rest))) {
+    height = std::max(0.0f, glm::dot(under->point - on_plane, n));
+  }
+  const glm::vec3 aim_position = on_plane + n * (height + rest);
+  glm::vec3 p = state.centre.update(dt, aim_position);
+
+  // Never through geometry: the centre stops short of any surface on its way.
+  const glm::vec3 move = p - p0;
+  const float distance = glm::length(move);
+  const float margin = kBodyMargin * config.body_radius;
+  if (distance > 0.0f) {
+    if (const auto hit = ground.closest_hit(make_ray(p0, move, distance + margin))) {
+      p = p0 + move * (std::max(0.0f, hit->distance - margin) / distance);
+      state.centre.reset(p);
+    }
+  }
+  // Planted feet stay within reach: the body goes no farther than they allow.
+  const glm::quat q1 = body.orientation();
+  for (float scale = 1.0f; scale > 0.0f; scale -= 0.25f) {
+    const glm::vec3 trial = p0 + (p - p0) * scale;
+    bool reachable = true;
+    for (int i = 0; i < config.leg_count && reachable; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      if (legs[k].airborne()) continue;
+      const LegLayout& layout = config.legs[k];
+      const glm::vec3 hip = trial + q1 * layout.hip_local;
+      const float before = glm::length(legs[k].planted_at - (p0 + q1 * layout.hip_local));
+      const float after = glm::length(legs[k].planted_at - hip);
+      reachable = after <= layout.reach() || after <= before;
+    }
+    if (reachable) {
+      if (scale < 1.0f) {
+        p = trial;
+        state.centre.reset(p);
+      }
+      break;
+    }
+    if (scale <= 0.25f) {
+      p = p0;
+      state.centre.reset(p);
+    }
+  }
+  body.update_surface(dt, p, aim_orientation);
+}
+
+void climb_legs(ClimbState& state, const CreatureDefinition& definition,
+                const physics::MeshCollider& ground, const SpiderBody& body,
+                std::array<LegFix, kMaxLegs>& legs, GaitState& gait, float dt) {
+  if (!std::isfinite(dt) || dt <= 0.0f) return;
+  const SpiderConfig& c = definition.config;
+  const StepSettings& st = c.step;
+  const GaitRestPolicy rest = GaitRestPolicy::from(c.gait);
+  const auto n = static_cast<std::size_t>(c.leg_count);
+  const glm::vec3 position = body.position();
+  const glm::quat orientation = body.orientation();
+  const glm::vec3 up = body.up();
+  const glm::vec3 velocity = state.centre.velocity();
+  const float speed = glm::length(project_on_plane(velocity, up));
+  const float angular_speed = glm::length(body.angular_velocity());
+
+  // Footholds and urgencies of planted legs, then the gait's choice of who lifts.
+  std::array<float, kMaxLegs> urgency{};
+  std::array<bool, kMaxLegs> airborne{};
+  std::array<bool, kMaxLegs> lift{};
+  for (std::size_t i = 0; i < n; ++i) {
+    LegFix& leg = legs[i];
+    const LegLayout& layout = c.legs[i];
+    airborne[i] = leg.airborne();
+    leg.urgency = 0.0f;
+    if (leg.airborne()) continue;
+    const auto hold = find_foothold(ground, c, static_cast<int>(i), position, orientation);
+    leg.ground_found = hold.has_value();
+    if (!hold) continue;
+    leg.ground_target = hold->point;
+    leg.target_normal = hold->normal;
+    const float off_target = glm::length(leg.planted_at - leg.ground_target);
+    float u = off_target - st.threshold;
+    const float stretch = glm::length(leg.planted_at - body.to_world(layout.hip_local));
+    u = std::max(u, stretch - st.overreach_fraction * layout.reach());
+    u = std::max(u, rest.rest_urgency(speed, angular_speed, off_target));
+    leg.urgency = u;
+    urgency[i] = u;
+  }
+  select_lifts(definition.gait, c.gait, st.threshold, legs, n, gait, urgency, airborne, lift);
+
+  // Landing: every swinging foot re-aims at its foothold from where its home point will be.
+  const float duration = swing_duration_for_speed(st, speed);
+  const BodyMotion motion{position, velocity, body.angular_velocity()};
+  const glm::vec3 lead = landing_lead(project_on_plane(state.follow.velocity(), up),
+                                      st.lead_seconds, st.lead_max_fraction * st.threshold);
+  int planted = 0;
+  bool landing_found = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    LegFix& leg = legs[i];
+    if (lift[i]) {
+      leg.phase = LegPhase::kSwinging;
+      leg.swing_time = 0.0f;
+      leg.swing_duration = duration;
+      leg.arc.start = leg.foot;
+      leg.arc.end = leg.ground_target;
+      leg.arc.lift_height = st.height;
+    }
+    if (!leg.airborne()) {
+      ++planted;
+      continue;
+    }
+    const float remaining = std::max(0.0f, leg.swing_duration - leg.swing_time);
+    const glm::vec3 predicted =
+        predict_body_point(body.to_world(c.legs[i].home_local), motion, remaining) + lead;
+    if (const auto hold =
+            find_foothold(ground, c, static_cast<int>(i), position, orientation, &predicted)) {
+      leg.arc.end = hold->point;
+      leg.target_normal = hold->normal;
+      landing_found = true;
+    } else if (leg.ground_found) {
+      leg.arc.end = leg.ground_target;
+      landing_found = true;
+    }
+  }
+  state.detached = planted < 2 && !landing_found;
+  if (state.detached) ++state.detachments;
+
+  // Swings advance, touch down, and stay outside the surface.
+  for (std::size_t i = 0; i < n; ++i) {
+    LegFix& leg = legs[i];
+    if (!leg.airborne()) continue;
+    leg.swing_time += dt;
+    if (leg.swing_time >= leg.swing_duration) {
+      leg.phase = LegPhase::kPlanted;
+      leg.foot = leg.planted_at = leg.arc.end;
+      leg.planted_normal = leg.target_normal;
+      leg.swing_time = 0.0f;
+      ++leg.step_count;
+      continue;
+    }
+    leg.foot = climb_arc_position(leg, leg.swing_time / leg.swing_duration);
+    const glm::vec3 lift =
+        core::normalize_or(leg.planted_normal + leg.target_normal, leg.target_normal);
+    if (const auto hit = front_hit(ground, make_ray(leg.foot + lift * st.cast_up, -lift,
+                                                    st.cast_up))) {
+      leg.foot = hit->point;
+    }
+  }
+}
+
+}  // namespace skitter::anim
