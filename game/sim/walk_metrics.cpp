@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <cstdio>
+#include <cstdlib>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -94,9 +96,13 @@ void WalkMetricsRecorder::record(const anim::Spider& spider, float path_error) {
       if (!was_planted_[k]) touchdown_tip_[k] = tip;  // touched down this step
       was_planted_[k] = true;
       m.max_planted_slide = std::max(m.max_planted_slide, glm::length(tip - touchdown_tip_[k]));
+      if (std::getenv("CLIMB_DEBUG2") && glm::length(tip - touchdown_tip_[k]) > 0.002f)  // DEBUG-REMOVE
+        std::fprintf(stderr, "step %llu leg %d slide %.3f tip (%.2f %.2f %.2f) target (%.2f %.2f %.2f) hipdist %.3f\n", (unsigned long long)m.steps, i, glm::length(tip - touchdown_tip_[k]), tip.x, tip.y, tip.z, legs[k].foot.x, legs[k].foot.y, legs[k].foot.z, glm::length(legs[k].foot - pose.legs[k].joints[0]));
       planted_points[planted++] = legs[k].planted_at;
     }
     m.foot_penetration_max = std::max(m.foot_penetration_max, penetration_depth(*ground_, tip));
+    if (std::getenv("CLIMB_DEBUG2") && penetration_depth(*ground_, tip) > 0.01f)  // DEBUG-REMOVE
+      std::fprintf(stderr, "step %llu leg %d pen %.3f air %d phase %.2f tip (%.2f %.2f %.2f) target (%.2f %.2f %.2f)\n", (unsigned long long)m.steps, i, penetration_depth(*ground_, tip), (int)legs[k].airborne(), legs[k].swing_phase(), tip.x, tip.y, tip.z, legs[k].foot.x, legs[k].foot.y, legs[k].foot.z);
   }
   m.max_swing_fraction =
       std::max(m.max_swing_fraction, static_cast<float>(airborne) / static_cast<float>(n));

@@ -25,6 +25,8 @@ using physics::RayHit;
 constexpr float kProbeWeight = 0.5f;
 // The body centre keeps this far (in body radii) from any surface it moves towards.
 constexpr float kBodyMargin = 0.5f;
+// A leg cannot fold its foot closer to the hip than this share of its reach.
+constexpr float kMinReachFraction = 0.35f;
 // A detached body looks this far (in rest heights) along its down for a surface.
 constexpr float kRecoveryReach = 12.0f;
 
@@ -101,20 +103,27 @@ std::optional<Foothold> find_foothold(const physics::MeshCollider& ground,
     Ray ray;
     FootholdCast kind;
   };
-  std::array<Cast, 5> casts{};
+  std::array<Cast, 7> casts{};
   std::size_t count = 0;
   if (predicted_home != nullptr) {
     casts[count++] = {make_ray(*predicted_home + up * st.cast_up, -up, down_length),
                       FootholdCast::kPredicted};
   }
   casts[count++] = {make_ray(home + up * st.cast_up, -up, down_length), FootholdCast::kDown};
-  casts[count++] = {make_ray(hip, forward, reach), FootholdCast::kForward};
+  // Forward in a fan tilting up: level finds a wall ahead, steeper rays the wall once the body is
+  // close to it, where a level hit would be too near the hip for the leg to fold.
+  for (const float elevation : {0.0f, 0.6f, 1.2f}) {
+    const glm::vec3 d = forward * std::cos(elevation) + up * std::sin(elevation);
+    casts[count++] = {make_ray(hip, d, reach), FootholdCast::kForward};
+  }
   casts[count++] = {make_ray(hip, glm::normalize(outward - up), reach), FootholdCast::kOutwardDown};
   casts[count++] = {make_ray(home - up * config.rest_height, -outward, glm::length(outward_raw)),
                     FootholdCast::kInward};
   for (std::size_t i = 0; i < count; ++i) {
     const auto hit = front_hit(ground, casts[i].ray);
-    if (!hit || glm::length(hit->point - hip) > reach) continue;
+    if (!hit) continue;
+    const float distance = glm::length(hit->point - hip);
+    if (distance > reach || distance < kMinReachFraction * layout.reach()) continue;
     return Foothold{hit->point, hit->normal, casts[i].kind};
   }
   return std::nullopt;
@@ -212,7 +221,7 @@ void climb_body(ClimbState& state, const SpiderConfig& config, const physics::Me
     }
   }
   // Planted feet stay within reach: the body goes no farther than they allow.
-  const glm::quat q1 = body.orientation();
+  const glm::quat q1 = aim_orientation;
   for (float scale = 1.0f; scale > 0.0f; scale -= 0.25f) {
     const glm::vec3 trial = p0 + (p - p0) * scale;
     bool reachable = true;
@@ -223,7 +232,9 @@ void climb_body(ClimbState& state, const SpiderConfig& config, const physics::Me
       const glm::vec3 hip = trial + q1 * layout.hip_local;
       const float before = glm::length(legs[k].planted_at - (p0 + q1 * layout.hip_local));
       const float after = glm::length(legs[k].planted_at - hip);
-      reachable = after <= layout.reach() || after <= before;
+      const bool too_far = after > layout.reach() && after > before;
+      const bool too_near = after < kMinReachFraction * layout.reach() && after < before;
+      reachable = !too_far && !too_near;
     }
     if (reachable) {
       if (scale < 1.0f) {
@@ -274,6 +285,7 @@ void climb_legs(ClimbState& state, const CreatureDefinition& definition,
     float u = off_target - st.threshold;
     const float stretch = glm::length(leg.planted_at - body.to_world(layout.hip_local));
     u = std::max(u, stretch - st.overreach_fraction * layout.reach());
+    u = std::max(u, (kMinReachFraction + 0.1f) * layout.reach() - stretch);  // folded too far
     u = std::max(u, rest.rest_urgency(speed, angular_speed, off_target));
     leg.urgency = u;
     urgency[i] = u;
