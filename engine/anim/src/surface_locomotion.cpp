@@ -24,9 +24,11 @@ using physics::RayHit;
 // How much the probe along body down weighs against the feet's plane in the aim for up.
 constexpr float kProbeWeight = 0.5f;
 // The body centre keeps this far (in body radii) from any surface it moves towards.
-constexpr float kBodyMargin = 0.5f;
+constexpr float kBodyMargin = 1.2f;
 // A leg cannot fold its foot closer to the hip than this share of its reach.
 constexpr float kMinReachFraction = 0.35f;
+// Planted feet keep within this share of the leg's reach (the IK's full stretch is not exact).
+constexpr float kMaxReachFraction = 0.98f;
 // A detached body looks this far (in rest heights) along its down for a surface.
 constexpr float kRecoveryReach = 12.0f;
 
@@ -36,6 +38,26 @@ float axis(float v) {
 
 glm::vec3 project_on_plane(const glm::vec3& v, const glm::vec3& n) {
   return v - n * glm::dot(v, n);
+}
+
+// How far the foot is from where the chain after the coxa starts, as a share of that chain's
+// length: a coxa only turns about the body's up, so a foot far above or below the hip is out of
+// reach sooner than the summed bone lengths say. Also the distance from the hip.
+struct Stretch {
+  float fraction;
+  float from_hip;
+};
+Stretch leg_stretch(const LegLayout& layout, const glm::vec3& hip, const glm::vec3& up,
+                    const glm::vec3& foot) {
+  const glm::vec3 to_foot = foot - hip;
+  glm::vec3 start = hip;
+  float chain = layout.reach();
+  if (layout.has_coxa()) {
+    const float coxa = layout.bone_lengths[0];
+    start = hip + core::normalize_or(project_on_plane(to_foot, up), glm::vec3(0.0f)) * coxa;
+    chain -= coxa;
+  }
+  return {glm::length(foot - start) / chain, glm::length(to_foot)};
 }
 
 // The first hit of the ray when it is a front face: a back face means the ray began inside
@@ -122,8 +144,11 @@ std::optional<Foothold> find_foothold(const physics::MeshCollider& ground,
   for (std::size_t i = 0; i < count; ++i) {
     const auto hit = front_hit(ground, casts[i].ray);
     if (!hit) continue;
-    const float distance = glm::length(hit->point - hip);
-    if (distance > reach || distance < kMinReachFraction * layout.reach()) continue;
+    const Stretch stretch = leg_stretch(layout, hip, up, hit->point);
+    if (stretch.fraction > st.overreach_fraction ||
+        stretch.from_hip < kMinReachFraction * layout.reach()) {
+      continue;
+    }
     return Foothold{hit->point, hit->normal, casts[i].kind};
   }
   return std::nullopt;
@@ -221,7 +246,8 @@ void climb_body(ClimbState& state, const SpiderConfig& config, const physics::Me
     }
   }
   // Planted feet stay within reach: the body goes no farther than they allow.
-  const glm::quat q1 = aim_orientation;
+  body.update_surface(dt, p0, aim_orientation);
+  const glm::quat q1 = body.orientation();
   for (float scale = 1.0f; scale > 0.0f; scale -= 0.25f) {
     const glm::vec3 trial = p0 + (p - p0) * scale;
     bool reachable = true;
@@ -229,11 +255,15 @@ void climb_body(ClimbState& state, const SpiderConfig& config, const physics::Me
       const auto k = static_cast<std::size_t>(i);
       if (legs[k].airborne()) continue;
       const LegLayout& layout = config.legs[k];
-      const glm::vec3 hip = trial + q1 * layout.hip_local;
-      const float before = glm::length(legs[k].planted_at - (p0 + q1 * layout.hip_local));
-      const float after = glm::length(legs[k].planted_at - hip);
-      const bool too_far = after > layout.reach() && after > before;
-      const bool too_near = after < kMinReachFraction * layout.reach() && after < before;
+      const glm::vec3 up1 = q1 * glm::vec3(0, 1, 0);
+      const Stretch before =
+          leg_stretch(layout, p0 + q1 * layout.hip_local, up1, legs[k].planted_at);
+      const Stretch after = leg_stretch(layout, trial + q1 * layout.hip_local, up1,
+                                        legs[k].planted_at);
+      const bool too_far =
+          after.fraction > kMaxReachFraction && after.fraction > before.fraction;
+      const bool too_near = after.from_hip < kMinReachFraction * layout.reach() &&
+                            after.from_hip < before.from_hip;
       reachable = !too_far && !too_near;
     }
     if (reachable) {
@@ -248,7 +278,7 @@ void climb_body(ClimbState& state, const SpiderConfig& config, const physics::Me
       state.centre.reset(p);
     }
   }
-  body.update_surface(dt, p, aim_orientation);
+  body.place(p);
 }
 
 void climb_legs(ClimbState& state, const CreatureDefinition& definition,
@@ -283,9 +313,9 @@ void climb_legs(ClimbState& state, const CreatureDefinition& definition,
     leg.target_normal = hold->normal;
     const float off_target = glm::length(leg.planted_at - leg.ground_target);
     float u = off_target - st.threshold;
-    const float stretch = glm::length(leg.planted_at - body.to_world(layout.hip_local));
-    u = std::max(u, stretch - st.overreach_fraction * layout.reach());
-    u = std::max(u, (kMinReachFraction + 0.1f) * layout.reach() - stretch);  // folded too far
+    const Stretch stretch = leg_stretch(layout, body.to_world(layout.hip_local), up, leg.planted_at);
+    u = std::max(u, (stretch.fraction - st.overreach_fraction) * layout.reach());
+    u = std::max(u, (kMinReachFraction + 0.1f) * layout.reach() - stretch.from_hip);  // folded
     u = std::max(u, rest.rest_urgency(speed, angular_speed, off_target));
     leg.urgency = u;
     urgency[i] = u;

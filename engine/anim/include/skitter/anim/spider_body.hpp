@@ -14,6 +14,7 @@
 #include "skitter/anim/rotation_dynamics.hpp"
 #include "skitter/anim/second_order_dynamics.hpp"
 #include "skitter/anim/spider_config.hpp"
+#include "skitter/core/math.hpp"
 
 namespace skitter::anim {
 
@@ -41,6 +42,10 @@ class SpiderBody {
   /// Climbing creatures: the position is placed as given (surface_locomotion.cpp computes it)
   /// and the orientation follows orientation_aim through the rotation dynamics, untilted.
   void update_surface(float dt, const glm::vec3& position, const glm::quat& orientation_aim);
+  /// Climbing creatures: moves the body centre, keeping the orientation and its dynamics.
+  void place(const glm::vec3& position) {
+    if (core::is_finite(position)) position_ = position;
+  }
   void reset(const glm::vec3& position, const glm::quat& orientation);
   void set_dynamics(const DynamicsParams& height, const DynamicsParams& orientation);
   void set_rest_height(float rest_height) { rest_height_ = rest_height; }
