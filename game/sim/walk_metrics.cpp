@@ -127,6 +127,8 @@ void WalkMetricsRecorder::record(const anim::Spider& spider, float path_error) {
       const float cosine = std::clamp(glm::dot(*n, up), -1.0f, 1.0f);
       m.max_up_surface_angle_deg =
           std::max(m.max_up_surface_angle_deg, std::acos(cosine) * 57.2957795f);
+      if (std::getenv("CLIMB_DEBUG2") && std::acos(cosine) * 57.3f > 20.0f)  // DEBUG-REMOVE
+        std::fprintf(stderr, "step %llu angle %.1f up (%.2f %.2f %.2f) n (%.2f %.2f %.2f) p (%.2f %.2f %.2f)\n", (unsigned long long)m.steps, std::acos(cosine) * 57.3f, up.x, up.y, up.z, n->x, n->y, n->z, pose.body_position.x, pose.body_position.y, pose.body_position.z);
     }
   }
   if (planted >= 3 && spider.config().climbing) {

@@ -29,6 +29,9 @@ constexpr float kBodyMargin = 1.2f;
 constexpr float kMinReachFraction = 0.35f;
 // Planted feet keep within this share of the leg's reach (the IK's full stretch is not exact).
 constexpr float kMaxReachFraction = 0.98f;
+constexpr float kTurnSlowStart = 0.05f;  // radians
+constexpr float kTurnSlowRange = 0.25f;
+constexpr float kMinCornerSpeed = 0.1f;
 // A detached body looks this far (in rest heights) along its down for a surface.
 constexpr float kRecoveryReach = 12.0f;
 
@@ -181,7 +184,12 @@ void climb_control(ClimbState& state, const SpiderConfig& config, const SpiderIn
   glm::vec2 move(axis(input.forward), axis(input.strafe));
   const float len = glm::length(move);
   if (len > 1.0f) move /= len;
-  const float speed = input.run ? config.run_speed : config.walk_speed;
+  // Round a corner the body slows while its up turns to the new surface, so that it keeps facing
+  // the surface under it: full speed within kTurnSlowStart of the aim, down to kMinCornerSpeed.
+  const float misalign = std::acos(std::clamp(glm::dot(up, state.surface_normal), -1.0f, 1.0f));
+  const float corner = std::clamp(1.0f - (misalign - kTurnSlowStart) / kTurnSlowRange,
+                                  kMinCornerSpeed, 1.0f);
+  const float speed = (input.run ? config.run_speed : config.walk_speed) * corner;
   state.target += (forward * move.x + right * move.y) * (speed * dt);
   // Level with the body over the surface: a target that ran into a wall or off an edge comes back
   // to the body's plane, which the feet then carry round the corner.
@@ -204,7 +212,9 @@ void climb_body(ClimbState& state, const SpiderConfig& config, const physics::Me
   glm::vec3 normal_sum(0.0f);
   for (int i = 0; i < config.leg_count; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    support[k] = legs[k].support_point();
+    // A swinging foot counts where it is: the plane turns as the foot travels to another surface,
+    // not at lift-off, which the rotation dynamics could not follow round a corner.
+    support[k] = legs[k].foot;
     normal_sum += legs[k].airborne() ? legs[k].target_normal : legs[k].planted_normal;
   }
   const SurfacePlane plane = fit_surface_plane(
