@@ -1,0 +1,213 @@
+// Climbing creatures (SpiderConfig::climbing): the ordered foothold casts and one walk per kind of
+// transition, each over a few rectangles whose geometry is worked out here by hand.
+
+#include "skitter/anim/surface_locomotion.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "skitter/anim/creature_file.hpp"
+#include "skitter/anim/spider.hpp"
+#include "skitter/physics/mesh_collider.hpp"
+
+namespace skitter::anim {
+namespace {
+
+// A rectangle corner + u + v facing `normal`.
+void add_rect(physics::TriangleMesh& mesh, const glm::vec3& corner, const glm::vec3& u,
+              const glm::vec3& v, const glm::vec3& normal) {
+  const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+  mesh.positions.insert(mesh.positions.end(), {corner, corner + u, corner + u + v, corner + v});
+  const bool ccw = glm::dot(glm::cross(u, v), normal) > 0.0f;
+  for (const std::uint32_t i : ccw ? std::array<std::uint32_t, 6>{0, 1, 2, 0, 2, 3}
+                                   : std::array<std::uint32_t, 6>{0, 2, 1, 0, 3, 2}) {
+    mesh.indices.push_back(base + i);
+  }
+}
+
+CreatureHandle climber(int legs) {
+  SpiderConfig c = default_spider_config(legs);
+  c.climbing = true;
+  return make_creature(c, "climber");
+}
+
+// Walks forward (in the body's surface frame) for `seconds` at 50 Hz.
+void walk_forward(Spider& spider, float seconds) {
+  SpiderInput input;
+  input.forward = 1.0f;
+  spider.set_input(input);
+  for (int i = 0; i < static_cast<int>(seconds * 50.0f); ++i) spider.step(0.02f);
+}
+
+float degrees_between(const glm::vec3& a, const glm::vec3& b) {
+  return std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0f, 1.0f)) *
+         57.2957795f;
+}
+
+// Floor y = 0 for z < 3 and a wall z = 3 facing -z, 4 m high: a concave corner along x.
+physics::MeshCollider floor_and_wall() {
+  physics::TriangleMesh mesh;
+  add_rect(mesh, {-4, 0, -4}, {8, 0, 0}, {0, 0, 7}, {0, 1, 0});
+  add_rect(mesh, {-4, 0, 3}, {8, 0, 0}, {0, 4, 0}, {0, 0, -1});
+  return physics::MeshCollider(mesh);
+}
+
+// The top of a slab y = 1 for z < 0, its front face z = 0 facing +z down to the floor y = -3: a
+// convex edge along x at (y, z) = (1, 0).
+physics::MeshCollider ledge() {
+  physics::TriangleMesh mesh;
+  add_rect(mesh, {-4, 1, -4}, {8, 0, 0}, {0, 0, 4}, {0, 1, 0});
+  add_rect(mesh, {-4, -3, 0}, {8, 0, 0}, {0, 4, 0}, {0, 0, 1});
+  return physics::MeshCollider(mesh);
+}
+
+// The floor y = 0 round a box 2 m wide (x), 0.8 m high, from z = 2 to z = 4: up its side face
+// z = 2 (concave at its foot) and over its top edge (convex) onto its top.
+physics::MeshCollider floor_and_box() {
+  physics::TriangleMesh mesh;
+  add_rect(mesh, {-4, 0, -4}, {8, 0, 0}, {0, 0, 6}, {0, 1, 0});        // floor before the box
+  add_rect(mesh, {-1, 0.8f, 2}, {2, 0, 0}, {0, 0, 2}, {0, 1, 0});      // top
+  add_rect(mesh, {-1, 0, 2}, {2, 0, 0}, {0, 0.8f, 0}, {0, 0, -1});     // side facing the spider
+  add_rect(mesh, {-1, 0, 4}, {2, 0, 0}, {0, 0.8f, 0}, {0, 0, 1});      // far side
+  add_rect(mesh, {-1, 0, 2}, {0, 0, 2}, {0, 0.8f, 0}, {-1, 0, 0});     // ends
+  add_rect(mesh, {1, 0, 2}, {0, 0, 2}, {0, 0.8f, 0}, {1, 0, 0});
+  return physics::MeshCollider(mesh);
+}
+
+TEST(SurfaceLocomotion, ClimbingKeyOfCreatureFilesReadsAndWritesBack) {
+  SpiderConfig c = default_spider_config(6);
+  const std::string ground_text = creature_to_json(*make_creature(c, "g"));
+  EXPECT_EQ(ground_text.find("climbing"), std::string::npos) << "written only when set";
+  EXPECT_FALSE(parse_creature_json(ground_text, "g.json")->config.climbing);
+  c.climbing = true;
+  const std::string text = creature_to_json(*make_creature(c, "c"));
+  EXPECT_NE(text.find("\"climbing\": true"), std::string::npos);
+  EXPECT_TRUE(parse_creature_json(text, "c.json")->config.climbing);
+}
+
+TEST(SurfaceLocomotion, FootholdCastsComeInTheirOrder) {
+  const physics::MeshCollider ground = floor_and_wall();
+  const SpiderConfig c = climber(4)->config;
+  const glm::quat level(1, 0, 0, 0);
+  // Level body 0.26 m over the floor at z = 0: the front-left leg's home point (0.354, -0.26,
+  // 0.354) is on the floor, so the cast down from above it wins and lands at y = 0 under it.
+  const glm::vec3 body(0.0f, c.rest_height, 0.0f);
+  const auto down = find_foothold(ground, c, 0, body, level);
+  ASSERT_TRUE(down.has_value());
+  EXPECT_EQ(down->cast, FootholdCast::kDown);
+  EXPECT_NEAR(down->point.y, 0.0f, 1e-5f);
+  EXPECT_NEAR(down->point.x, c.legs[0].home_local.x, 1e-5f);
+  EXPECT_NEAR(down->point.z, c.legs[0].home_local.z, 1e-5f);
+  // A predicted home point comes first.
+  const glm::vec3 predicted(0.2f, 0.0f, 0.6f);
+  const auto first = find_foothold(ground, c, 0, body, level, &predicted);
+  ASSERT_TRUE(first.has_value());
+  EXPECT_EQ(first->cast, FootholdCast::kPredicted);
+  EXPECT_NEAR(first->point.x, 0.2f, 1e-5f);
+  EXPECT_NEAR(first->point.z, 0.6f, 1e-5f);
+  // Body centre 0.3 m from the wall (z = 2.7): the home point (z = 2.7 + 0.354 = 3.054) is
+  // behind the wall's face, so the ray down from above it starts inside and finds nothing. The
+  // hip (z = 2.7 + 0.22 cos 45 = 2.856) is 0.144 m from the wall: the level forward cast hits at
+  // 0.144 m and the one tilted 0.6 rad up at 0.144 / cos 0.6 = 0.175 m, both nearer than the leg
+  // folds (0.35 of its 0.76 m reach = 0.266 m); the one tilted 1.2 rad up hits at
+  // 0.144 / cos 1.2 = 0.399 m, on the wall z = 3 at y = 0.26 + 0.144 tan 1.2 = 0.631.
+  const auto near_wall = find_foothold(ground, c, 0, glm::vec3(0.0f, c.rest_height, 2.7f), level);
+  ASSERT_TRUE(near_wall.has_value());
+  EXPECT_EQ(near_wall->cast, FootholdCast::kForward);
+  EXPECT_NEAR(near_wall->point.z, 3.0f, 1e-5f);
+  EXPECT_NEAR(near_wall->normal.z, -1.0f, 1e-5f);
+  const float hip_gap = 3.0f - (2.7f + c.legs[0].hip_local.z);
+  EXPECT_NEAR(hip_gap, 0.1444f, 1e-3f);
+  EXPECT_NEAR(near_wall->point.y, c.rest_height + hip_gap * std::tan(1.2f), 1e-4f);
+  EXPECT_NEAR(near_wall->point.x, c.legs[0].hip_local.x, 1e-5f);
+}
+
+TEST(SurfaceLocomotion, NoFootholdFromInsideGeometry) {
+  const physics::MeshCollider ground = floor_and_wall();
+  const SpiderConfig c = climber(4)->config;
+  // A body 1 m behind the wall's face: every ray starts behind a face, so none finds a foothold.
+  EXPECT_FALSE(
+      find_foothold(ground, c, 0, glm::vec3(0.0f, 1.0f, 4.0f), glm::quat(1, 0, 0, 0)).has_value());
+}
+
+// Concave: floor to wall. Afterwards the body's up is the wall's normal (0, 0, -1), the body
+// centre rest_height in front of the wall (z = 3 - 0.26 = 2.74), and every planted foot on the
+// wall's plane z = 3.
+TEST(SurfaceLocomotion, ConcaveFloorToWall) {
+  const physics::MeshCollider ground = floor_and_wall();
+  for (const int legs : {4, 6, 8}) {
+    Spider spider(climber(legs), ground, glm::vec3(0.0f));
+    walk_forward(spider, 6.0f);
+    const SpiderBody& body = spider.body();
+    EXPECT_LT(degrees_between(body.up(), {0, 0, -1}), 5.0f) << legs;
+    EXPECT_NEAR(body.position().z, 3.0f - spider.config().rest_height, 0.03f) << legs;
+    EXPECT_GT(body.position().y, 1.0f) << legs << " legs: it climbs";
+    for (const LegFix& leg : spider.legs()) {
+      if (!leg.airborne()) {
+        EXPECT_NEAR(leg.planted_at.z, 3.0f, 1e-4f) << legs;
+      }
+    }
+    EXPECT_EQ(spider.climb().detachments, 0u) << legs;
+  }
+}
+
+// Convex: over a ledge's edge and down its face. Afterwards the body's up is the face's normal
+// (0, 0, 1), the centre rest_height out from it (z = 0.26) and below the edge (y < 1), and every
+// planted foot on the face's plane z = 0.
+TEST(SurfaceLocomotion, ConvexLedgeEdge) {
+  const physics::MeshCollider ground = ledge();
+  for (const int legs : {4, 6, 8}) {
+    Spider spider(climber(legs), ground, glm::vec3(0.0f, 1.0f, -2.0f));
+    walk_forward(spider, 7.0f);
+    const SpiderBody& body = spider.body();
+    EXPECT_LT(degrees_between(body.up(), {0, 0, 1}), 5.0f) << legs;
+    EXPECT_NEAR(body.position().z, spider.config().rest_height, 0.03f) << legs;
+    EXPECT_LT(body.position().y, 0.5f) << legs << " legs: it went down the face";
+    for (const LegFix& leg : spider.legs()) {
+      if (!leg.airborne()) {
+        EXPECT_NEAR(leg.planted_at.z, 0.0f, 1e-4f) << legs;
+      }
+    }
+    EXPECT_EQ(spider.climb().detachments, 0u) << legs;
+  }
+}
+
+// A box's corner: up the 0.8 m side of a box and over its top edge. Afterwards the body stands
+// on the top: up (0, 1, 0), centre at y = 0.8 + 0.26 = 1.06, every planted foot at y = 0.8.
+TEST(SurfaceLocomotion, UpABoxAndOverItsCorner) {
+  const physics::MeshCollider ground = floor_and_box();
+  for (const int legs : {4, 6, 8}) {
+    Spider spider(climber(legs), ground, glm::vec3(0.0f));
+    walk_forward(spider, 6.0f);
+    const SpiderBody& body = spider.body();
+    EXPECT_LT(degrees_between(body.up(), {0, 1, 0}), 5.0f) << legs;
+    EXPECT_NEAR(body.position().y, 0.8f + spider.config().rest_height, 0.03f) << legs;
+    EXPECT_GT(body.position().z, 2.0f) << legs << " legs: it is over the box";
+    for (const LegFix& leg : spider.legs()) {
+      if (!leg.airborne()) {
+        EXPECT_NEAR(leg.planted_at.y, 0.8f, 1e-4f) << legs;
+      }
+    }
+    EXPECT_EQ(spider.climb().detachments, 0u) << legs;
+  }
+}
+
+// The same climbing walk twice gives the same state.
+TEST(SurfaceLocomotion, ClimbingWalkIsDeterministic) {
+  const physics::MeshCollider ground = floor_and_wall();
+  std::string hashes[2];
+  for (std::string& h : hashes) {
+    Spider spider(climber(6), ground, glm::vec3(0.0f));
+    walk_forward(spider, 4.0f);
+    core::StateHash hash;
+    spider.hash_state(hash);
+    h = hash.hex();
+  }
+  EXPECT_EQ(hashes[0], hashes[1]);
+}
+
+}  // namespace
+}  // namespace skitter::anim
