@@ -167,22 +167,22 @@ TEST(PlaneFit, NoisyFeetStayCloseToTheTruePlane) {
 // points are invalid and keep `toward`.
 TEST(SurfacePlane, FitsWallsCeilingsAndTiltedPlanes) {
   const std::vector<glm::vec3> wall{{2, 0, 0}, {2, 1, 0}, {2, 0, 1}, {2, 1.5f, 0.7f}};
-  const SurfacePlane w = fit_surface_plane(wall, glm::vec3(-1, 0, 0));
+  const skitter::anim::SurfacePlane w = skitter::anim::fit_surface_plane(wall, glm::vec3(-1, 0, 0));
   ASSERT_TRUE(w.valid);
   EXPECT_NEAR(w.normal.x, -1.0f, 1e-6f);
   EXPECT_NEAR(w.point.x, 2.0f, 1e-6f);
   const std::vector<glm::vec3> ceiling{{0, 3, 0}, {1, 3, 0}, {0, 3, 1}, {-1, 3, 2}};
-  const SurfacePlane c = fit_surface_plane(ceiling, glm::vec3(0.1f, -1, 0));
+  const skitter::anim::SurfacePlane c = skitter::anim::fit_surface_plane(ceiling, glm::vec3(0.1f, -1, 0));
   ASSERT_TRUE(c.valid);
   EXPECT_NEAR(c.normal.y, -1.0f, 1e-6f);
   // The plane x + y + z = 1 through (1,0,0), (0,1,0), (0,0,1), (1,1,-1): normal (1,1,1)/sqrt 3.
   const std::vector<glm::vec3> tilted{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, -1}};
-  const SurfacePlane t = fit_surface_plane(tilted, glm::vec3(1, 1, 1));
+  const skitter::anim::SurfacePlane t = skitter::anim::fit_surface_plane(tilted, glm::vec3(1, 1, 1));
   ASSERT_TRUE(t.valid);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(t.normal[k], 1.0f / std::sqrt(3.0f), 1e-5f);
   const std::vector<glm::vec3> line{{0, 0, 0}, {1, 1, 1}, {2, 2, 2}};
-  EXPECT_FALSE(fit_surface_plane(line, glm::vec3(0, 0, 1)).valid);
-  EXPECT_FALSE(fit_surface_plane(std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}}, glm::vec3(0, 1, 0)).valid);
+  EXPECT_FALSE(skitter::anim::fit_surface_plane(line, glm::vec3(0, 0, 1)).valid);
+  EXPECT_FALSE(skitter::anim::fit_surface_plane(std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}}, glm::vec3(0, 1, 0)).valid);
 }
 
 }  // namespace
