@@ -32,6 +32,8 @@ constexpr float kMaxReachFraction = 0.98f;
 constexpr float kTurnSlowStart = 0.05f;  // radians
 constexpr float kTurnSlowRange = 0.25f;
 constexpr float kMinCornerSpeed = 0.1f;
+// How far ahead (in rest heights plus body radii) the body feels for a surface to turn to.
+constexpr float kAheadReach = 1.5f;
 // A detached body looks this far (in rest heights) along its down for a surface.
 constexpr float kRecoveryReach = 12.0f;
 
@@ -230,6 +232,16 @@ void climb_body(ClimbState& state, const SpiderConfig& config, const physics::Me
     base = probe->point;
   } else if (probe) {
     n = core::normalize_or(n + kProbeWeight * probe->normal, n);
+  }
+  // A surface ahead (a wall, a pillar) turns the body towards itself before the body reaches it,
+  // the nearer the more, so that the legs' casts along down begin to find it.
+  const glm::vec3 ahead = core::normalize_or(
+      project_on_plane(body.orientation() * glm::vec3(0, 0, 1), up0), glm::vec3(0.0f));
+  const float ahead_reach = kAheadReach * (rest + config.body_radius);
+  if (const auto wall = front_hit(ground, make_ray(p0, ahead, ahead_reach))) {
+    if (glm::dot(wall->normal, n) < 0.9f) {
+      n = core::normalize_or(n + (1.0f - wall->distance / ahead_reach) * wall->normal, n);
+    }
   }
   state.surface_normal = n;
   const glm::quat aim_orientation = surface_orientation(n, state.forward, body.orientation() * glm::vec3(0, 0, 1));
