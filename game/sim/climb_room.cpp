@@ -23,8 +23,8 @@ void add_rect(physics::TriangleMesh& mesh, const glm::vec3& corner, const glm::v
   const auto base = static_cast<std::uint32_t>(mesh.positions.size());
   mesh.positions.insert(mesh.positions.end(), {corner, corner + u, corner + u + v, corner + v});
   const bool ccw = glm::dot(glm::cross(u, v), normal) > 0.0f;
-  const std::array<std::uint32_t, 6> order =
-      ccw ? std::array<std::uint32_t, 6>{0, 1, 2, 0, 2, 3} : std::array<std::uint32_t, 6>{0, 2, 1, 0, 3, 2};
+  const std::array<std::uint32_t, 6> order = ccw ? std::array<std::uint32_t, 6>{0, 1, 2, 0, 2, 3}
+                                                 : std::array<std::uint32_t, 6>{0, 2, 1, 0, 3, 2};
   for (const std::uint32_t i : order) mesh.indices.push_back(base + i);
 }
 

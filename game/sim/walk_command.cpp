@@ -2,7 +2,6 @@
 // and reports the walk's quality metrics.
 
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
@@ -145,8 +144,7 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   } else if (terrain_name == "climb") {
     throw cli::UsageError("--terrain climb walks --path climb or pillar");
   }
-  const PathShape shape =
-      climb_course ? PathShape::kLine : path_shape_from_name(path_name);
+  const PathShape shape = climb_course ? PathShape::kLine : path_shape_from_name(path_name);
   const double seconds = cli.number("seconds", 20.0);
   if (!(seconds > 0.0 && seconds <= 3600.0))
     throw cli::UsageError("--seconds must be in (0, 3600]");
@@ -235,13 +233,6 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
       if (clip) clip->record(*retargeter, static_cast<float>(t));
     }
     if (trace_file) write_trace_row(trace_file->stream(), t, spider);
-    if (std::getenv("CLIMB_DEBUG") && i % 10 == 0) {  // DEBUG-REMOVE
-      const glm::vec3 u = spider.body().up();
-      const glm::vec3 f = spider.body().orientation() * glm::vec3(0, 0, 1);
-      std::fprintf(stderr, "t=%.1f p=(%.2f %.2f %.2f) up=(%.2f %.2f %.2f) f=(%.2f %.2f %.2f) n=(%.2f %.2f %.2f) air=%d det=%u feet:", t, body.x, body.y, body.z, u.x, u.y, u.z, f.x, f.y, f.z, spider.climb().surface_normal.x, spider.climb().surface_normal.y, spider.climb().surface_normal.z, spider.airborne_count(), spider.climb().detachments);
-      for (int k = 0; k < legs; ++k) { const auto& L = spider.legs()[k]; std::fprintf(stderr, " [%.2f %.2f %.2f%s%s]", L.foot.x, L.foot.y, L.foot.z, L.airborne() ? "*" : "", L.ground_found ? "" : "!"); }
-      std::fprintf(stderr, "\n");
-    }
   }
   if (trace_file) trace_file->commit();
   if (bake_file) {
@@ -288,9 +279,9 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
 
   if (cli.has("json")) {
     out << "{\"steps\": " << m.steps << ", \"legs\": " << legs << ", \"terrain\": \""
-        << terrain_name << "\", \"path\": \"" << path_name
-        << "\", \"hz\": " << json_number(hz) << ", \"seconds\": " << json_number(seconds)
-        << ", \"seed\": " << seed << ", \"leg_steps\": " << total_leg_steps
+        << terrain_name << "\", \"path\": \"" << path_name << "\", \"hz\": " << json_number(hz)
+        << ", \"seconds\": " << json_number(seconds) << ", \"seed\": " << seed
+        << ", \"leg_steps\": " << total_leg_steps
         << ", \"max_planted_slide\": " << json_number(m.max_planted_slide)
         << ", \"max_swing_fraction\": " << json_number(m.max_swing_fraction)
         << ", \"adjacent_swing_overlaps\": " << m.adjacent_swing_overlaps
@@ -301,8 +292,7 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
         << ", \"climbing\": " << (config.climbing ? "true" : "false")
         << ", \"max_up_surface_angle_deg\": " << json_number(m.max_up_surface_angle_deg)
         << ", \"seconds_on_wall\": " << json_number(static_cast<double>(m.steps_on_wall) / hz)
-        << ", \"seconds_on_ceiling\": "
-        << json_number(static_cast<double>(m.steps_on_ceiling) / hz)
+        << ", \"seconds_on_ceiling\": " << json_number(static_cast<double>(m.steps_on_ceiling) / hz)
         << ", \"detachments\": " << m.detachments
         << ", \"path_error_max\": " << json_number(m.path_error_max) << ", \"course_finished\": "
         << (course_finished ? (*course_finished ? "true" : "false") : "null")

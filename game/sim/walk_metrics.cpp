@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <cstdio>
-#include <cstdlib>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -14,9 +12,9 @@
 namespace skitter::sim {
 
 float penetration_depth(const physics::MeshCollider& ground, const glm::vec3& p) {
-  constexpr std::array<glm::vec3, 6> kAxes{glm::vec3(0, 1, 0),  glm::vec3(0, -1, 0),
-                                           glm::vec3(1, 0, 0),  glm::vec3(-1, 0, 0),
-                                           glm::vec3(0, 0, 1),  glm::vec3(0, 0, -1)};
+  constexpr std::array<glm::vec3, 6> kAxes{glm::vec3(0, 1, 0), glm::vec3(0, -1, 0),
+                                           glm::vec3(1, 0, 0), glm::vec3(-1, 0, 0),
+                                           glm::vec3(0, 0, 1), glm::vec3(0, 0, -1)};
   float depth = -1.0f;
   for (const glm::vec3& d : kAxes) {
     const auto hit = ground.closest_hit(physics::Ray{p, d, 1.0f});
@@ -54,8 +52,7 @@ std::optional<glm::vec3> footprint_normal(const physics::MeshCollider& ground,
       const float a = static_cast<float>(k) * 0.25f * 3.14159265f;
       offset = q * glm::vec3(radius * std::cos(a), 0.0f, radius * std::sin(a));
     }
-    const auto hit =
-        ground.closest_hit(physics::Ray{centre + offset, -up, 3.0f * c.rest_height});
+    const auto hit = ground.closest_hit(physics::Ray{centre + offset, -up, 3.0f * c.rest_height});
     if (!hit || glm::dot(hit->normal, up) <= 0.0f) continue;
     sum += hit->normal;
     ++hits;
@@ -96,13 +93,9 @@ void WalkMetricsRecorder::record(const anim::Spider& spider, float path_error) {
       if (!was_planted_[k]) touchdown_tip_[k] = tip;  // touched down this step
       was_planted_[k] = true;
       m.max_planted_slide = std::max(m.max_planted_slide, glm::length(tip - touchdown_tip_[k]));
-      if (std::getenv("CLIMB_DEBUG2") && glm::length(tip - touchdown_tip_[k]) > 0.002f)  // DEBUG-REMOVE
-        std::fprintf(stderr, "step %llu leg %d slide %.3f tip (%.2f %.2f %.2f) target (%.2f %.2f %.2f) hipdist %.3f\n", (unsigned long long)m.steps, i, glm::length(tip - touchdown_tip_[k]), tip.x, tip.y, tip.z, legs[k].foot.x, legs[k].foot.y, legs[k].foot.z, glm::length(legs[k].foot - pose.legs[k].joints[0]));
       planted_points[planted++] = legs[k].planted_at;
     }
     m.foot_penetration_max = std::max(m.foot_penetration_max, penetration_depth(*ground_, tip));
-    if (std::getenv("CLIMB_DEBUG2") && penetration_depth(*ground_, tip) > 0.01f)  // DEBUG-REMOVE
-      std::fprintf(stderr, "step %llu leg %d pen %.3f air %d phase %.2f tip (%.2f %.2f %.2f) target (%.2f %.2f %.2f)\n", (unsigned long long)m.steps, i, penetration_depth(*ground_, tip), (int)legs[k].airborne(), legs[k].swing_phase(), tip.x, tip.y, tip.z, legs[k].foot.x, legs[k].foot.y, legs[k].foot.z);
   }
   m.max_swing_fraction =
       std::max(m.max_swing_fraction, static_cast<float>(airborne) / static_cast<float>(n));
@@ -119,22 +112,20 @@ void WalkMetricsRecorder::record(const anim::Spider& spider, float path_error) {
   m.body_penetration_max =
       std::max(m.body_penetration_max, penetration_depth(*ground_, pose.body_position));
   const glm::vec3 up = spider.body().up();
-  if (std::abs(up.y) < 0.5f) ++m.steps_on_wall;         // within 30 degrees of horizontal
-  if (up.y < -0.70710678f) ++m.steps_on_ceiling;        // within 45 degrees of straight down
+  if (std::abs(up.y) < 0.5f) ++m.steps_on_wall;   // within 30 degrees of horizontal
+  if (up.y < -0.70710678f) ++m.steps_on_ceiling;  // within 45 degrees of straight down
   if (spider.config().climbing) m.detachments = spider.climb().detachments;
   if (planted >= 3) {
     if (const auto n = footprint_normal(*ground_, spider)) {
       const float cosine = std::clamp(glm::dot(*n, up), -1.0f, 1.0f);
       m.max_up_surface_angle_deg =
           std::max(m.max_up_surface_angle_deg, std::acos(cosine) * 57.2957795f);
-      if (std::getenv("CLIMB_DEBUG2") && std::acos(cosine) * 57.3f > 20.0f)  // DEBUG-REMOVE
-        std::fprintf(stderr, "step %llu angle %.1f up (%.2f %.2f %.2f) n (%.2f %.2f %.2f) p (%.2f %.2f %.2f)\n", (unsigned long long)m.steps, std::acos(cosine) * 57.3f, up.x, up.y, up.z, n->x, n->y, n->z, pose.body_position.x, pose.body_position.y, pose.body_position.z);
     }
   }
   if (planted >= 3 && spider.config().climbing) {
     // Climbing: the feet's plane may face any way, so its total least squares fit.
-    const anim::SurfacePlane plane = anim::fit_surface_plane(
-        std::span<const glm::vec3>(planted_points.data(), planted), up);
+    const anim::SurfacePlane plane =
+        anim::fit_surface_plane(std::span<const glm::vec3>(planted_points.data(), planted), up);
     if (plane.valid) {
       const float h = glm::dot(pose.body_position - plane.point, plane.normal);
       m.body_height_error_max =

@@ -29,7 +29,7 @@ struct WalkMetrics {
   std::uint64_t steps_on_wall = 0;     // body up within 30 degrees of horizontal
   std::uint64_t steps_on_ceiling = 0;  // body up within 45 degrees of straight down
   std::uint32_t detachments = 0;       // climbing creatures: steps counted as detached
-  float path_error_max = 0.0f;            // m, body to course in the XZ plane
+  float path_error_max = 0.0f;         // m, body to course in the XZ plane
   bool nan = false;
 };
 

@@ -395,7 +395,7 @@ TEST(CreatureFile, UnknownKeysAreRefusedAtEveryLevel) {
                "cast_up, cast_down)");
   expect_error(replaced(text, "\"name\"", "\"nmae\""), "/nmae",
                "unknown key (expected one of: format, version, name, body, legs, step, gait, "
-               "dynamics, speeds, rig)");
+               "dynamics, speeds, climbing, rig)");
   expect_error(replaced(text, "\"radius\"", "\"Radius\""), "/body/Radius", "unknown key");
   expect_error(replaced(text, "\"knee\"", "\"knees\"", 2), "/legs/2/knees",
                "unknown key (expected one of: hip, home, bones, knee, coxa)");

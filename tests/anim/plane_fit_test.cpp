@@ -172,17 +172,21 @@ TEST(SurfacePlane, FitsWallsCeilingsAndTiltedPlanes) {
   EXPECT_NEAR(w.normal.x, -1.0f, 1e-6f);
   EXPECT_NEAR(w.point.x, 2.0f, 1e-6f);
   const std::vector<glm::vec3> ceiling{{0, 3, 0}, {1, 3, 0}, {0, 3, 1}, {-1, 3, 2}};
-  const skitter::anim::SurfacePlane c = skitter::anim::fit_surface_plane(ceiling, glm::vec3(0.1f, -1, 0));
+  const skitter::anim::SurfacePlane c =
+      skitter::anim::fit_surface_plane(ceiling, glm::vec3(0.1f, -1, 0));
   ASSERT_TRUE(c.valid);
   EXPECT_NEAR(c.normal.y, -1.0f, 1e-6f);
   // The plane x + y + z = 1 through (1,0,0), (0,1,0), (0,0,1), (1,1,-1): normal (1,1,1)/sqrt 3.
   const std::vector<glm::vec3> tilted{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, -1}};
-  const skitter::anim::SurfacePlane t = skitter::anim::fit_surface_plane(tilted, glm::vec3(1, 1, 1));
+  const skitter::anim::SurfacePlane t =
+      skitter::anim::fit_surface_plane(tilted, glm::vec3(1, 1, 1));
   ASSERT_TRUE(t.valid);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(t.normal[k], 1.0f / std::sqrt(3.0f), 1e-5f);
   const std::vector<glm::vec3> line{{0, 0, 0}, {1, 1, 1}, {2, 2, 2}};
   EXPECT_FALSE(skitter::anim::fit_surface_plane(line, glm::vec3(0, 0, 1)).valid);
-  EXPECT_FALSE(skitter::anim::fit_surface_plane(std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}}, glm::vec3(0, 1, 0)).valid);
+  EXPECT_FALSE(skitter::anim::fit_surface_plane(std::vector<glm::vec3>{{0, 0, 0}, {1, 0, 0}},
+                                                glm::vec3(0, 1, 0))
+                   .valid);
 }
 
 }  // namespace

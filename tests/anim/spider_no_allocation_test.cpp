@@ -20,9 +20,11 @@ TEST(SpiderNoAllocation, FixedStepsThroughTheScheduleOnTwoThreadsAllocateNothing
   core::SystemSchedule schedule;
   add_locomotion_systems(schedule, context);
   for (int i = 0; i < 8; ++i) {
-    const core::Entity e =
-        spawn_creature(registry, make_creature(default_spider_config(4 + 2 * (i % 3))), ground,
-                       glm::vec3(i - 4.0f, 0, 0), 0.3f * i);
+    // Every other creature climbs (surface_locomotion.hpp), which casts its own probes.
+    SpiderConfig config = default_spider_config(4 + 2 * (i % 3));
+    config.climbing = i % 2 == 1;
+    const core::Entity e = spawn_creature(registry, make_creature(config), ground,
+                                          glm::vec3(i - 4.0f, 0, 0), 0.3f * i);
     registry.get<CreatureControl>(e).input =
         SpiderInput{1.0f, 0.0f, 0.2f * static_cast<float>(i % 3), i % 2 == 0};
   }

@@ -68,11 +68,11 @@ physics::MeshCollider ledge() {
 // z = 2 (concave at its foot) and over its top edge (convex) onto its top.
 physics::MeshCollider floor_and_box() {
   physics::TriangleMesh mesh;
-  add_rect(mesh, {-4, 0, -4}, {8, 0, 0}, {0, 0, 6}, {0, 1, 0});        // floor before the box
-  add_rect(mesh, {-1, 0.8f, 2}, {2, 0, 0}, {0, 0, 2}, {0, 1, 0});      // top
-  add_rect(mesh, {-1, 0, 2}, {2, 0, 0}, {0, 0.8f, 0}, {0, 0, -1});     // side facing the spider
-  add_rect(mesh, {-1, 0, 4}, {2, 0, 0}, {0, 0.8f, 0}, {0, 0, 1});      // far side
-  add_rect(mesh, {-1, 0, 2}, {0, 0, 2}, {0, 0.8f, 0}, {-1, 0, 0});     // ends
+  add_rect(mesh, {-4, 0, -4}, {8, 0, 0}, {0, 0, 6}, {0, 1, 0});     // floor before the box
+  add_rect(mesh, {-1, 0.8f, 2}, {2, 0, 0}, {0, 0, 2}, {0, 1, 0});   // top
+  add_rect(mesh, {-1, 0, 2}, {2, 0, 0}, {0, 0.8f, 0}, {0, 0, -1});  // side facing the spider
+  add_rect(mesh, {-1, 0, 4}, {2, 0, 0}, {0, 0.8f, 0}, {0, 0, 1});   // far side
+  add_rect(mesh, {-1, 0, 2}, {0, 0, 2}, {0, 0.8f, 0}, {-1, 0, 0});  // ends
   add_rect(mesh, {1, 0, 2}, {0, 0, 2}, {0, 0.8f, 0}, {1, 0, 0});
   return physics::MeshCollider(mesh);
 }

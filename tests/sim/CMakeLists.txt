@@ -1,5 +1,6 @@
 skitter_add_test(skitter_sim_tests
   SOURCES
+    climb_walk_test.cpp
     crowd_command_test.cpp
     sim_outputs_test.cpp
     response_command_test.cpp

@@ -480,10 +480,9 @@ CreatureHandle read_creature(const Source& source, const Json& document) {
     source.fail("", "must be a JSON object (got " + describe(document) + ")");
   }
   check_format(source, document);  // first: a newer version may have keys this one does not know
-  const ObjectReader root(
-      source, document, "",
-      {"format", "version", "name", "body", "legs", "step", "gait", "dynamics", "speeds", "climbing",
-       "rig"});
+  const ObjectReader root(source, document, "",
+                          {"format", "version", "name", "body", "legs", "step", "gait", "dynamics",
+                           "speeds", "climbing", "rig"});
   std::string name;
   root.read("name", name);
   SpiderConfig config;

@@ -8,8 +8,8 @@
 
 #include "skitter/anim/error.hpp"
 #include "skitter/anim/landing_prediction.hpp"
-#include "step_selection.hpp"
 #include "skitter/core/math.hpp"
+#include "step_selection.hpp"
 
 namespace skitter::anim {
 
@@ -56,7 +56,6 @@ auto creatures(core::Registry& registry) {
 glm::vec3 home_point(const SpiderBody& body, const LegLayout& leg) {
   return body.to_world(leg.home_local);
 }
-
 
 // Gives every candidate creature of the view `rays_per_creature(definition)` consecutive ray
 // slots, in candidate order, and returns how many slots there are. Grows the buffers only when the
@@ -218,7 +217,8 @@ void choose_steps(const LegsStep& s) {
     urgency[i] = u;
   }
 
-  select_lifts(topology, c.gait, st.threshold, s.legs.legs, n, s.legs.gait, urgency, airborne, lift);
+  select_lifts(topology, c.gait, st.threshold, s.legs.legs, n, s.legs.gait, urgency, airborne,
+               lift);
 
   // Landing probes: re-aim every swinging foot at where its home point will be when it lands.
   const float duration = swing_duration_for_speed(st, planar_speed);
@@ -313,8 +313,8 @@ void stand(const CreatureDefinition& def, const physics::MeshCollider& ground,
   // A long cast from high above, so any terrain under the start is found.
   glm::vec3 body_start = position;
   // A climber stands on the first surface under its start (which may be under a ceiling).
-  const Ray start_ray = c.climbing ? down_ray(position, c.step.cast_up, 1e4f)
-                                   : down_ray(position, 1e4f, 1e4f);
+  const Ray start_ray =
+      c.climbing ? down_ray(position, c.step.cast_up, 1e4f) : down_ray(position, 1e4f, 1e4f);
   if (const auto hit = ground.closest_hit(start_ray)) {
     body_start.y = hit->point.y + c.rest_height;
   }

@@ -78,7 +78,8 @@ SurfacePlane fit_surface_plane(std::span<const glm::vec3> points, const glm::vec
     for (int k = 0; k < 3; ++k) c[k] += p[k];
   }
   for (double& v : c) v /= static_cast<double>(points.size());
-  out.point = glm::vec3(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]));
+  out.point =
+      glm::vec3(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]));
   if (points.size() < 3) return out;
   // Covariance, then cyclic Jacobi rotations: a fixed sweep count keeps it deterministic and 3x3
   // symmetric matrices converge to double precision in far fewer.

@@ -99,9 +99,10 @@ glm::vec3 climb_arc_position(const LegFix& leg, float phase) {
   const float t = std::isfinite(phase) ? std::clamp(phase, 0.0f, 1.0f) : 0.0f;
   if (t >= 1.0f) return leg.arc.end;
   const glm::vec3 chord = leg.arc.end - leg.arc.start;
-  const glm::vec3 lift = core::normalize_or(leg.planted_normal + leg.target_normal,
-                                            leg.target_normal);
-  const float turn = 1.0f - std::clamp(glm::dot(leg.planted_normal, leg.target_normal), -1.0f, 1.0f);
+  const glm::vec3 lift =
+      core::normalize_or(leg.planted_normal + leg.target_normal, leg.target_normal);
+  const float turn =
+      1.0f - std::clamp(glm::dot(leg.planted_normal, leg.target_normal), -1.0f, 1.0f);
   const float height = leg.arc.lift_height + std::abs(glm::dot(chord, lift)) * 0.5f +
                        turn * 0.5f * glm::length(chord);
   return leg.arc.start + chord * step_arc_horizontal_progress(t) +
@@ -189,8 +190,8 @@ void climb_control(ClimbState& state, const SpiderConfig& config, const SpiderIn
   // Round a corner the body slows while its up turns to the new surface, so that it keeps facing
   // the surface under it: full speed within kTurnSlowStart of the aim, down to kMinCornerSpeed.
   const float misalign = std::acos(std::clamp(glm::dot(up, state.surface_normal), -1.0f, 1.0f));
-  const float corner = std::clamp(1.0f - (misalign - kTurnSlowStart) / kTurnSlowRange,
-                                  kMinCornerSpeed, 1.0f);
+  const float corner =
+      std::clamp(1.0f - (misalign - kTurnSlowStart) / kTurnSlowRange, kMinCornerSpeed, 1.0f);
   const float speed = (input.run ? config.run_speed : config.walk_speed) * corner;
   state.target += (forward * move.x + right * move.y) * (speed * dt);
   // Level with the body over the surface: a target that ran into a wall or off an edge comes back
@@ -199,7 +200,8 @@ void climb_control(ClimbState& state, const SpiderConfig& config, const SpiderIn
   // A body held back (by its reach or by geometry) does not let the target run away from it.
   const glm::vec3 lead = state.target - body.position();
   const float max_lead = 2.0f * config.step.threshold;
-  if (glm::length(lead) > max_lead) state.target = body.position() + lead * (max_lead / glm::length(lead));
+  if (glm::length(lead) > max_lead)
+    state.target = body.position() + lead * (max_lead / glm::length(lead));
   state.forward = forward;
   state.follow.update(dt, state.target);
 }
@@ -244,7 +246,8 @@ void climb_body(ClimbState& state, const SpiderConfig& config, const physics::Me
     }
   }
   state.surface_normal = n;
-  const glm::quat aim_orientation = surface_orientation(n, state.forward, body.orientation() * glm::vec3(0, 0, 1));
+  const glm::quat aim_orientation =
+      surface_orientation(n, state.forward, body.orientation() * glm::vec3(0, 0, 1));
 
   // The followed point brought onto the support plane; over a convex edge the feet's plane cuts
   // through the solid, so the surface found along -n there wins when it is higher.
@@ -280,12 +283,11 @@ void climb_body(ClimbState& state, const SpiderConfig& config, const physics::Me
       const glm::vec3 up1 = q1 * glm::vec3(0, 1, 0);
       const Stretch before =
           leg_stretch(layout, p0 + q1 * layout.hip_local, up1, legs[k].planted_at);
-      const Stretch after = leg_stretch(layout, trial + q1 * layout.hip_local, up1,
-                                        legs[k].planted_at);
-      const bool too_far =
-          after.fraction > kMaxReachFraction && after.fraction > before.fraction;
-      const bool too_near = after.from_hip < kMinReachFraction * layout.reach() &&
-                            after.from_hip < before.from_hip;
+      const Stretch after =
+          leg_stretch(layout, trial + q1 * layout.hip_local, up1, legs[k].planted_at);
+      const bool too_far = after.fraction > kMaxReachFraction && after.fraction > before.fraction;
+      const bool too_near =
+          after.from_hip < kMinReachFraction * layout.reach() && after.from_hip < before.from_hip;
       reachable = !too_far && !too_near;
     }
     if (reachable) {
@@ -335,7 +337,8 @@ void climb_legs(ClimbState& state, const CreatureDefinition& definition,
     leg.target_normal = hold->normal;
     const float off_target = glm::length(leg.planted_at - leg.ground_target);
     float u = off_target - st.threshold;
-    const Stretch stretch = leg_stretch(layout, body.to_world(layout.hip_local), up, leg.planted_at);
+    const Stretch stretch =
+        leg_stretch(layout, body.to_world(layout.hip_local), up, leg.planted_at);
     u = std::max(u, (stretch.fraction - st.overreach_fraction) * layout.reach());
     u = std::max(u, (kMinReachFraction + 0.1f) * layout.reach() - stretch.from_hip);  // folded
     u = std::max(u, rest.rest_urgency(speed, angular_speed, off_target));
@@ -397,8 +400,8 @@ void climb_legs(ClimbState& state, const CreatureDefinition& definition,
     leg.foot = climb_arc_position(leg, leg.swing_time / leg.swing_duration);
     const glm::vec3 lift =
         core::normalize_or(leg.planted_normal + leg.target_normal, leg.target_normal);
-    if (const auto hit = front_hit(ground, make_ray(leg.foot + lift * st.cast_up, -lift,
-                                                    st.cast_up))) {
+    if (const auto hit =
+            front_hit(ground, make_ray(leg.foot + lift * st.cast_up, -lift, st.cast_up))) {
       leg.foot = hit->point;
     }
   }

@@ -41,8 +41,9 @@ struct SpiderInput;
 
 /// The steering and body state of a climbing creature (CreatureControl::climb).
 struct ClimbState {
-  glm::vec3 target{0.0f};  ///< where the body centre is steered, kept level with it over the surface
-  glm::vec3 forward{0.0f, 0.0f, 1.0f};  ///< heading, in the body's surface plane
+  glm::vec3 target{
+      0.0f};  ///< where the body centre is steered, kept level with it over the surface
+  glm::vec3 forward{0.0f, 0.0f, 1.0f};                     ///< heading, in the body's surface plane
   Vec3Dynamics follow{DynamicsParams{}, glm::vec3(0.0f)};  ///< chases target (position dynamics)
   Vec3Dynamics centre{DynamicsParams{}, glm::vec3(0.0f)};  ///< the body centre (height dynamics)
   glm::vec3 surface_normal{0.0f, 1.0f, 0.0f};              ///< the body's last aim for up
