@@ -6,6 +6,7 @@
 #include <glm/vec3.hpp>
 
 #include "skitter/anim/second_order_dynamics.hpp"
+#include "skitter/physics/mesh_collider.hpp"
 
 namespace skitter::game {
 
@@ -44,14 +45,23 @@ class FollowCamera {
   void zoom(float notches);
   // Advances the smoothing towards the spot behind the body by dt seconds.
   void update(float dt, const glm::vec3& body, float body_yaw);
+  // The same for a climbing creature: behind it along -forward and above it along its up (on a
+  // wall or a ceiling too), the orbit turning about that up; the view's up follows the body's.
+  void update_on_surface(float dt, const glm::vec3& body, const glm::vec3& forward,
+                         const glm::vec3& up);
 
-  CameraView view() const { return CameraView{eye_.value(), target_.value(), glm::vec3(0, 1, 0)}; }
+  CameraView view() const { return CameraView{eye_.value(), target_.value(), view_up()}; }
+  // view(), with the eye pulled in front of the first surface that a ray from `from` (the
+  // creature) to the eye meets, so geometry never hides the creature or holds the camera.
+  CameraView clear_view(const physics::MeshCollider& world, const glm::vec3& from) const;
   float distance() const { return distance_; }
   float pitch() const { return pitch_; }
   float orbit_yaw() const { return orbit_yaw_; }
 
   // Where the camera aims to be for a body and heading (without smoothing).
   glm::vec3 desired_eye(const glm::vec3& body, float body_yaw) const;
+  glm::vec3 desired_eye_on_surface(const glm::vec3& body, const glm::vec3& forward,
+                                   const glm::vec3& up) const;
 
  private:
   FollowCameraSettings settings_;
@@ -60,6 +70,9 @@ class FollowCamera {
   float orbit_yaw_ = 0.0f;  // radians added to "behind the spider"
   anim::Vec3Dynamics eye_;
   anim::Vec3Dynamics target_;
+  anim::Vec3Dynamics up_;  // only update_on_surface moves it off +Y
+
+  glm::vec3 view_up() const;
 };
 
 }  // namespace skitter::game

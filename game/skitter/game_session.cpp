@@ -397,8 +397,15 @@ int GameSession::update(double frame_seconds, InputState& input) {
   const InputState::CameraDelta d = input.take_camera_delta();
   camera_.orbit(d.orbit_x, d.orbit_y);
   camera_.zoom(d.zoom);
-  camera_.update(static_cast<float>(frame_seconds), shown_pose_.body_position,
-                 yaw_of(shown_pose_.body_orientation));
+  if (registry_.get<anim::CreatureRef>(player_).definition->config.climbing) {
+    // On a wall or a ceiling "behind and above" is the body's, not the world's.
+    camera_.update_on_surface(static_cast<float>(frame_seconds), shown_pose_.body_position,
+                              shown_pose_.body_orientation * glm::vec3(0, 0, 1),
+                              shown_pose_.body_orientation * glm::vec3(0, 1, 0));
+  } else {
+    camera_.update(static_cast<float>(frame_seconds), shown_pose_.body_position,
+                   yaw_of(shown_pose_.body_orientation));
+  }
   return steps;
 }
 
@@ -430,7 +437,8 @@ void GameSession::add_creature(render::Scene& scene, const Drawing& drawing,
 }
 
 void GameSession::fill_scene(render::Scene& scene, float aspect, bool debug_lines) {
-  const CameraView v = camera_.view();
+  // Never inside geometry, never behind it: the eye stays on the creature's side of any surface.
+  const CameraView v = camera_.clear_view(collider_, shown_pose_.body_position);
   // A small creature's camera comes closer than the spider's near plane allows.
   const float near = 0.05f * std::min(1.0f, camera_scale_);
   scene.camera = render::Camera::perspective(v.eye, v.target, v.up, 0.9f, aspect, near, 120.0f);

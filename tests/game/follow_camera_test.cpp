@@ -80,5 +80,54 @@ TEST(FollowCamera, SettingsScaleWithTheCreaturesSize) {
   }
 }
 
+// On a wall (up (0, 0, -1), forward (0, 1, 0): climbing +Y on the wall z = 3) the camera settles
+// behind the body along -forward and above it along its up:
+//   eye = body + up * look_height - forward * distance cos(pitch) + up * distance sin(pitch),
+// and the view's up becomes the body's up.
+TEST(FollowCamera, OnAWallItSitsBehindAndAboveAlongTheBodysUp) {
+  FollowCameraSettings s;
+  const glm::vec3 body(0.0f, 1.0f, 2.74f), up(0, 0, -1), forward(0, 1, 0);
+  FollowCamera camera(s, body, 0.0f);
+  for (int i = 0; i < 2000; ++i) camera.update_on_surface(0.02f, body, forward, up);
+  const CameraView v = camera.view();
+  EXPECT_NEAR(v.eye.x, 0.0f, 1e-4f);
+  EXPECT_NEAR(v.eye.y, 1.0f - s.distance * std::cos(s.pitch), 1e-4f);
+  EXPECT_NEAR(v.eye.z, 2.74f - s.look_height - s.distance * std::sin(s.pitch), 1e-4f);
+  EXPECT_NEAR(v.target.z, 2.74f - s.look_height, 1e-4f);
+  EXPECT_NEAR(v.up.z, -1.0f, 1e-4f);
+  // On a ground walk the view's up stays +Y exactly.
+  const FollowCamera ground(s, body, 0.0f);
+  EXPECT_EQ(ground.view().up, glm::vec3(0, 1, 0));
+}
+
+// A wall z = -1 (facing +z) between a spider at the origin facing +Z and its camera behind it
+// (at z = -distance cos(pitch) = -2.88): the ray from the spider to the eye meets the wall at
+// 1 / 2.88 of its length, and the eye comes in front of it by the margin (0.1 * distance) along
+// that ray. With nothing in the way the view is unchanged.
+TEST(FollowCamera, ClearViewKeepsTheEyeOnTheCreaturesSideOfAWall) {
+  FollowCameraSettings s;
+  const FollowCamera camera(s, glm::vec3(0.0f), 0.0f);
+  physics::TriangleMesh mesh;
+  mesh.positions = {{-5, -5, -1}, {5, -5, -1}, {5, 5, -1}, {-5, 5, -1}};
+  mesh.indices = {0, 1, 2, 0, 2, 3};
+  const physics::MeshCollider wall(mesh);
+  const CameraView free = camera.view();
+  const CameraView v = camera.clear_view(wall, glm::vec3(0.0f));
+  const float length = glm::length(free.eye);
+  const float behind = s.distance * std::cos(s.pitch);
+  const float hit = length / behind;  // where the ray crosses z = -1
+  const glm::vec3 expected = free.eye * ((hit - 0.1f * s.distance) / length);
+  EXPECT_NEAR(v.eye.x, expected.x, 1e-5f);
+  EXPECT_NEAR(v.eye.y, expected.y, 1e-5f);
+  EXPECT_NEAR(v.eye.z, expected.z, 1e-5f);
+  EXPECT_GT(v.eye.z, -1.0f);
+  EXPECT_EQ(v.target, free.target);
+
+  physics::TriangleMesh far_mesh = mesh;
+  for (glm::vec3& p : far_mesh.positions) p.z = -10.0f;
+  const CameraView unchanged = camera.clear_view(physics::MeshCollider(far_mesh), glm::vec3(0));
+  EXPECT_EQ(unchanged.eye, free.eye);
+}
+
 }  // namespace
 }  // namespace skitter::game
