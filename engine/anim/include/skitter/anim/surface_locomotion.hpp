@@ -5,11 +5,14 @@
 /// direction is the body's:
 ///
 ///   control  input moves the target in the body's surface plane (forward stays forward across an
-///            edge); the followed point chases it through the position dynamics
-///   body     up aims at the normal of the support plane of the feet (a total least squares fit),
-///            helped by a probe along body down; no tilt limit. The centre sits rest_height over
-///            that plane, or over the surface the probe finds where that is higher (a convex
-///            edge), and never moves through geometry
+///            edge; the body slows while its up turns round a corner); the followed point chases
+///            it through the position dynamics
+///   body     up aims at the normal of the support plane of the feet (a total least squares fit;
+///            swinging feet count where they are), helped by a probe along body down and by one
+///            along body forward that turns the body towards a wall ahead; no tilt limit. The
+///            centre sits rest_height over that plane, or over the surface found along its normal
+///            where that is higher (a convex edge), never moves through geometry, and goes no
+///            farther than its planted feet reach
 ///   legs     per leg, ordered casts in the body frame; the first front-face hit within reach wins
 ///            (find_foothold). Swings lift along the mean of the take-off and landing normals and
 ///            stay outside the surface. A step with fewer than two planted feet in which no
@@ -62,10 +65,12 @@ struct Foothold {
 };
 
 /// The ordered casts of one leg for a body at (position, orientation); the first front-face hit
-/// within overreach_fraction of the leg's reach from the hip wins:
+/// the leg can reach wins: within overreach_fraction of the chain after the coxa (which only
+/// turns about body up) and not nearer the hip than 0.35 of the leg's reach, where it cannot fold:
 ///   predicted  along body down from cast_up above predicted_home (when given);
 ///   down       along body down from cast_up above the home point, cast_up + cast_down long;
-///   forward    from the hip along body forward (a wall ahead);
+///   forward    from the hip along body forward, level, then tilted 0.6 and 1.2 rad towards body up
+///              (a wall ahead, and the same wall once the body is close to it);
 ///   outward    from the hip, outward and down at 45 degrees (over a convex edge);
 ///   inward     from rest_height below the home point back towards the body (the far side of a
 ///              ledge).
