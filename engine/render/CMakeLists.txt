@@ -9,6 +9,17 @@ set(SKITTER_IMGUI_BACKEND_DIR /usr/share/doc/libimgui-dev/examples/backends CACH
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
   pkg_check_modules(SKITTER_IMGUI_PC QUIET imgui)
+  pkg_check_modules(SKITTER_LIBDEFLATE_PC QUIET libdeflate)
+endif()
+
+# libdeflate (Debian's libdeflate-dev) compresses the PNGs the renderer writes (png_encoder.cpp).
+# Linked by path like stb, so the installed package of the static module needs nothing to find it.
+find_path(SKITTER_LIBDEFLATE_INCLUDE_DIR libdeflate.h HINTS ${SKITTER_LIBDEFLATE_PC_INCLUDE_DIRS})
+find_library(SKITTER_LIBDEFLATE_LIBRARY deflate HINTS ${SKITTER_LIBDEFLATE_PC_LIBRARY_DIRS})
+if(NOT SKITTER_LIBDEFLATE_INCLUDE_DIR OR NOT SKITTER_LIBDEFLATE_LIBRARY)
+  message(FATAL_ERROR "libdeflate is required for the renderer's PNG output but was not found "
+    "(libdeflate.h: ${SKITTER_LIBDEFLATE_INCLUDE_DIR}, library: ${SKITTER_LIBDEFLATE_LIBRARY}). "
+    "Install the Debian package libdeflate-dev.")
 endif()
 find_path(SKITTER_IMGUI_INCLUDE_DIR imgui.h HINTS ${SKITTER_IMGUI_PC_INCLUDE_DIRS}
           PATH_SUFFIXES imgui)
@@ -80,6 +91,7 @@ skitter_add_module(render
     src/imgui_layer.cpp
     src/mesh_data.cpp
     src/pipeline_builder.cpp
+    src/png_encoder.cpp
     src/renderer.cpp
     src/scene.cpp
     src/shader_library.cpp
@@ -99,6 +111,7 @@ skitter_add_module(render
     include/skitter/render/imgui_layer.hpp
     include/skitter/render/lighting.hpp
     include/skitter/render/mesh_data.hpp
+    include/skitter/render/png_encoder.hpp
     include/skitter/render/renderer.hpp
     include/skitter/render/scene.hpp
     include/skitter/render/validation_counter.hpp
@@ -108,6 +121,8 @@ skitter_add_module(render
 target_include_directories(skitter_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(skitter_render PRIVATE Vulkan::Vulkan glfw ${SKITTER_STB_LIBRARY})
 target_include_directories(skitter_render PRIVATE ${SKITTER_STB_INCLUDE_DIR})
+target_link_libraries(skitter_render PRIVATE ${SKITTER_LIBDEFLATE_LIBRARY})
+target_include_directories(skitter_render PRIVATE ${SKITTER_LIBDEFLATE_INCLUDE_DIR})
 # Vulkan structs are written `VkFooInfo info{VK_STRUCTURE_TYPE_FOO_INFO};`, zeroing the rest.
 target_compile_options(skitter_render PRIVATE -Wno-missing-field-initializers)
 # Dear ImGui: its backends are third-party code, compiled without our warnings.

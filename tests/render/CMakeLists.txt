@@ -13,12 +13,16 @@ skitter_add_test(skitter_render_tests
     image_compare_test.cpp
     lighting_test.cpp
     mesh_data_test.cpp
+    png_encoder_test.cpp
     renderer_test.cpp
     scene_test.cpp
     skinning_test.cpp
     texture_test.cpp
   DEPENDS skitter::render Vulkan::Vulkan)
 target_compile_definitions(skitter_render_tests PRIVATE ${skitter_render_test_definitions})
+# stb decodes the PNGs the encoder writes: an independent decoder.
+target_include_directories(skitter_render_tests PRIVATE ${SKITTER_STB_INCLUDE_DIR})
+target_link_libraries(skitter_render_tests PRIVATE ${SKITTER_STB_LIBRARY})
 
 skitter_add_test(skitter_render_no_allocation_tests SOURCES no_allocation_test.cpp DEPENDS skitter::render)
 

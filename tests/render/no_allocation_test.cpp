@@ -13,6 +13,7 @@
 
 #include "skitter/render/device.hpp"
 #include "skitter/render/frame_target.hpp"
+#include "skitter/render/png_encoder.hpp"
 #include "skitter/render/renderer.hpp"
 #include "test_meshes.hpp"
 
@@ -55,6 +56,21 @@ TEST(RenderNoAllocation, WarmedUpFramesAllocateNothing) {
   }
   EXPECT_EQ(counter.errors(), 0u);
   EXPECT_EQ(counter.warnings(), 0u);
+}
+
+// The headless tools encode every frame with one PngEncoder per writer thread.
+TEST(RenderNoAllocation, AWarmedUpPngEncoderAllocatesNothing) {
+  RgbaImage image{320, 180, std::vector<std::uint8_t>(320 * 180 * 4)};
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = std::uint8_t(i * 31 / 7);
+  PngEncoder encoder;
+  std::size_t bytes = encoder.encode(image).size();
+  const long before = skitter::testing::allocation_count();
+  for (int n = 0; n < 5; ++n) {
+    image.pixels[std::size_t(n) * 4] = std::uint8_t(n);
+    bytes += encoder.encode(image).size();
+  }
+  EXPECT_EQ(skitter::testing::allocation_count() - before, 0);
+  EXPECT_GT(bytes, 0u);
 }
 
 TEST(RenderNoAllocation, CounterSeesAllocations) {

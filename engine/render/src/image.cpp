@@ -6,11 +6,11 @@
 
 #include "skitter/core/atomic_file.hpp"
 #include "skitter/render/error.hpp"
+#include "skitter/render/png_encoder.hpp"
 
-// Debian's libstb.so holds the implementations (shared with skitter::assets): no
-// STB_*_IMPLEMENTATION here, or a second, differently configured copy would shadow it.
+// Debian's libstb.so holds the implementation (shared with skitter::assets): no
+// STB_IMAGE_IMPLEMENTATION here, or a second, differently configured copy would shadow it.
 #include <stb_image.h>
-#include <stb_image_write.h>
 
 namespace skitter::render {
 
@@ -19,18 +19,9 @@ void write_png(const std::string& path, const RgbaImage& image) {
       image.pixels.size() != std::size_t(image.width) * image.height * 4) {
     throw Error("write_png: " + path + ": image has no pixels or a wrong byte count");
   }
-  // Encoded in memory (stbi_write_png to a file name does not report a failed write), then
-  // written whole or not at all.
-  std::string png;
-  const auto append = [](void* context, void* data, int size) {
-    static_cast<std::string*>(context)->append(static_cast<const char*>(data),
-                                               static_cast<std::size_t>(size));
-  };
-  if (!stbi_write_png_to_func(append, &png, int(image.width), int(image.height), 4,
-                              image.pixels.data(), int(image.width * 4))) {
-    throw Error("write_png: " + path + ": cannot encode the image");
-  }
-  core::write_file_atomically(path, png);
+  // Encoded in memory, then written whole or not at all.
+  PngEncoder encoder;
+  core::write_file_atomically(path, encoder.encode(image));
 }
 
 RgbaImage read_png(const std::string& path) {

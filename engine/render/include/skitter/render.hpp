@@ -14,6 +14,7 @@
 #include "skitter/render/imgui_layer.hpp"
 #include "skitter/render/lighting.hpp"
 #include "skitter/render/mesh_data.hpp"
+#include "skitter/render/png_encoder.hpp"
 #include "skitter/render/renderer.hpp"
 #include "skitter/render/scene.hpp"
 #include "skitter/render/validation_counter.hpp"
