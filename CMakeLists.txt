@@ -17,9 +17,10 @@ option(SKITTER_BUILD_BENCHMARKS "Build skitter-bench (needs Google Benchmark and
 # The modules with third-party dependencies can be left out, e.g. a walking-simulation-only
 # project that adds Skitter with add_subdirectory on a machine without Vulkan.
 option(SKITTER_BUILD_ASSETS "Build skitter::assets (needs tinygltf and stb)" ON)
-option(SKITTER_BUILD_RENDER "Build skitter::render (needs Vulkan, glslang, GLFW, Dear ImGui, stb)" ON)
-# The game, skitter-view and their tests need both.
-if(SKITTER_BUILD_ASSETS AND SKITTER_BUILD_RENDER)
+option(SKITTER_BUILD_RENDER "Build skitter::render (needs Vulkan, glslang, GLFW, Dear ImGui, stb, libdeflate)" ON)
+option(SKITTER_BUILD_VIDEO "Build skitter::video (needs FFmpeg's libavformat, libavcodec, libswscale)" ON)
+# The game, skitter-view and their tests need all three.
+if(SKITTER_BUILD_ASSETS AND SKITTER_BUILD_RENDER AND SKITTER_BUILD_VIDEO)
   set(SKITTER_HAVE_GRAPHICS ON)
 else()
   set(SKITTER_HAVE_GRAPHICS OFF)

@@ -35,6 +35,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools libglfw3-dev
   xvfb xauth openbox
   libimgui-dev
+  libdeflate-dev libavformat-dev libavcodec-dev libswscale-dev libavutil-dev ffmpeg
 )
 
 # The Khronos glTF-Validator (npm, pinned) that the spider asset test runs with node; it lives in

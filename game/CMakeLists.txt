@@ -1,4 +1,7 @@
 add_subdirectory(cli)
+if(SKITTER_HAVE_GRAPHICS)
+  add_subdirectory(frame_output)
+endif()
 add_subdirectory(sim)
 add_subdirectory(skitter)
 if(SKITTER_BUILD_ASSETS)

@@ -25,7 +25,7 @@ add_library(skitter_game_render STATIC
 # skitter_spider_asset (game/spider_asset) generates meshes for creature files the built-in glbs
 # do not fit.
 target_link_libraries(skitter_game_render PUBLIC skitter_game_lib skitter_model_view skitter::rig
-                      PRIVATE skitter_spider_asset glfw)
+                      PRIVATE skitter_spider_asset skitter_frame_output glfw)
 # The game finds its assets relative to its own executable, at the install layout's
 # <bindir>/../share/skitter/assets; the build tree gets a copy in the same place beside bin/, so one
 # rule serves a build and an install.

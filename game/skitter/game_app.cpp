@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "contact_sheet.hpp"
+#include "frame_output.hpp"
 #include "game_session.hpp"
 #include "input_script.hpp"
 #include "overlay.hpp"
@@ -96,16 +97,25 @@ int run_headless(const GameOptions& o, const std::filesystem::path& asset_dir) {
     return cli::kExitNoDevice;
   }
   const int frames = o.frames.value_or(kDefaultHeadlessFrames);
-  std::filesystem::create_directories(o.out_dir);
+  if (o.write_pngs) std::filesystem::create_directories(o.out_dir);
   Timings timings;
+  double flush_ms = 0, png_ms = 0, video_ms = 0;
+  int written = 0;
+  std::string encoder;  // the video's
   {
+    // Before the session: a video that cannot be opened fails before any work.
+    frames::FrameOutput output(
+        frames::FrameOutputDesc{.width = o.width,
+                                .height = o.height,
+                                .png_dir = o.write_pngs ? std::optional(o.out_dir) : std::nullopt,
+                                .video = o.video,
+                                .fps = kHeadlessFps});
     render::Renderer renderer(*device);
     GameConfig config{o.legs,     o.seed,  asset_dir, o.demo || !o.script,
                       o.creature, o.crowd, o.threads, o.model};
     GameSession session(renderer, config);
     render::OffscreenTarget target(*device, o.width, o.height);
     render::Scene scene;
-    render::RgbaImage image;
     InputState input;
     input.set_overlay_visible(o.overlay);
     render::ImGuiLayer layer(renderer, target);
@@ -129,29 +139,53 @@ int run_headless(const GameOptions& o, const std::filesystem::path& asset_dir) {
       timings.scene_ms += ms_since(t0);
       t0 = Clock::now();
       renderer.draw(target, scene, input.overlay_visible() ? &layer : nullptr);
+      timings.render_ms += ms_since(t0);
+      // Waits only while the writer thread still holds every buffer.
+      t0 = Clock::now();
+      render::RgbaImage& image = output.next_buffer();
+      timings.write_ms += ms_since(t0);
+      t0 = Clock::now();
       target.read_pixels(image);
       timings.render_ms += ms_since(t0);
       t0 = Clock::now();
-      char name[32];
-      std::snprintf(name, sizeof name, "frame_%04d.png", i);
-      render::write_png((o.out_dir / name).string(), image);
-      if (i % stride == 0) sheet.add(image);
+      if (o.write_pngs && i % stride == 0) sheet.add(image);
+      output.submit();
       timings.write_ms += ms_since(t0);
       ++timings.frames;
     }
-    render::write_png((o.out_dir / "contact_sheet.png").string(), sheet.compose());
+    const auto flush_start = Clock::now();
+    output.finish();
+    if (o.write_pngs)
+      render::write_png((o.out_dir / "contact_sheet.png").string(), sheet.compose());
+    flush_ms = ms_since(flush_start);
+    png_ms = output.png_ms();
+    video_ms = output.video_ms();
+    written = output.frames_written();
+    encoder = output.video_encoder();
     renderer.wait_idle();
   }
   device.reset();
   const double n = std::max(timings.frames, 1);
-  std::printf("skitter: wrote %d frames and contact_sheet.png to %s\n", timings.frames,
-              o.out_dir.string().c_str());
+  if (o.write_pngs) {
+    std::printf("skitter: wrote %d frames and contact_sheet.png to %s\n", timings.frames,
+                o.out_dir.string().c_str());
+  }
+  if (o.video) {
+    std::printf("skitter: wrote %d frames to %s (%s)\n", written, o.video->string().c_str(),
+                encoder.c_str());
+  }
+  if (o.discard)
+    std::printf("skitter: rendered %d frames and wrote nothing (--discard)\n", timings.frames);
   std::printf(
-      "skitter: per frame: simulate %.2f ms, scene+skinning %.2f ms, render+readback %.2f ms, png "
-      "%.2f ms "
-      "(%.1f fps without png)\n",
-      timings.simulate_ms / n, timings.scene_ms / n, timings.render_ms / n, timings.write_ms / n,
+      "skitter: per frame: simulate %.2f ms, scene+skinning %.2f ms, render+readback %.2f ms, "
+      "waiting for the writer %.2f ms (%.1f fps without it)\n",
+      timings.simulate_ms / n, timings.scene_ms / n, timings.render_ms / n,
+      (timings.write_ms + flush_ms) / n,
       1000.0 / ((timings.simulate_ms + timings.scene_ms + timings.render_ms) / n));
+  if (!o.discard) {
+    std::printf("skitter: writer thread per frame: png %.2f ms, video %.2f ms\n", png_ms / n,
+                video_ms / n);
+  }
   return finish_validation(o, validation, 0);
 }
 

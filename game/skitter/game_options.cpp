@@ -1,5 +1,7 @@
 #include "game_options.hpp"
 
+#include <cctype>
+
 #include "skitter/cli/args.hpp"
 #include "skitter/cli/limits.hpp"
 #include "skitter/core/worker_pool.hpp"
@@ -8,9 +10,9 @@ namespace skitter::game {
 
 GameOptions parse_game_options(const std::vector<std::string>& args) {
   const cli::Args a(args,
-                    {"frames", "size", "out-dir", "script", "legs", "seed", "assets", "model",
-                     "creature", "crowd", "threads"},
-                    {"headless", "demo", "validate", "overlay"});
+                    {"frames", "size", "out-dir", "video", "script", "legs", "seed", "assets",
+                     "model", "creature", "crowd", "threads"},
+                    {"headless", "demo", "validate", "overlay", "discard"});
   GameOptions o;
   if (a.help()) {
     o.help = true;
@@ -22,6 +24,20 @@ GameOptions parse_game_options(const std::vector<std::string>& args) {
   o.width = size.width;
   o.height = size.height;
   if (a.has("out-dir")) o.out_dir = a.required_text("out-dir");
+  o.discard = a.has("discard");
+  if (a.has("video")) {
+    o.video = a.required_text("video");
+    // The same rule as video::codec_for, checked here so a wrong name is a usage error.
+    std::string extension = o.video->extension().string();
+    for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
+    if (extension != ".mp4" && extension != ".webm")
+      throw cli::UsageError("--video needs a .mp4 (H.264) or .webm (VP9) file name");
+  }
+  if (o.discard && (o.video || a.has("out-dir")))
+    throw cli::UsageError("--discard writes nothing: give it without --out-dir and --video");
+  o.write_pngs = !o.discard && (!o.video || a.has("out-dir"));
+  // Only headless runs write frames; asking for them means headless.
+  if (o.discard || o.video) o.headless = true;
   o.demo = a.has("demo");
   if (a.has("script")) o.script = a.required_text("script");
   o.legs = static_cast<int>(a.integer("legs", o.legs, 4, 8));

@@ -1,7 +1,8 @@
 #pragma once
 // The command line of `skitter`:
-//   skitter [--headless] [--frames N] [--size WxH] [--out-dir DIR] [--demo] [--script FILE]
-//           [--legs N] [--seed K] [--validate] [--overlay] [--assets DIR]
+//   skitter [--headless] [--frames N] [--size WxH] [--out-dir DIR] [--video FILE.mp4|.webm]
+//           [--discard] [--demo] [--script FILE] [--legs N] [--seed K] [--validate] [--overlay]
+//           [--assets DIR]
 //           [--model FILE.glb] [--creature FILE] [--crowd N] [--threads T] [--help]
 
 #include <cstdint>
@@ -18,6 +19,10 @@ struct GameOptions {
   std::optional<int> frames;  // headless: how many to render; windowed: quit after
   std::uint32_t width = 1280, height = 720;
   std::filesystem::path out_dir = "skitter-frames";
+  bool write_pngs =
+      true;  // headless: PNGs into out_dir (not with --video unless --out-dir is given)
+  std::optional<std::filesystem::path> video;  // headless: the frames as a video too
+  bool discard = false;                        // headless: render and read back, write nothing
   bool demo = false;
   std::optional<std::filesystem::path> script;
   int legs = 4;

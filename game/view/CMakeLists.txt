@@ -15,6 +15,6 @@ target_link_libraries(skitter_model_view PUBLIC skitter::model_upload skitter::a
 skitter_set_warnings(skitter_model_view)
 
 add_executable(skitter-view main.cpp)
-target_link_libraries(skitter-view PRIVATE skitter_model_view skitter::cli)
+target_link_libraries(skitter-view PRIVATE skitter_model_view skitter_frame_output skitter::cli)
 skitter_set_warnings(skitter-view)
 install(TARGETS skitter-view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

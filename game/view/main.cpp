@@ -1,4 +1,5 @@
-// skitter-view MODEL [--time T] [--size WxH] [--out FILE.png] [--frames N --fps F --out-dir DIR]
+// skitter-view MODEL [--time T] [--size WxH] [--out FILE.png]
+//              [--frames N --fps F [--out-dir DIR] [--video FILE.mp4|.webm] | --discard]
 //              [--validate]
 // Frames a glTF model automatically (camera from its bounds), samples its first animation and
 // writes PNGs, on any Vulkan device (lavapipe included).
@@ -18,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "frame_output.hpp"
 #include "model_view.hpp"
 #include "skitter/assets/animation_sampling.hpp"
 #include "skitter/assets/bounds.hpp"
@@ -33,6 +35,7 @@
 #include "skitter/render/error.hpp"
 #include "skitter/render/frame_target.hpp"
 #include "skitter/render/image.hpp"
+#include "skitter/video/video_writer.hpp"
 
 namespace {
 
@@ -42,7 +45,8 @@ static_assert(cli::kMaxImageSide <= render::OffscreenTarget::kMaxSize);
 
 constexpr const char* kUsage =
     "usage: skitter-view MODEL [--time T] [--size WxH] [--out FILE.png]\n"
-    "                    [--frames N --fps F --out-dir DIR] [--validate] [--help]\n";
+    "                    [--frames N --fps F [--out-dir DIR] [--video FILE.mp4|.webm]\n"
+    "                    [--discard]] [--validate] [--help]\n";
 
 struct Options {
   bool help = false;
@@ -53,12 +57,15 @@ struct Options {
   int frames = 0;  // 0: one image to --out
   double fps = 30.0;
   std::string out_dir;
+  std::string video;
+  bool discard = false;  // --frames: render and read back, write nothing
   bool validate = false;
 };
 
 Options parse(int argc, char** argv) {
   const cli::Args a(std::vector<std::string>(argv + 1, argv + argc),
-                    {"time", "size", "out", "frames", "fps", "out-dir"}, {"validate"}, 1);
+                    {"time", "size", "out", "frames", "fps", "out-dir", "video"},
+                    {"validate", "discard"}, 1);
   Options o;
   if (a.help()) {
     o.help = true;
@@ -75,9 +82,18 @@ Options parse(int argc, char** argv) {
   o.fps = a.number("fps", o.fps);
   if (!(o.fps > 0.0 && o.fps <= 1000.0)) throw cli::UsageError("--fps must be in (0, 1000]");
   o.out_dir = a.text("out-dir", "");
+  o.video = a.text("video", "");
+  o.discard = a.has("discard");
   o.validate = a.has("validate");
-  if (o.frames > 0 && o.out_dir.empty()) throw cli::UsageError("--frames needs --out-dir");
+  if (!o.video.empty() && !video::codec_for(o.video))
+    throw cli::UsageError("--video needs a .mp4 (H.264) or .webm (VP9) file name");
+  if (o.discard && (!o.out_dir.empty() || !o.video.empty()))
+    throw cli::UsageError("--discard writes nothing: give it without --out-dir and --video");
+  if (o.frames > 0 && o.out_dir.empty() && o.video.empty() && !o.discard)
+    throw cli::UsageError("--frames needs --out-dir, --video or --discard");
   if (o.frames == 0 && !o.out_dir.empty()) throw cli::UsageError("--out-dir needs --frames");
+  if (o.frames == 0 && !o.video.empty()) throw cli::UsageError("--video needs --frames");
+  if (o.frames == 0 && o.discard) throw cli::UsageError("--discard needs --frames");
   if (o.frames == 0 && o.out.empty()) {
     o.out = std::filesystem::path(o.model).stem().string() + ".png";
   }
@@ -150,21 +166,32 @@ int run(const Options& o) {
                                  ? assets::compute_bounds(model, model.default_scene, globals)
                                  : assets::Aabb{};
     scene.camera = frame_camera(box, static_cast<float>(o.width) / static_cast<float>(o.height));
-    render::RgbaImage image;
-    const int frames = std::max(o.frames, 1);
-    if (o.frames > 0) std::filesystem::create_directories(o.out_dir);
-    for (int i = 0; i < frames; ++i) {
+    const auto draw_at = [&](int i) {
       if (i > 0) pose_at(o.time + i / o.fps);
       scene.clear();
       light_scene(scene);
       view.add_to_scene(scene, globals);
       renderer.draw(target, scene);
-      target.read_pixels(image);
-      char name[32];
-      std::snprintf(name, sizeof name, "frame_%04d.png", i);
-      const std::string path =
-          o.frames > 0 ? (std::filesystem::path(o.out_dir) / name).string() : o.out;
-      render::write_png(path, image);
+    };
+    if (o.frames == 0) {
+      draw_at(0);
+      render::write_png(o.out, target.read_pixels());
+    } else {
+      if (!o.out_dir.empty()) std::filesystem::create_directories(o.out_dir);
+      frames::FrameOutput output(frames::FrameOutputDesc{
+          .width = o.width,
+          .height = o.height,
+          .png_dir =
+              o.out_dir.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.out_dir),
+          .video = o.video.empty() ? std::nullopt : std::optional<std::filesystem::path>(o.video),
+          .fps = o.fps});
+      // The writer thread encodes frame i while frame i + 1 renders.
+      for (int i = 0; i < o.frames; ++i) {
+        draw_at(i);
+        target.read_pixels(output.next_buffer());
+        output.submit();
+      }
+      output.finish();
     }
     renderer.wait_idle();
   }
