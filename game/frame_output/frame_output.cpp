@@ -26,6 +26,8 @@ FrameOutput::FrameOutput(const FrameOutputDesc& desc) : desc_(desc) {
     b.pixels.resize(std::size_t(desc_.width) * desc_.height * 4);
   }
   if (desc_.video) {
+    // The tools report every failure in one line of their own.
+    video::silence_ffmpeg_log();
     video_.emplace(video::VideoDesc{*desc_.video, desc_.width, desc_.height, desc_.fps});
   }
   if (!discards()) writer_ = std::thread([this] { run_writer(); });

@@ -25,8 +25,8 @@ namespace skitter::frames {
 
 struct FrameOutputDesc {
   std::uint32_t width = 0, height = 0;
-  std::optional<std::filesystem::path> png_dir;  // frame_0000.png, ... (the folder must exist)
-  std::optional<std::filesystem::path> video;    // .mp4 or .webm
+  std::optional<std::filesystem::path> png_dir{};  // frame_0000.png, ... (the folder must exist)
+  std::optional<std::filesystem::path> video{};    // .mp4 or .webm
   double fps = 30.0;
   int buffers = 3;  // frames in flight between the caller and the writer thread
 };

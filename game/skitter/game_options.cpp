@@ -32,6 +32,8 @@ GameOptions parse_game_options(const std::vector<std::string>& args) {
     for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
     if (extension != ".mp4" && extension != ".webm")
       throw cli::UsageError("--video needs a .mp4 (H.264) or .webm (VP9) file name");
+    if (o.width % 2 != 0 || o.height % 2 != 0)
+      throw cli::UsageError("--video needs an even --size (4:2:0 chroma)");
   }
   if (o.discard && (o.video || a.has("out-dir")))
     throw cli::UsageError("--discard writes nothing: give it without --out-dir and --video");

@@ -87,6 +87,8 @@ Options parse(int argc, char** argv) {
   o.validate = a.has("validate");
   if (!o.video.empty() && !video::codec_for(o.video))
     throw cli::UsageError("--video needs a .mp4 (H.264) or .webm (VP9) file name");
+  if (!o.video.empty() && (o.width % 2 != 0 || o.height % 2 != 0))
+    throw cli::UsageError("--video needs an even --size (4:2:0 chroma)");
   if (o.discard && (!o.out_dir.empty() || !o.video.empty()))
     throw cli::UsageError("--discard writes nothing: give it without --out-dir and --video");
   if (o.frames > 0 && o.out_dir.empty() && o.video.empty() && !o.discard)

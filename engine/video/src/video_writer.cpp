@@ -60,6 +60,10 @@ std::optional<Codec> codec_for(const std::filesystem::path& file) {
   return std::nullopt;
 }
 
+void silence_ffmpeg_log() {
+  av_log_set_level(AV_LOG_QUIET);
+}
+
 std::string encoder_for(Codec codec) {
   const AVCodec* encoder = find_encoder(codec);
   return encoder ? encoder->name : "";

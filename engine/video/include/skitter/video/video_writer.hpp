@@ -25,6 +25,11 @@ std::optional<Codec> codec_for(const std::filesystem::path& file);
 /// encoder of that codec), or an empty string when this FFmpeg has none.
 std::string encoder_for(Codec codec);
 
+/// FFmpeg logs to stderr, process-wide (encoder banners, statistics, and its own account of every
+/// failure); a VideoWriter never changes that. A program that reports VideoWriter's errors itself
+/// calls this once to silence FFmpeg's log.
+void silence_ffmpeg_log();
+
 struct VideoDesc {
   std::filesystem::path file;  ///< .mp4 or .webm
   std::uint32_t width = 0;     ///< pixels, even (4:2:0 chroma), at most 8192
