@@ -4,6 +4,9 @@ include(GoogleTest)
 # The shared test data (real glTF models, reference dynamics solutions) lives beside the checkout.
 set(SKITTER_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder with test data")
 
+# ffprobe (Debian package ffmpeg) reads back the videos the game and skitter-view write.
+find_program(SKITTER_FFPROBE ffprobe)
+
 add_subdirectory(core)
 add_subdirectory(physics)
 add_subdirectory(anim)

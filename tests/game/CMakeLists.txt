@@ -33,12 +33,14 @@ target_compile_definitions(skitter_game_no_allocation_tests PRIVATE
   SKITTER_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 
 # The game binary run as a user would.
-skitter_add_test(skitter_game_cli_tests SOURCES skitter_game_test.cpp skitter_game_outputs_test.cpp
+skitter_add_test(skitter_game_cli_tests
+  SOURCES skitter_game_test.cpp skitter_game_outputs_test.cpp skitter_game_video_test.cpp
   DEPENDS skitter::render)
 target_include_directories(skitter_game_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/render)
 target_compile_definitions(skitter_game_cli_tests PRIVATE
   SKITTER_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
   SKITTER_RENDER_OUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/image_out"
   SKITTER_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/game/skitter/scripts"
-  SKITTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  SKITTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SKITTER_FFPROBE="${SKITTER_FFPROBE}")
 add_dependencies(skitter_game_cli_tests skitter)
