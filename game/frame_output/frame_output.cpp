@@ -35,8 +35,10 @@ FrameOutput::FrameOutput(const FrameOutputDesc& desc) : desc_(desc) {
 
 FrameOutput::~FrameOutput() {
   {
+    // Not finished: the run failed, so the frames still queued are dropped, not written.
     std::lock_guard lock(mutex_);
     stopping_ = true;
+    abandoned_ = !finished_;
   }
   queued_changed_.notify_all();
   if (writer_.joinable()) writer_.join();
@@ -95,7 +97,7 @@ void FrameOutput::run_writer() {
     {
       std::unique_lock lock(mutex_);
       queued_changed_.wait(lock, [&] { return stopping_ || queued_ > 0; });
-      if (queued_ == 0) return;  // stopping, everything written
+      if (queued_ == 0 || abandoned_) return;  // stopping, everything written (or dropped)
       index = head_;
     }
     try {

@@ -51,7 +51,7 @@ class FrameOutput {
   void finish();
 
   bool discards() const { return !desc_.png_dir && !desc_.video; }
-  // Writer-thread time, in milliseconds summed over the frames written.
+  // After finish(): the writer thread's time, in milliseconds summed over the frames written.
   double png_ms() const { return png_ms_; }
   double video_ms() const { return video_ms_; }
   int frames_written() const { return written_; }
@@ -76,6 +76,7 @@ class FrameOutput {
   int queued_ = 0;
   int submitted_ = 0;
   bool stopping_ = false;
+  bool abandoned_ = false;  // destroyed unfinished
   std::exception_ptr failure_;
   std::thread writer_;
 

@@ -99,7 +99,7 @@ int run_headless(const GameOptions& o, const std::filesystem::path& asset_dir) {
   const int frames = o.frames.value_or(kDefaultHeadlessFrames);
   if (o.write_pngs) std::filesystem::create_directories(o.out_dir);
   Timings timings;
-  double flush_ms = 0, png_ms = 0, video_ms = 0;
+  double flush_ms = 0, png_ms = 0, video_ms = 0, loop_ms = 0;
   int written = 0;
   std::string encoder;  // the video's
   {
@@ -123,6 +123,7 @@ int run_headless(const GameOptions& o, const std::filesystem::path& asset_dir) {
     ContactSheet sheet(320, 4);
     const int stride = contact_sheet_stride(frames);
     const double dt = 1.0 / kHeadlessFps;
+    const auto loop_start = Clock::now();
     for (int i = 0; i < frames && !input.quit_requested(); ++i) {
       auto t0 = Clock::now();
       if (script) {
@@ -158,6 +159,7 @@ int run_headless(const GameOptions& o, const std::filesystem::path& asset_dir) {
     if (o.write_pngs)
       render::write_png((o.out_dir / "contact_sheet.png").string(), sheet.compose());
     flush_ms = ms_since(flush_start);
+    loop_ms = ms_since(loop_start);
     png_ms = output.png_ms();
     video_ms = output.video_ms();
     written = output.frames_written();
@@ -182,6 +184,8 @@ int run_headless(const GameOptions& o, const std::filesystem::path& asset_dir) {
       timings.simulate_ms / n, timings.scene_ms / n, timings.render_ms / n,
       (timings.write_ms + flush_ms) / n,
       1000.0 / ((timings.simulate_ms + timings.scene_ms + timings.render_ms) / n));
+  std::printf("skitter: %d frames in %.2f s, everything included: %.1f fps\n", timings.frames,
+              loop_ms / 1000.0, 1000.0 * timings.frames / std::max(loop_ms, 1e-3));
   if (!o.discard) {
     std::printf("skitter: writer thread per frame: png %.2f ms, video %.2f ms\n", png_ms / n,
                 video_ms / n);

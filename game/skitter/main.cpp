@@ -1,6 +1,7 @@
 // skitter: the game. A robot spider the player steers over uneven ground, in a window or headless.
-//   skitter [--headless] [--frames N] [--size WxH] [--out-dir DIR] [--demo] [--script FILE]
-//           [--legs N] [--seed K] [--validate] [--overlay] [--assets DIR]
+//   skitter [--headless] [--frames N] [--size WxH] [--out-dir DIR] [--video FILE.mp4|.webm]
+//           [--discard] [--demo] [--script FILE] [--legs N] [--seed K] [--validate] [--overlay]
+//           [--assets DIR]
 //           [--model FILE.glb] [--creature FILE] [--crowd N] [--threads T] [--help]
 // With no display and no flags it says so and renders the demo headless.
 
@@ -26,8 +27,8 @@
 namespace {
 
 constexpr const char* kUsage =
-    "usage: skitter [--headless] [--frames N] [--size WxH] [--out-dir DIR] [--demo] [--script "
-    "FILE]\n"
+    "usage: skitter [--headless] [--frames N] [--size WxH] [--out-dir DIR]\n"
+    "               [--video FILE.mp4|.webm] [--discard] [--demo] [--script FILE]\n"
     "               [--legs 4|6|8] [--seed K] [--validate] [--overlay] [--assets DIR]\n"
     "               [--model FILE.glb] [--creature FILE] [--crowd 0..4096] [--threads T]\n"
     "               [--help]\n";

@@ -24,6 +24,32 @@ TEST(GameOptions, ParsesEveryOption) {
   EXPECT_EQ(o.asset_dir, std::filesystem::path("a"));
 }
 
+TEST(GameOptions, VideoAndDiscardChooseWhatIsWritten) {
+  const GameOptions pngs = parse_game_options({"--headless"});
+  EXPECT_TRUE(pngs.write_pngs);
+  EXPECT_FALSE(pngs.video);
+  EXPECT_FALSE(pngs.discard);
+  const GameOptions video = parse_game_options({"--video", "run.MP4"});
+  EXPECT_TRUE(video.headless);
+  EXPECT_EQ(video.video, std::filesystem::path("run.MP4"));
+  EXPECT_FALSE(video.write_pngs) << "a video alone writes no PNGs";
+  const GameOptions both = parse_game_options({"--video", "run.webm", "--out-dir", "d"});
+  EXPECT_TRUE(both.write_pngs);
+  EXPECT_EQ(both.out_dir, "d");
+  const GameOptions discard = parse_game_options({"--discard"});
+  EXPECT_TRUE(discard.headless);
+  EXPECT_TRUE(discard.discard);
+  EXPECT_FALSE(discard.write_pngs);
+  for (const std::vector<std::string>& args :
+       std::vector<std::vector<std::string>>{{"--video", "run.avi"},
+                                             {"--video", "mp4"},
+                                             {"--video", "run.mp4", "--size", "321x180"},
+                                             {"--discard", "--out-dir", "d"},
+                                             {"--discard", "--video", "run.mp4"}}) {
+    EXPECT_THROW(parse_game_options(args), cli::UsageError) << args[0] << " " << args[1];
+  }
+}
+
 TEST(GameOptions, ParsesCreatureCrowdAndThreads) {
   const GameOptions o =
       parse_game_options({"--creature", "c/starfish5.json", "--crowd", "16", "--threads", "3"});

@@ -71,7 +71,7 @@ endfunction()
 
 check(real_default "${real_package}" default TRUE
   HAS "target core" "target physics" "target anim" "target engine" "found engine"
-      "engine links skitter::core skitter::physics skitter::anim skitter::assets skitter::render skitter::rig")
+      "engine links skitter::core skitter::physics skitter::anim skitter::assets skitter::render skitter::rig skitter::video")
 check(real_walking "${real_package}" walking TRUE
   HAS "target core" "target physics" "target anim" "found anim" "found physics"
   LACKS "target engine")
@@ -79,7 +79,7 @@ check(fake_walking "${fake_package}" walking TRUE
   HAS "target core" "target physics" "target anim"
   LACKS "fakerender" "looked for the missing package" "target engine")
 check(fake_default "${fake_package}" default TRUE
-  HAS "target core" "target physics" "target anim" "modules core physics anim assets render rig"
+  HAS "target core" "target physics" "target anim" "modules core physics anim assets render rig video"
   LACKS "target fakerender" "found fakerender" "target engine" "found engine"
   OUTPUT "skipping skitter::fakerender: it needs the package SkitterPackageThatDoesNotExist 1.0"
          "skipping skitter::engine: it needs skitter::fakerender")
