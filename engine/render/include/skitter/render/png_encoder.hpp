@@ -1,6 +1,6 @@
 #pragma once
 // RGBA8 images to PNG bytes, fast: unfiltered rows compressed by libdeflate at its fastest level
-// (about 10 ms for a 1280x720 frame where stb took 80 to 110 ms, and a smaller file). The output
+// (9 to 15 ms for a 1280x720 frame where stb took 110 to 120 ms, and a smaller file). The output
 // is a function of the pixels alone, so the same frame gives the same bytes.
 
 #include <cstdint>
