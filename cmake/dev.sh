@@ -12,7 +12,8 @@
 #                       then `ctest -L threads`: the tests of every GoogleTest suite whose name
 #                       contains Threads or WorkerPool (cmake/SkitterTargets.cmake labels them).
 #                       TSAN_OPTIONS gets halt_on_error=1, so a data race fails its test.
-#   cmake/dev.sh asan   every test of the headless modules (core, physics, anim, assets, rig, sim, cli)
+#   cmake/dev.sh asan   every test of the headless modules (core, physics, anim, assets, rig, sim, cli, video,
+#                       the frame output)
 #                       and the view and game command-line tests under AddressSanitizer and
 #                       UndefinedBehaviorSanitizer: a g++ -fsanitize=address,undefined build in
 #                       its own dir (SKITTER_ASAN_BUILD_DIR, default build-asan) of only those test
@@ -92,7 +93,8 @@ run_tsan() {
 # own g++ build dir; ctest picks the tests by their program's label (cmake/SkitterTargets.cmake).
 asan_test_programs="skitter_core_tests skitter_core_no_allocation_tests skitter_physics_tests
   skitter_anim_tests skitter_anim_no_allocation_tests skitter_assets_tests skitter_sim_tests
-  skitter_cli_tests skitter_rig_tests skitter_game_tests"
+  skitter_cli_tests skitter_rig_tests skitter_game_tests skitter_video_tests
+  skitter_frame_output_tests"
 # These render through Vulkan in their own process: Mesa's lavapipe keeps a few allocations past its
 # dlclose, which LeakSanitizer can only attribute to "<unknown module>", so leak checking is off for
 # them (memory errors and undefined behaviour are still fatal).
