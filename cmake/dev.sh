@@ -12,9 +12,9 @@
 #                       then `ctest -L threads`: the tests of every GoogleTest suite whose name
 #                       contains Threads or WorkerPool (cmake/SkitterTargets.cmake labels them).
 #                       TSAN_OPTIONS gets halt_on_error=1, so a data race fails its test.
-#   cmake/dev.sh asan   every test of the headless modules (core, physics, anim, assets, rig, sim, cli, video,
-#                       the frame output)
-#                       and the view and game command-line tests under AddressSanitizer and
+#   cmake/dev.sh asan   every test of the headless modules (core, physics, anim, assets, rig, sim,
+#                       cli, video, the frame output) and the view and game command-line tests
+#                       under AddressSanitizer and
 #                       UndefinedBehaviorSanitizer: a g++ -fsanitize=address,undefined build in
 #                       its own dir (SKITTER_ASAN_BUILD_DIR, default build-asan) of only those test
 #                       programs and the tools they run (SKITTER_ASAN_TARGETS overrides the list),
