@@ -13,6 +13,7 @@ skitter_add_test(skitter_render_tests
     image_compare_test.cpp
     lighting_test.cpp
     mesh_data_test.cpp
+    png_encoder_test.cpp
     renderer_test.cpp
     scene_test.cpp
     skinning_test.cpp
@@ -22,6 +23,9 @@ target_compile_definitions(skitter_render_tests PRIVATE ${skitter_render_test_de
 # engine/render/src: the internal headers (test_hooks.hpp, device_impl.hpp) that tests reach past the
 # public API with, as tests/physics does for engine/physics/src.
 target_include_directories(skitter_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/render/src)
+# stb decodes the PNGs the encoder writes: an independent decoder.
+target_include_directories(skitter_render_tests PRIVATE ${SKITTER_STB_INCLUDE_DIR})
+target_link_libraries(skitter_render_tests PRIVATE ${SKITTER_STB_LIBRARY})
 
 skitter_add_test(skitter_render_no_allocation_tests SOURCES no_allocation_test.cpp DEPENDS skitter::render)
 # Defines mallopt to count the Device's calls to it, so it needs a binary of its own.
