@@ -72,6 +72,7 @@ endforeach()
 skitter_add_module(render
   SOURCES
     src/camera.cpp
+    src/descriptor_writer.cpp
     src/device.cpp
     src/frame_target.cpp
     src/gpu_buffer.cpp

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include <glm/matrix.hpp>
 
 #include "deletion_queue.hpp"
+#include "descriptor_writer.hpp"
 #include "device_impl.hpp"
 #include "frame_target_impl.hpp"
 #include "gpu_buffer.hpp"
@@ -294,20 +296,11 @@ struct Renderer::Impl {
   }
 
   void write_frame_set(FrameResources& f) {
-    VkDescriptorBufferInfo buffers[3] = {{f.uniforms.buffer, 0, VK_WHOLE_SIZE},
-                                         {f.instances.buffer, 0, VK_WHOLE_SIZE},
-                                         {f.joints.buffer, 0, VK_WHOLE_SIZE}};
-    VkWriteDescriptorSet writes[3]{};
-    for (std::uint32_t i = 0; i < 3; ++i) {
-      writes[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-      writes[i].dstSet = f.set;
-      writes[i].dstBinding = i;
-      writes[i].descriptorCount = 1;
-      writes[i].descriptorType =
-          i == 0 ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-      writes[i].pBufferInfo = &buffers[i];
-    }
-    vkUpdateDescriptorSets(d.device, 3, writes, 0, nullptr);
+    detail::DescriptorWriter()
+        .buffer(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, f.uniforms.buffer)
+        .buffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, f.instances.buffer)
+        .buffer(2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, f.joints.buffer)
+        .update(d.device, f.set);
   }
 
   // Grows a per-frame buffer to at least `needed` bytes (doubling). Only called after the frame's
@@ -382,6 +375,260 @@ struct Renderer::Impl {
     SKITTER_VK_CHECK(vkAllocateDescriptorSets(d.device, &alloc, &set));
     ++materials_in_last_pool;
     return set;
+  }
+
+  // ---- Recording steps of Renderer::draw, in the order it calls them. ----
+
+  // Throws render::Error for anything draw cannot draw, before any GPU state is touched, so a bad
+  // scene leaves the renderer usable.
+  void validate(FrameTarget& target, const Scene& scene, ImGuiLayer* overlay) const {
+    if (overlay && overlay->impl().color_format != target.impl().color_format()) {
+      throw Error("Renderer::draw: the overlay was made for a target of another colour format");
+    }
+    const Fog& fog = scene.fog;
+    if (fog.enabled &&
+        !(std::isfinite(fog.start) && std::isfinite(fog.end) && fog.start < fog.end &&
+          std::isfinite(fog.color.r + fog.color.g + fog.color.b))) {
+      throw Error("Renderer::draw: fog needs finite start < end and a finite colour");
+    }
+    const glm::vec3 ambient = scene.ambient;
+    if (!std::isfinite(ambient.r + ambient.g + ambient.b) || ambient.r < 0 || ambient.g < 0 ||
+        ambient.b < 0) {
+      throw Error("Renderer::draw: ambient must be finite and non-negative");
+    }
+    const glm::vec4 clear = scene.clear_color;
+    if (!std::isfinite(clear.r + clear.g + clear.b + clear.a)) {
+      throw Error("Renderer::draw: clear colour must be finite");
+    }
+    for (const Scene::Instance& instance : scene.instances()) {
+      if (instance.mesh.index >= meshes.size()) {
+        throw Error("Renderer::draw: unknown mesh handle " + std::to_string(instance.mesh.index));
+      }
+      if (instance.material.index >= materials.size()) {
+        throw Error("Renderer::draw: unknown material handle " +
+                    std::to_string(instance.material.index));
+      }
+      const GpuMesh& mesh = meshes[instance.mesh.index];
+      if (instance.joint_count > 0 && !mesh.skinned) {
+        throw Error("Renderer::draw: skinned instance of static mesh " +
+                    std::to_string(instance.mesh.index));
+      }
+      if (instance.joint_count > 0 && instance.joint_count < mesh.joint_count) {
+        throw Error("Renderer::draw: mesh " + std::to_string(instance.mesh.index) + " uses " +
+                    std::to_string(mesh.joint_count) + " joints but the instance has " +
+                    std::to_string(instance.joint_count));
+      }
+    }
+  }
+
+  // Grows this frame's buffers to the scene (only when too small) and fills uniforms, joint rows
+  // and line vertices. Returns the shader's kLightTypes for the scene's lights.
+  std::uint32_t upload_frame_data(FrameResources& frame, const Scene& scene) {
+    const auto instances = scene.instances();
+    const auto joints = scene.joint_matrices();
+    const auto lines = scene.line_vertices();
+    bool rebind = ensure_capacity(
+        frame.instances, std::max<std::size_t>(1, instances.size()) * sizeof(detail::GpuInstance),
+        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    rebind |=
+        ensure_capacity(frame.joints, std::max<std::size_t>(1, joints.size()) * kJointRowBytes,
+                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    if (rebind) write_frame_set(frame);
+    ensure_capacity(frame.lines, std::max<std::size_t>(1, lines.size()) * sizeof(Scene::LineVertex),
+                    VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+
+    auto* uniforms = static_cast<detail::FrameUniforms*>(frame.uniforms.mapped);
+    uniforms->view = scene.camera.view;
+    uniforms->projection = scene.camera.projection;
+    uniforms->camera_position = glm::vec4(scene.camera.position, 1.0f);
+    uniforms->ambient = glm::vec4(scene.ambient, 0.0f);
+    uniforms->fog_color = glm::vec4(scene.fog.color, scene.fog.enabled ? 1.0f : 0.0f);
+    uniforms->fog_range = glm::vec4(scene.fog.start, scene.fog.end, 0.0f, 0.0f);
+    const auto lights = scene.lights();
+    std::uint32_t light_types = 0;  // shaders/mesh.frag's kLightTypes: 2 bits per slot, type + 1
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+      const Scene::Light& l = lights[i];
+      light_types |= (std::uint32_t(l.type) + 1u) << (2 * i);
+      uniforms->lights[i] = {
+          glm::vec4(l.position, 0.0f), glm::vec4(l.direction, l.exponent), glm::vec4(l.color, 0.0f),
+          glm::vec4(l.attenuation.constant, l.attenuation.linear, l.attenuation.quadratic, 0.0f)};
+    }
+    write_joint_rows(joints, frame.joints.mapped);
+    if (!lines.empty()) std::memcpy(frame.lines.mapped, lines.data(), lines.size_bytes());
+    return light_types;
+  }
+
+  int variant_of(const Scene::Instance& instance) const {
+    const GpuMaterial& material = materials[instance.material.index];
+    return (instance.joint_count > 0 ? kVariantSkinned : 0) |
+           (material.double_sided ? kVariantDoubleSided : 0) |
+           (material.textured ? kVariantTextured : 0) | (material.specular ? kVariantSpecular : 0);
+  }
+
+  // Instances sorted by (pipeline variant, mesh, material) into `order`, and written in that order
+  // into the frame's instance buffer: each run of equal (mesh, material) is one instanced draw.
+  // std::sort works in place, and `order` keeps its capacity.
+  void sort_instances(FrameResources& frame, std::span<const Scene::Instance> instances) {
+    order.resize(instances.size());
+    for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+      const Scene::Instance& x = instances[a];
+      const Scene::Instance& y = instances[b];
+      const int vx = variant_of(x), vy = variant_of(y);
+      if (vx != vy) return vx < vy;
+      if (x.mesh.index != y.mesh.index) return x.mesh.index < y.mesh.index;
+      if (x.material.index != y.material.index) return x.material.index < y.material.index;
+      return a < b;
+    });
+    auto* gpu_instances = static_cast<detail::GpuInstance*>(frame.instances.mapped);
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const Scene::Instance& instance = instances[order[k]];
+      gpu_instances[k] = {instance.model, normal_matrix(instance.model),
+                          glm::uvec4(instance.joint_offset, 0, 0, 0)};
+    }
+  }
+
+  VkCommandBuffer begin_commands(FrameResources& frame) {
+    VkCommandBuffer cmd = frame.cmd;
+    SKITTER_VK_CHECK(vkResetCommandBuffer(cmd, 0));
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    SKITTER_VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+    return cmd;
+  }
+
+  // Colour and depth into attachment layouts, cleared, rendering begun, viewport and the frame's
+  // descriptor set bound.
+  void begin_main_pass(VkCommandBuffer cmd, const FrameResources& frame,
+                       const detail::AcquiredImage& image, const glm::vec4& clear_color) {
+    // The previous contents are not needed: UNDEFINED. The source stages cover the previous
+    // frame's use of the same images (attachment writes, the readback copy).
+    detail::transition(
+        cmd, image.color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+        VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+        VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+        VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT,
+        VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT);
+    detail::transition(
+        cmd, image.depth, image.depth_aspect, VK_IMAGE_LAYOUT_UNDEFINED,
+        VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
+        VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+        VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
+        VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+
+    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    color.imageView = image.color_view;
+    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    color.clearValue.color = {{clear_color.r, clear_color.g, clear_color.b, clear_color.a}};
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = image.depth_view;
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, image.extent};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = 1;
+    rendering.pColorAttachments = &color;
+    rendering.pDepthAttachment = &depth;
+    d.cmd_begin_rendering(cmd, &rendering);
+
+    set_viewport(cmd, image.extent);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout, 0, 1, &frame.set,
+                            0, nullptr);
+  }
+
+  static void set_viewport(VkCommandBuffer cmd, VkExtent2D extent) {
+    const VkViewport viewport{0.0f, 0.0f, float(extent.width), float(extent.height), 0.0f, 1.0f};
+    const VkRect2D scissor{{0, 0}, extent};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+  }
+
+  // Binds a mesh's vertex attributes (the skinned ones too when `skinned`) and its indices.
+  static void bind_mesh(VkCommandBuffer cmd, const GpuMesh& mesh, bool skinned) {
+    const VkBuffer b = mesh.buffer.buffer;
+    const VkBuffer buffers[6] = {b, b, b, b, b, b};
+    const VkDeviceSize offsets[6] = {mesh.positions, mesh.normals, mesh.uvs,
+                                     mesh.colors,    mesh.joints,  mesh.weights};
+    vkCmdBindVertexBuffers(cmd, 0, skinned ? 6 : 4, buffers, offsets);
+    vkCmdBindIndexBuffer(cmd, b, mesh.indices, VK_INDEX_TYPE_UINT32);
+  }
+
+  // One instanced draw per run of equal (variant, mesh, material) in `order`.
+  void draw_geometry(VkCommandBuffer cmd, std::span<const Scene::Instance> instances,
+                     const detail::TargetImpl& target, std::uint32_t light_types,
+                     FrameStats& stats) {
+    const VkFormat color_format = target.color_format(), depth_format = target.depth_format();
+    int bound_variant = -1;
+    for (std::size_t k = 0; k < order.size();) {
+      const Scene::Instance& first = instances[order[k]];
+      const int variant = variant_of(first);
+      std::size_t end = k + 1;
+      while (end < order.size() && instances[order[end]].mesh == first.mesh &&
+             instances[order[end]].material == first.material &&
+             variant_of(instances[order[end]]) == variant) {
+        ++end;
+      }
+      if (variant != bound_variant) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                          pipeline_for(color_format, depth_format, variant, light_types));
+        bound_variant = variant;
+      }
+      const GpuMesh& mesh = meshes[first.mesh.index];
+      const GpuMaterial& material = materials[first.material.index];
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout, 1, 1,
+                              &material.set, 0, nullptr);
+      vkCmdPushConstants(cmd, pipeline_layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                         sizeof(detail::MaterialConstants), &material.constants);
+      bind_mesh(cmd, mesh, (variant & kVariantSkinned) != 0);
+      const auto count = std::uint32_t(end - k);
+      vkCmdDrawIndexed(cmd, mesh.index_count, count, 0, 0, std::uint32_t(k));
+      ++stats.draw_calls;
+      stats.instances += count;
+      stats.triangles += std::uint64_t(mesh.index_count / 3) * count;
+      k = end;
+    }
+  }
+
+  void draw_lines(VkCommandBuffer cmd, const FrameResources& frame, std::size_t vertex_count,
+                  const detail::TargetImpl& target, FrameStats& stats) {
+    if (vertex_count == 0) return;
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                      pipeline_for(target.color_format(), target.depth_format(), kVariantLines, 0));
+    const VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &frame.lines.buffer, &zero);
+    vkCmdDraw(cmd, std::uint32_t(vertex_count), 1, 0, 0);
+    ++stats.draw_calls;
+    stats.lines = std::uint32_t(vertex_count / 2);
+  }
+
+  // The colour image into the target's final layout, the commands ended and submitted with the
+  // target's semaphores and the frame's fence.
+  void submit(VkCommandBuffer cmd, const FrameResources& frame, const detail::AcquiredImage& image,
+              const detail::TargetImpl& target) {
+    detail::transition(
+        cmd, image.color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+        target.final_layout(), VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+        VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, target.final_stage(), target.final_access());
+    SKITTER_VK_CHECK(vkEndCommandBuffer(cmd));
+    VkSubmitInfo info{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    const VkPipelineStageFlags wait_stage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+    if (image.wait_semaphore) {
+      info.waitSemaphoreCount = 1;
+      info.pWaitSemaphores = &image.wait_semaphore;
+      info.pWaitDstStageMask = &wait_stage;
+    }
+    info.commandBufferCount = 1;
+    info.pCommandBuffers = &cmd;
+    if (image.signal_semaphore) {
+      info.signalSemaphoreCount = 1;
+      info.pSignalSemaphores = &image.signal_semaphore;
+    }
+    SKITTER_VK_CHECK(vkQueueSubmit(d.queue, 1, &info, frame.fence));
   }
 };
 
@@ -479,15 +726,10 @@ MaterialHandle Renderer::create_material(const MaterialDesc& material) {
   gpu.textured = material.base_color_texture.valid();
   gpu.specular = material.specular_color != glm::vec3(0.0f);
   gpu.set = r.allocate_material_set();
-  VkDescriptorImageInfo image{r.samplers[int(material.filter)], r.textures[texture.index].view,
-                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  write.dstSet = gpu.set;
-  write.dstBinding = 0;
-  write.descriptorCount = 1;
-  write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  write.pImageInfo = &image;
-  vkUpdateDescriptorSets(r.d.device, 1, &write, 0, nullptr);
+  detail::DescriptorWriter()
+      .image(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, r.samplers[int(material.filter)],
+             r.textures[texture.index].view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)
+      .update(r.d.device, gpu.set);
   r.materials.push_back(gpu);
   return MaterialHandle{std::uint32_t(r.materials.size() - 1)};
 }
@@ -502,45 +744,7 @@ bool Renderer::draw(FrameTarget& target, const Scene& scene) {
 
 bool Renderer::draw(FrameTarget& target, const Scene& scene, ImGuiLayer* overlay) {
   Impl& r = *impl_;
-  const auto instances = scene.instances();
-  // Validate before touching any GPU state, so a bad scene leaves the renderer usable.
-  if (overlay && overlay->impl().color_format != target.impl().color_format()) {
-    throw Error("Renderer::draw: the overlay was made for a target of another colour format");
-  }
-  const Fog& fog = scene.fog;
-  if (fog.enabled && !(std::isfinite(fog.start) && std::isfinite(fog.end) && fog.start < fog.end &&
-                       std::isfinite(fog.color.r + fog.color.g + fog.color.b))) {
-    throw Error("Renderer::draw: fog needs finite start < end and a finite colour");
-  }
-  const glm::vec3 ambient = scene.ambient;
-  if (!std::isfinite(ambient.r + ambient.g + ambient.b) || ambient.r < 0 || ambient.g < 0 ||
-      ambient.b < 0) {
-    throw Error("Renderer::draw: ambient must be finite and non-negative");
-  }
-  const glm::vec4 clear = scene.clear_color;
-  if (!std::isfinite(clear.r + clear.g + clear.b + clear.a)) {
-    throw Error("Renderer::draw: clear colour must be finite");
-  }
-  for (const Scene::Instance& instance : instances) {
-    if (instance.mesh.index >= r.meshes.size()) {
-      throw Error("Renderer::draw: unknown mesh handle " + std::to_string(instance.mesh.index));
-    }
-    if (instance.material.index >= r.materials.size()) {
-      throw Error("Renderer::draw: unknown material handle " +
-                  std::to_string(instance.material.index));
-    }
-    const GpuMesh& mesh = r.meshes[instance.mesh.index];
-    if (instance.joint_count > 0 && !mesh.skinned) {
-      throw Error("Renderer::draw: skinned instance of static mesh " +
-                  std::to_string(instance.mesh.index));
-    }
-    if (instance.joint_count > 0 && instance.joint_count < mesh.joint_count) {
-      throw Error("Renderer::draw: mesh " + std::to_string(instance.mesh.index) + " uses " +
-                  std::to_string(mesh.joint_count) + " joints but the instance has " +
-                  std::to_string(instance.joint_count));
-    }
-  }
-
+  r.validate(target, scene, overlay);
   stats_ = {};
   FrameResources& frame = r.frames[r.frame_index];
   SKITTER_VK_CHECK(vkWaitForFences(r.d.device, 1, &frame.fence, VK_TRUE, UINT64_MAX));
@@ -549,179 +753,15 @@ bool Renderer::draw(FrameTarget& target, const Scene& scene, ImGuiLayer* overlay
   if (!t.acquire(r.frame_index, image)) return false;
   SKITTER_VK_CHECK(vkResetFences(r.d.device, 1, &frame.fence));
 
-  // Per-frame data into this frame's host-visible buffers (grown only when too small).
-  const auto joints = scene.joint_matrices();
-  const auto lines = scene.line_vertices();
-  bool rebind = r.ensure_capacity(
-      frame.instances, std::max<std::size_t>(1, instances.size()) * sizeof(detail::GpuInstance),
-      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
-  rebind |=
-      r.ensure_capacity(frame.joints, std::max<std::size_t>(1, joints.size()) * kJointRowBytes,
-                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
-  if (rebind) r.write_frame_set(frame);
-  r.ensure_capacity(frame.lines, std::max<std::size_t>(1, lines.size()) * sizeof(Scene::LineVertex),
-                    VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-
-  auto* uniforms = static_cast<detail::FrameUniforms*>(frame.uniforms.mapped);
-  uniforms->view = scene.camera.view;
-  uniforms->projection = scene.camera.projection;
-  uniforms->camera_position = glm::vec4(scene.camera.position, 1.0f);
-  uniforms->ambient = glm::vec4(scene.ambient, 0.0f);
-  uniforms->fog_color = glm::vec4(scene.fog.color, scene.fog.enabled ? 1.0f : 0.0f);
-  uniforms->fog_range = glm::vec4(scene.fog.start, scene.fog.end, 0.0f, 0.0f);
-  const auto lights = scene.lights();
-  std::uint32_t light_types = 0;  // shaders/mesh.frag's kLightTypes: 2 bits per slot, type + 1
-  for (std::size_t i = 0; i < lights.size(); ++i) {
-    const Scene::Light& l = lights[i];
-    light_types |= (std::uint32_t(l.type) + 1u) << (2 * i);
-    uniforms->lights[i] = {
-        glm::vec4(l.position, 0.0f), glm::vec4(l.direction, l.exponent), glm::vec4(l.color, 0.0f),
-        glm::vec4(l.attenuation.constant, l.attenuation.linear, l.attenuation.quadratic, 0.0f)};
-  }
-  write_joint_rows(joints, frame.joints.mapped);
-  if (!lines.empty()) std::memcpy(frame.lines.mapped, lines.data(), lines.size_bytes());
-
-  // Instances sorted by (pipeline variant, mesh, material): each run of equal (mesh, material) is
-  // one instanced draw. std::sort works in place, and `order` keeps its capacity.
-  auto variant_of = [&](const Scene::Instance& instance) {
-    const GpuMaterial& material = r.materials[instance.material.index];
-    return (instance.joint_count > 0 ? kVariantSkinned : 0) |
-           (material.double_sided ? kVariantDoubleSided : 0) |
-           (material.textured ? kVariantTextured : 0) | (material.specular ? kVariantSpecular : 0);
-  };
-  r.order.resize(instances.size());
-  for (std::uint32_t i = 0; i < r.order.size(); ++i) r.order[i] = i;
-  std::sort(r.order.begin(), r.order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    const Scene::Instance& x = instances[a];
-    const Scene::Instance& y = instances[b];
-    const int vx = variant_of(x), vy = variant_of(y);
-    if (vx != vy) return vx < vy;
-    if (x.mesh.index != y.mesh.index) return x.mesh.index < y.mesh.index;
-    if (x.material.index != y.material.index) return x.material.index < y.material.index;
-    return a < b;
-  });
-  auto* gpu_instances = static_cast<detail::GpuInstance*>(frame.instances.mapped);
-  for (std::size_t k = 0; k < r.order.size(); ++k) {
-    const Scene::Instance& instance = instances[r.order[k]];
-    gpu_instances[k] = {instance.model, normal_matrix(instance.model),
-                        glm::uvec4(instance.joint_offset, 0, 0, 0)};
-  }
-
-  VkCommandBuffer cmd = frame.cmd;
-  SKITTER_VK_CHECK(vkResetCommandBuffer(cmd, 0));
-  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  SKITTER_VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
-  // The previous contents are not needed: UNDEFINED. The source stages cover the previous frame's
-  // use of the same images (attachment writes, the readback copy).
-  detail::transition(cmd, image.color, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                     VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
-                     VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT,
-                     VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
-                     VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT);
-  detail::transition(
-      cmd, image.depth, image.depth_aspect, VK_IMAGE_LAYOUT_UNDEFINED,
-      VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
-      VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-      VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
-      VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
-
-  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  color.imageView = image.color_view;
-  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  color.clearValue.color = {
-      {scene.clear_color.r, scene.clear_color.g, scene.clear_color.b, scene.clear_color.a}};
-  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  depth.imageView = image.depth_view;
-  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
-  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-  depth.clearValue.depthStencil = {1.0f, 0};
-  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  rendering.renderArea = {{0, 0}, image.extent};
-  rendering.layerCount = 1;
-  rendering.colorAttachmentCount = 1;
-  rendering.pColorAttachments = &color;
-  rendering.pDepthAttachment = &depth;
-  r.d.cmd_begin_rendering(cmd, &rendering);
-
-  const VkViewport viewport{0.0f, 0.0f, float(image.extent.width), float(image.extent.height),
-                            0.0f, 1.0f};
-  const VkRect2D scissor{{0, 0}, image.extent};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipeline_layout, 0, 1, &frame.set,
-                          0, nullptr);
-
-  const VkFormat color_format = t.color_format(), depth_format = t.depth_format();
-  int bound_variant = -1;
-  for (std::size_t k = 0; k < r.order.size();) {
-    const Scene::Instance& first = instances[r.order[k]];
-    std::size_t end = k + 1;
-    while (end < r.order.size() && instances[r.order[end]].mesh == first.mesh &&
-           instances[r.order[end]].material == first.material &&
-           variant_of(instances[r.order[end]]) == variant_of(first)) {
-      ++end;
-    }
-    const int variant = variant_of(first);
-    if (variant != bound_variant) {
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                        r.pipeline_for(color_format, depth_format, variant, light_types));
-      bound_variant = variant;
-    }
-    const GpuMesh& mesh = r.meshes[first.mesh.index];
-    const GpuMaterial& material = r.materials[first.material.index];
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, r.pipeline_layout, 1, 1,
-                            &material.set, 0, nullptr);
-    vkCmdPushConstants(cmd, r.pipeline_layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                       sizeof(detail::MaterialConstants), &material.constants);
-    const VkBuffer buffers[6] = {mesh.buffer.buffer, mesh.buffer.buffer, mesh.buffer.buffer,
-                                 mesh.buffer.buffer, mesh.buffer.buffer, mesh.buffer.buffer};
-    const VkDeviceSize offsets[6] = {mesh.positions, mesh.normals, mesh.uvs,
-                                     mesh.colors,    mesh.joints,  mesh.weights};
-    vkCmdBindVertexBuffers(cmd, 0, (variant & kVariantSkinned) ? 6 : 4, buffers, offsets);
-    vkCmdBindIndexBuffer(cmd, mesh.buffer.buffer, mesh.indices, VK_INDEX_TYPE_UINT32);
-    const auto count = std::uint32_t(end - k);
-    vkCmdDrawIndexed(cmd, mesh.index_count, count, 0, 0, std::uint32_t(k));
-    ++stats_.draw_calls;
-    stats_.instances += count;
-    stats_.triangles += std::uint64_t(mesh.index_count / 3) * count;
-    k = end;
-  }
-  if (!lines.empty()) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                      r.pipeline_for(color_format, depth_format, kVariantLines, 0));
-    const VkDeviceSize zero = 0;
-    vkCmdBindVertexBuffers(cmd, 0, 1, &frame.lines.buffer, &zero);
-    vkCmdDraw(cmd, std::uint32_t(lines.size()), 1, 0, 0);
-    ++stats_.draw_calls;
-    stats_.lines = std::uint32_t(lines.size() / 2);
-  }
+  const std::uint32_t light_types = r.upload_frame_data(frame, scene);
+  r.sort_instances(frame, scene.instances());
+  VkCommandBuffer cmd = r.begin_commands(frame);
+  r.begin_main_pass(cmd, frame, image, scene.clear_color);
+  r.draw_geometry(cmd, scene.instances(), t, light_types, stats_);
+  r.draw_lines(cmd, frame, scene.line_vertices().size(), t, stats_);
   r.d.cmd_end_rendering(cmd);
   if (overlay) overlay->impl().record(cmd, image, t);
-  detail::transition(cmd, image.color, VK_IMAGE_ASPECT_COLOR_BIT,
-                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, t.final_layout(),
-                     VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
-                     VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, t.final_stage(), t.final_access());
-  SKITTER_VK_CHECK(vkEndCommandBuffer(cmd));
-
-  VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-  const VkPipelineStageFlags wait_stage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
-  if (image.wait_semaphore) {
-    submit.waitSemaphoreCount = 1;
-    submit.pWaitSemaphores = &image.wait_semaphore;
-    submit.pWaitDstStageMask = &wait_stage;
-  }
-  submit.commandBufferCount = 1;
-  submit.pCommandBuffers = &cmd;
-  if (image.signal_semaphore) {
-    submit.signalSemaphoreCount = 1;
-    submit.pSignalSemaphores = &image.signal_semaphore;
-  }
-  SKITTER_VK_CHECK(vkQueueSubmit(r.d.queue, 1, &submit, frame.fence));
+  r.submit(cmd, frame, image, t);
   t.present(image);
   r.frame_index = (r.frame_index + 1) % kFramesInFlight;
   stats_.drawn = true;
@@ -770,20 +810,15 @@ SkinningCapture Renderer::capture_skinning(MeshHandle handle,
     VkDescriptorSet set = VK_NULL_HANDLE;
     SKITTER_VK_CHECK(vkAllocateDescriptorSets(r.d.device, &alloc, &set));
     const VkDeviceSize n = mesh.vertex_count;
-    const VkDescriptorBufferInfo infos[6] = {
-        {joints.buffer, 0, VK_WHOLE_SIZE},          {mesh.buffer.buffer, mesh.positions, n * 12},
-        {mesh.buffer.buffer, mesh.normals, n * 12}, {mesh.buffer.buffer, mesh.joints, n * 8},
-        {mesh.buffer.buffer, mesh.weights, n * 16}, {output.buffer, 0, VK_WHOLE_SIZE}};
-    VkWriteDescriptorSet writes[6]{};
-    for (std::uint32_t i = 0; i < 6; ++i) {
-      writes[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-      writes[i].dstSet = set;
-      writes[i].dstBinding = i;
-      writes[i].descriptorCount = 1;
-      writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-      writes[i].pBufferInfo = &infos[i];
-    }
-    vkUpdateDescriptorSets(r.d.device, 6, writes, 0, nullptr);
+    constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    detail::DescriptorWriter()
+        .buffer(0, kStorage, joints.buffer)
+        .buffer(1, kStorage, mesh.buffer.buffer, mesh.positions, n * 12)
+        .buffer(2, kStorage, mesh.buffer.buffer, mesh.normals, n * 12)
+        .buffer(3, kStorage, mesh.buffer.buffer, mesh.joints, n * 8)
+        .buffer(4, kStorage, mesh.buffer.buffer, mesh.weights, n * 16)
+        .buffer(5, kStorage, output.buffer)
+        .update(r.d.device, set);
     r.d.submit_and_wait([&](VkCommandBuffer cmd) {
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, r.capture_pipeline);
       vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, r.capture_pipeline_layout, 0, 1,
