@@ -1,6 +1,8 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 #include "include/frame.glsl"
+#include "include/lighting.glsl"
+#include "include/mesh_vertex.glsl"
 
 layout(std430, set = 0, binding = 2) readonly buffer JointRows {
   vec4 joint_rows[];  // three rows per joint matrix
@@ -15,18 +17,9 @@ layout(location = 3) in vec4 in_color;
 layout(location = 4) in uvec4 in_joints;
 layout(location = 5) in vec4 in_weights;
 
-layout(location = 0) out vec3 out_world_position;
-layout(location = 1) out vec3 out_world_normal;
-layout(location = 2) out vec2 out_uv;
-layout(location = 3) out vec4 out_color;
-
 void main() {
   Instance instance = instances[gl_InstanceIndex];
   mat4 skin = skin_matrix(in_joints, in_weights, instance.joint_offset.x);
-  vec4 world = instance.model * (skin * vec4(in_position, 1.0));
-  out_world_position = world.xyz;
-  out_world_normal = mat3(instance.normal_matrix) * skin_normal(skin, in_normal);
-  out_uv = in_uv;
-  out_color = in_color;
-  gl_Position = frame.projection * frame.view * world;
+  emit_vertex(instance.model * (skin * vec4(in_position, 1.0)),
+              mat3(instance.normal_matrix) * skin_normal(skin, in_normal), in_uv, in_color);
 }

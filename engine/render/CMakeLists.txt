@@ -83,6 +83,7 @@ skitter_add_module(render
     src/pipeline_builder.cpp
     src/renderer.cpp
     src/scene.cpp
+    src/shadow_fit.cpp
     src/shader_library.cpp
     src/vk_check.cpp
     src/window.cpp

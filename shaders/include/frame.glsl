@@ -20,6 +20,8 @@ layout(std140, set = 0, binding = 0) uniform FrameUniforms {
   vec4 ambient;          // rgb: A
   vec4 fog_color;        // rgb; a: 1 when fog is on
   vec4 fog_range;        // x: start distance, y: end distance
+  mat4 shadow_view_projection;  // world -> the sun's shadow map clip space (xy -1..1, depth 0..1)
+  vec4 shadow_params;  // x: 1 when this frame has a shadow map; y: its texel in metres; z: in uv
   Light lights[kMaxLights];  // how many and of which types: mesh.frag's kLightTypes
 } frame;
 

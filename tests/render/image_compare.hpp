@@ -7,10 +7,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+
+#include <glm/vec3.hpp>
 
 #include "skitter/render/image.hpp"
 
@@ -65,6 +68,22 @@ inline RgbaImage difference_image(const RgbaImage& actual, const RgbaImage& expe
     }
   }
   return out;
+}
+
+// Pixel (i, j)'s colour channels against `expected` (linear 0..1, clamped), within `tolerance`
+// of 255.
+inline ::testing::AssertionResult pixel_near(const RgbaImage& image, int i, int j,
+                                             const glm::vec3& expected, float tolerance = 2.0f) {
+  const glm::u8vec4 p = image.at(i, j);
+  for (int c = 0; c < 3; ++c) {
+    const float want = std::clamp(expected[c], 0.0f, 1.0f) * 255.0f;
+    if (std::abs(float(p[c]) - want) > tolerance) {
+      return ::testing::AssertionFailure()
+             << "pixel (" << i << ", " << j << ") channel " << c << " = " << int(p[c])
+             << ", expected " << want << " (+-" << tolerance << ")";
+    }
+  }
+  return ::testing::AssertionSuccess();
 }
 
 struct GoldenTolerance {

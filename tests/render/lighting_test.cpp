@@ -28,26 +28,13 @@ namespace skitter::render {
 namespace {
 
 using testing::kPi;
+using testing::pixel_near;
 using testing::RenderTest;
 
 constexpr std::uint32_t kSize = 128;
 
 glm::vec3 world_at_pixel(int i, int j) {
   return {-1.0f + (float(i) + 0.5f) * 2.0f / kSize, 0.0f, -1.0f + (float(j) + 0.5f) * 2.0f / kSize};
-}
-
-::testing::AssertionResult pixel_near(const RgbaImage& image, int i, int j, glm::vec3 expected,
-                                      float tolerance = 2.0f) {
-  const glm::u8vec4 p = image.at(i, j);
-  for (int c = 0; c < 3; ++c) {
-    const float want = glm::clamp(expected[c], 0.0f, 1.0f) * 255.0f;
-    if (std::abs(float(p[c]) - want) > tolerance) {
-      return ::testing::AssertionFailure()
-             << "pixel (" << i << ", " << j << ") channel " << c << " = " << int(p[c])
-             << ", expected " << want << " (+-" << tolerance << ")";
-    }
-  }
-  return ::testing::AssertionSuccess();
 }
 
 // The diffuse light C_i * max(N.L_i, 0) that reaches the plane point q (N = +Y), by the thesis's
@@ -238,7 +225,8 @@ TEST_F(LightingTest, NormalsStayPerpendicularUnderNonUniformScale) {
   ASSERT_TRUE(pixel_near(image, 20, 100, expected));
 }
 
-// Golden images: a sphere resting on a plane, seen from above at an angle, one light type each.
+// Golden images: a sphere resting on a plane, seen from above at an angle, one light type each,
+// without shadows (shadow_test.cpp has them).
 class LightingGoldenTest : public RenderTest {
  protected:
   void SetUp() override {
@@ -255,6 +243,7 @@ class LightingGoldenTest : public RenderTest {
     scene.camera = Camera::perspective({0, 3, 4}, {0, 0.3f, 0}, {0, 1, 0}, 0.9f, 1.0f, 0.1f, 30.0f);
     scene.ambient = glm::vec3(0.08f);
     scene.clear_color = {0.05f, 0.05f, 0.1f, 1.0f};
+    scene.shadows.enabled = false;
     scene.add_instance(plane, renderer->create_material(ground), glm::mat4(1.0f));
     ball_material = renderer->create_material(ball);
     scene.add_instance(sphere, ball_material, glm::translate(glm::mat4(1.0f), {0, 0.5f, 0}));

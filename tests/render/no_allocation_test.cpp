@@ -52,6 +52,7 @@ TEST(RenderNoAllocation, WarmedUpFramesAllocateNothing) {
     const long before = skitter::testing::allocation_count();
     for (int n = 0; n < 20; ++n) frame(n);
     EXPECT_EQ(skitter::testing::allocation_count() - before, 0);
+    EXPECT_EQ(renderer.last_frame_stats().shadow_casters, 40u);  // the shadow pass ran too
   }
   EXPECT_EQ(counter.errors(), 0u);
   EXPECT_EQ(counter.warnings(), 0u);

@@ -49,6 +49,29 @@ inline MeshData make_sphere(float radius, int rings = 16, int segments = 32) {
   return m;
 }
 
+// An axis-aligned box with the given half extents around the origin: 6 faces of 4 vertices with
+// the face normal, counter-clockwise seen from outside.
+inline MeshData make_box(glm::vec3 half) {
+  MeshData m;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (float sign : {-1.0f, 1.0f}) {
+      glm::vec3 n(0.0f);
+      n[axis] = sign;
+      // u, v span the face so that u x v = n.
+      glm::vec3 u(0.0f), v(0.0f);
+      u[(axis + 1) % 3] = 1.0f;
+      v[(axis + 2) % 3] = sign;
+      const auto base = std::uint32_t(m.positions.size());
+      for (glm::vec2 c : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
+        m.positions.push_back(half * (n + c.x * u + c.y * v));
+        m.normals.push_back(n);
+      }
+      m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+    }
+  }
+  return m;
+}
+
 // A beam from x = 0 to x = 2 with a square cross-section of side 0.4, in `segments` slices, skinned
 // to joint 0 (bone from 0 to 1) and joint `second_joint` (from 1 to 2): weight of the second joint
 // ramps linearly from 0 at x = 0.75 to 1 at x = 1.25.

@@ -27,11 +27,14 @@ struct FrameUniforms {
   glm::vec4 ambient;
   glm::vec4 fog_color;
   glm::vec4 fog_range;
+  glm::mat4 shadow_view_projection;
+  glm::vec4 shadow_params;  // x: shadow map drawn this frame; y: texel in metres; z: texel in uv
   GpuLight lights[kMaxLights];  // how many and of which types: the shader's kLightTypes
 };
 static_assert(offsetof(FrameUniforms, camera_position) == 128);
-static_assert(offsetof(FrameUniforms, lights) == 192);
-static_assert(sizeof(FrameUniforms) == 192 + 64 * kMaxLights);
+static_assert(offsetof(FrameUniforms, shadow_view_projection) == 192);
+static_assert(offsetof(FrameUniforms, lights) == 272);
+static_assert(sizeof(FrameUniforms) == 272 + 64 * kMaxLights);
 
 struct GpuInstance {
   glm::mat4 model;

@@ -28,14 +28,16 @@ VkPipeline PipelineBuilder::build(VkDevice device) const {
   stages[1] = stages[0];
   stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
   stages[1].module = fragment;
-  std::vector<VkSpecializationMapEntry> entries(fragment_constants.size());
+  std::vector<VkSpecializationMapEntry> entries(constants.size());
   for (std::uint32_t i = 0; i < entries.size(); ++i) {
     entries[i] = {i, std::uint32_t(i * sizeof(std::uint32_t)), sizeof(std::uint32_t)};
   }
   VkSpecializationInfo specialization{std::uint32_t(entries.size()), entries.data(),
-                                      fragment_constants.size() * sizeof(std::uint32_t),
-                                      fragment_constants.data()};
-  if (!entries.empty()) stages[1].pSpecializationInfo = &specialization;
+                                      constants.size() * sizeof(std::uint32_t), constants.data()};
+  if (!entries.empty()) {
+    stages[0].pSpecializationInfo = &specialization;
+    stages[1].pSpecializationInfo = &specialization;
+  }
 
   VkPipelineVertexInputStateCreateInfo vertex_input{
       VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
@@ -57,6 +59,11 @@ VkPipeline PipelineBuilder::build(VkDevice device) const {
   // Vulkan's downward framebuffer y, and Vulkan's facing formula accounts for that.
   raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   raster.lineWidth = 1.0f;
+  if (depth_bias_constant != 0.0f || depth_bias_slope != 0.0f) {
+    raster.depthBiasEnable = VK_TRUE;
+    raster.depthBiasConstantFactor = depth_bias_constant;
+    raster.depthBiasSlopeFactor = depth_bias_slope;
+  }
   VkPipelineMultisampleStateCreateInfo multisample{
       VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
   multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
@@ -70,21 +77,22 @@ VkPipeline PipelineBuilder::build(VkDevice device) const {
                                     VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
   VkPipelineColorBlendStateCreateInfo blend{
       VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  blend.attachmentCount = 1;
+  const bool has_color = color_format != VK_FORMAT_UNDEFINED;
+  blend.attachmentCount = has_color ? 1 : 0;
   blend.pAttachments = &blend_attachment;
   const VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
   VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
   dynamic.dynamicStateCount = 2;
   dynamic.pDynamicStates = dynamic_states;
   VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-  rendering.colorAttachmentCount = 1;
+  rendering.colorAttachmentCount = has_color ? 1 : 0;
   rendering.pColorAttachmentFormats = &color_format;
   rendering.depthAttachmentFormat = depth_format;
   if (depth_format == VK_FORMAT_D24_UNORM_S8_UINT) rendering.stencilAttachmentFormat = depth_format;
 
   VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
   info.pNext = &rendering;
-  info.stageCount = 2;
+  info.stageCount = fragment ? 2 : 1;
   info.pStages = stages;
   info.pVertexInputState = &vertex_input;
   info.pInputAssemblyState = &assembly;

@@ -1,5 +1,6 @@
 #pragma once
-// Graphics pipelines for dynamic rendering: one colour attachment and a depth attachment.
+// Graphics pipelines for dynamic rendering: one colour attachment and a depth attachment, or a
+// depth attachment alone (no fragment shader, colour format VK_FORMAT_UNDEFINED: a shadow pass).
 
 #include <vulkan/vulkan.h>
 
@@ -13,17 +14,20 @@ VkShaderModule create_shader_module(VkDevice device, std::span<const std::uint32
 
 struct PipelineBuilder {
   VkShaderModule vertex = VK_NULL_HANDLE;
-  VkShaderModule fragment = VK_NULL_HANDLE;
+  VkShaderModule fragment = VK_NULL_HANDLE;  // none: depth only
   std::vector<VkVertexInputBindingDescription> bindings;
   std::vector<VkVertexInputAttributeDescription> attributes;
   VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   VkCullModeFlags cull = VK_CULL_MODE_BACK_BIT;
   bool depth_write = true;
+  // Rasteriser depth bias (both zero: off); the slope factor scales with the depth slope.
+  float depth_bias_constant = 0.0f;
+  float depth_bias_slope = 0.0f;
   VkFormat color_format = VK_FORMAT_UNDEFINED;
   VkFormat depth_format = VK_FORMAT_UNDEFINED;
   VkPipelineLayout layout = VK_NULL_HANDLE;
-  // Specialisation constants of the fragment stage: constant_id i takes fragment_constants[i].
-  std::vector<std::uint32_t> fragment_constants;
+  // Specialisation constants of every stage: constant_id i takes constants[i].
+  std::vector<std::uint32_t> constants;
 
   // Adds a binding of one attribute (de-interleaved vertex buffers).
   void add_attribute(std::uint32_t location, VkFormat format, std::uint32_t stride);

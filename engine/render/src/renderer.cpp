@@ -23,6 +23,7 @@
 #include "imgui_layer_impl.hpp"
 #include "pipeline_builder.hpp"
 #include "shader_library.hpp"
+#include "shadow_fit.hpp"
 #include "skitter/render/device.hpp"
 #include "skitter/render/error.hpp"
 #include "vk_check.hpp"
@@ -44,6 +45,8 @@ struct GpuMesh {
   std::uint32_t index_count = 0;
   std::uint32_t joint_count = 0;  // max joint index + 1; 0 for a static mesh
   bool skinned = false;
+  detail::Box3 bounds;                     // of the positions, in model space
+  std::vector<detail::Box3> joint_bounds;  // per joint: the bind-pose vertices it moves
 };
 
 struct GpuMaterial {
@@ -52,6 +55,8 @@ struct GpuMaterial {
   bool double_sided = false;
   bool textured = false;  // false: the white texture is bound and the shader skips the fetch
   bool specular = false;  // false: a zero specular colour, the shader leaves the term out
+  bool gouraud = false;
+  bool casts_shadows = true;
 };
 
 // Pipeline variants, a bit set: one mesh pipeline per combination, plus the line pipeline.
@@ -60,6 +65,15 @@ constexpr int kVariantSkinned = 2;
 constexpr int kVariantTextured = 4;
 constexpr int kVariantSpecular = 8;
 constexpr int kVariantLines = 16;
+constexpr int kVariantGouraud = 32;
+constexpr int kVariantShadowPass = 64;  // depth only into the shadow map, with kVariantSkinned
+
+// The shader's light configuration: kLightTypes and kShadowSlot (shaders/include/lighting.glsl).
+struct LightConfig {
+  std::uint32_t types = 0;  // 2 bits per slot, type + 1
+  int shadow_slot = -1;     // the shadowed light's slot, -1 for none
+  bool operator==(const LightConfig&) const = default;
+};
 
 struct FrameResources {
   VkCommandBuffer cmd = VK_NULL_HANDLE;
@@ -74,10 +88,13 @@ struct FrameResources {
 struct PipelineKey {
   VkFormat color;
   VkFormat depth;
-  int variant;                // kVariant* bits
-  std::uint32_t light_types;  // the mesh fragment shader's kLightTypes (0 for lines)
+  int variant;         // kVariant* bits
+  LightConfig lights;  // default for lines and the shadow pass
   VkPipeline pipeline;
 };
+
+constexpr VkShaderStageFlags kMaterialStages =
+    VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
 
 constexpr VkDeviceSize kStorageAlignment = 256;  // >= minStorageBufferOffsetAlignment everywhere
 
@@ -126,6 +143,10 @@ struct Renderer::Impl {
   static constexpr std::uint32_t kMaterialsPerPool = 64;
   std::array<VkSampler, 3> samplers{};  // indexed by TextureFilter
   VkCommandPool frame_command_pool = VK_NULL_HANDLE;
+  // One shadow map for every frame in flight: each frame's pass waits for the previous frame's
+  // reads (a barrier), and outside the pass it is always SHADER_READ_ONLY_OPTIMAL.
+  GpuImage shadow_map;
+  VkSampler shadow_sampler = VK_NULL_HANDLE;
 
   std::vector<GpuMesh> meshes;
   std::vector<GpuImage> textures;
@@ -150,6 +171,7 @@ struct Renderer::Impl {
       if (f.fence) vkDestroyFence(d.device, f.fence, nullptr);
     }
     for (PipelineKey& p : pipelines) vkDestroyPipeline(d.device, p.pipeline, nullptr);
+    shadow_map.destroy(d.device);
     for (auto it = textures.rbegin(); it != textures.rend(); ++it) it->destroy(d.device);
     for (auto it = meshes.rbegin(); it != meshes.rend(); ++it) it->buffer.destroy(d.device);
     for (auto it = material_pools.rbegin(); it != material_pools.rend(); ++it) {
@@ -165,15 +187,17 @@ struct Renderer::Impl {
   }
 
   void create_layouts() {
-    VkDescriptorSetLayoutBinding frame_bindings[3]{};
+    VkDescriptorSetLayoutBinding frame_bindings[4]{};
     frame_bindings[0] = {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
                          VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
     frame_bindings[1] = {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT,
                          nullptr};
     frame_bindings[2] = {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT,
                          nullptr};
+    frame_bindings[3] = {3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+                         VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
     VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    info.bindingCount = 3;
+    info.bindingCount = 4;
     info.pBindings = frame_bindings;
     SKITTER_VK_CHECK(vkCreateDescriptorSetLayout(d.device, &info, nullptr, &frame_layout));
     keep(frame_layout, vkDestroyDescriptorSetLayout);
@@ -196,7 +220,8 @@ struct Renderer::Impl {
     keep(capture_layout, vkDestroyDescriptorSetLayout);
 
     const VkDescriptorSetLayout sets[2] = {frame_layout, material_layout};
-    VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(detail::MaterialConstants)};
+    // The vertex stage reads the material too: Gouraud's specular term.
+    VkPushConstantRange push{kMaterialStages, 0, sizeof(detail::MaterialConstants)};
     VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     layout_info.setLayoutCount = 2;
     layout_info.pSetLayouts = sets;
@@ -252,12 +277,62 @@ struct Renderer::Impl {
     }
   }
 
+  // The shadow map (D32_SFLOAT, or D16_UNORM where that cannot be sampled), cleared to the far
+  // end and left readable, and its comparison sampler: bilinear filtering of the comparisons
+  // where the format allows it, a white border (lit) outside the map.
+  void create_shadow_map() {
+    VkFormat format = VK_FORMAT_D16_UNORM;
+    bool linear = false;
+    for (VkFormat candidate : {VK_FORMAT_D32_SFLOAT, VK_FORMAT_D16_UNORM}) {
+      VkFormatProperties props;
+      vkGetPhysicalDeviceFormatProperties(d.physical, candidate, &props);
+      const VkFormatFeatureFlags need =
+          VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT;
+      if ((props.optimalTilingFeatures & need) == need) {
+        format = candidate;
+        linear = props.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
+        break;
+      }
+    }
+    shadow_map = GpuImage::create(d, format, {detail::kShadowMapSize, detail::kShadowMapSize},
+                                  VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT |
+                                      VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                  VK_IMAGE_ASPECT_DEPTH_BIT);
+    d.submit_and_wait([&](VkCommandBuffer cmd) {
+      detail::transition(cmd, shadow_map.image, VK_IMAGE_ASPECT_DEPTH_BIT,
+                         VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                         VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                         VK_ACCESS_TRANSFER_WRITE_BIT);
+      const VkClearDepthStencilValue far{1.0f, 0};
+      const VkImageSubresourceRange range{VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
+      vkCmdClearDepthStencilImage(cmd, shadow_map.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &far,
+                                  1, &range);
+      detail::transition(cmd, shadow_map.image, VK_IMAGE_ASPECT_DEPTH_BIT,
+                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                         VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
+                         VK_ACCESS_SHADER_READ_BIT);
+    });
+    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    info.magFilter = info.minFilter = linear ? VK_FILTER_LINEAR : VK_FILTER_NEAREST;
+    info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+    info.addressModeU = info.addressModeV = info.addressModeW =
+        VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
+    info.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE;
+    info.compareEnable = VK_TRUE;
+    info.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;  // lit where the point is not behind the map
+    info.maxLod = 0.0f;
+    SKITTER_VK_CHECK(vkCreateSampler(d.device, &info, nullptr, &shadow_sampler));
+    keep(shadow_sampler, vkDestroySampler);
+  }
+
   void create_frames() {
-    VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight},
-                                     {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * kFramesInFlight}};
+    VkDescriptorPoolSize sizes[3] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight},
+                                     {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * kFramesInFlight},
+                                     {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFramesInFlight}};
     VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     pool_info.maxSets = kFramesInFlight;
-    pool_info.poolSizeCount = 2;
+    pool_info.poolSizeCount = 3;
     pool_info.pPoolSizes = sizes;
     SKITTER_VK_CHECK(vkCreateDescriptorPool(d.device, &pool_info, nullptr, &frame_pool));
     keep(frame_pool, vkDestroyDescriptorPool);
@@ -300,6 +375,8 @@ struct Renderer::Impl {
         .buffer(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, f.uniforms.buffer)
         .buffer(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, f.instances.buffer)
         .buffer(2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, f.joints.buffer)
+        .image(3, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, shadow_sampler, shadow_map.view,
+               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL)
         .update(d.device, f.set);
   }
 
@@ -313,10 +390,9 @@ struct Renderer::Impl {
     return true;
   }
 
-  VkPipeline pipeline_for(VkFormat color, VkFormat depth, int variant, std::uint32_t light_types) {
+  VkPipeline pipeline_for(VkFormat color, VkFormat depth, int variant, LightConfig lights = {}) {
     for (const PipelineKey& p : pipelines) {
-      if (p.color == color && p.depth == depth && p.variant == variant &&
-          p.light_types == light_types) {
+      if (p.color == color && p.depth == depth && p.variant == variant && p.lights == lights) {
         return p.pipeline;
       }
     }
@@ -324,6 +400,7 @@ struct Renderer::Impl {
     builder.color_format = color;
     builder.depth_format = depth;
     builder.layout = pipeline_layout;
+    const bool skinned = (variant & kVariantSkinned) != 0;
     if (variant == kVariantLines) {
       builder.vertex = modules[3];
       builder.fragment = modules[4];
@@ -335,12 +412,27 @@ struct Renderer::Impl {
       builder.attributes.push_back({0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0});
       builder.attributes.push_back({1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 16});
     } else {
-      const bool skinned = (variant & kVariantSkinned) != 0;
       builder.vertex = modules[skinned ? 1 : 0];
-      builder.fragment = modules[2];
-      builder.fragment_constants = {light_types, (variant & kVariantTextured) ? 1u : 0u,
-                                    (variant & kVariantSpecular) ? 1u : 0u};
-      builder.cull = (variant & kVariantDoubleSided) ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
+      const bool shadow_pass = (variant & kVariantShadowPass) != 0;
+      // Constant ids of shaders/include/lighting.glsl, the same list for both stages.
+      builder.constants = {lights.types,
+                           (variant & kVariantTextured) ? 1u : 0u,
+                           (variant & kVariantSpecular) ? 1u : 0u,
+                           std::uint32_t(lights.shadow_slot),
+                           (variant & kVariantGouraud) ? 1u : 0u,
+                           shadow_pass ? 1u : 0u,
+                           (variant & kVariantDoubleSided) ? 1u : 0u};
+      if (shadow_pass) {
+        // Depth only. Both faces cast (open meshes too); the slope-scaled bias keeps surfaces lit
+        // at grazing sun angles, the receiver's normal offset (shaders/include/shadow.glsl) does
+        // the rest, so the constant part stays small and shadows stay attached to their casters.
+        builder.cull = VK_CULL_MODE_NONE;
+        builder.depth_bias_constant = 1.0f;
+        builder.depth_bias_slope = 1.5f;
+      } else {
+        builder.fragment = modules[2];
+        builder.cull = (variant & kVariantDoubleSided) ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
+      }
       builder.add_attribute(0, VK_FORMAT_R32G32B32_SFLOAT, 12);
       builder.add_attribute(1, VK_FORMAT_R32G32B32_SFLOAT, 12);
       builder.add_attribute(2, VK_FORMAT_R32G32_SFLOAT, 8);
@@ -351,7 +443,7 @@ struct Renderer::Impl {
       }
     }
     const VkPipeline pipeline = builder.build(d.device);
-    pipelines.push_back({color, depth, variant, light_types, pipeline});
+    pipelines.push_back({color, depth, variant, lights, pipeline});
     return pipeline;
   }
 
@@ -396,6 +488,9 @@ struct Renderer::Impl {
         ambient.b < 0) {
       throw Error("Renderer::draw: ambient must be finite and non-negative");
     }
+    if (!(std::isfinite(scene.shadows.distance) && scene.shadows.distance > 0.0f)) {
+      throw Error("Renderer::draw: shadows.distance must be finite and > 0");
+    }
     const glm::vec4 clear = scene.clear_color;
     if (!std::isfinite(clear.r + clear.g + clear.b + clear.a)) {
       throw Error("Renderer::draw: clear colour must be finite");
@@ -422,8 +517,8 @@ struct Renderer::Impl {
   }
 
   // Grows this frame's buffers to the scene (only when too small) and fills uniforms, joint rows
-  // and line vertices. Returns the shader's kLightTypes for the scene's lights.
-  std::uint32_t upload_frame_data(FrameResources& frame, const Scene& scene) {
+  // and line vertices. Returns the shaders' light configuration for the scene's lights.
+  LightConfig upload_frame_data(FrameResources& frame, const Scene& scene) {
     const auto instances = scene.instances();
     const auto joints = scene.joint_matrices();
     const auto lines = scene.line_vertices();
@@ -445,24 +540,75 @@ struct Renderer::Impl {
     uniforms->fog_color = glm::vec4(scene.fog.color, scene.fog.enabled ? 1.0f : 0.0f);
     uniforms->fog_range = glm::vec4(scene.fog.start, scene.fog.end, 0.0f, 0.0f);
     const auto lights = scene.lights();
-    std::uint32_t light_types = 0;  // shaders/mesh.frag's kLightTypes: 2 bits per slot, type + 1
+    LightConfig config;
     for (std::size_t i = 0; i < lights.size(); ++i) {
       const Scene::Light& l = lights[i];
-      light_types |= (std::uint32_t(l.type) + 1u) << (2 * i);
+      config.types |= (std::uint32_t(l.type) + 1u) << (2 * i);
+      if (scene.shadows.enabled && config.shadow_slot < 0 &&
+          l.type == Scene::LightType::kDirectional) {
+        config.shadow_slot = int(i);  // the sun
+      }
       uniforms->lights[i] = {
           glm::vec4(l.position, 0.0f), glm::vec4(l.direction, l.exponent), glm::vec4(l.color, 0.0f),
           glm::vec4(l.attenuation.constant, l.attenuation.linear, l.attenuation.quadratic, 0.0f)};
     }
     write_joint_rows(joints, frame.joints.mapped);
     if (!lines.empty()) std::memcpy(frame.lines.mapped, lines.data(), lines.size_bytes());
-    return light_types;
+    return config;
+  }
+
+  // The sun's shadow map over the casters in view (shadow_fit.hpp), into the frame's uniforms.
+  // Returns whether there is anything to draw into it.
+  bool fit_shadows(FrameResources& frame, const Scene& scene, LightConfig lights) {
+    auto* uniforms = static_cast<detail::FrameUniforms*>(frame.uniforms.mapped);
+    uniforms->shadow_params = glm::vec4(0.0f);
+    if (lights.shadow_slot < 0) return false;
+    const glm::vec3 direction = scene.lights()[std::size_t(lights.shadow_slot)].direction;
+    const glm::mat4 rotation = detail::light_rotation(direction);
+    const auto joints = scene.joint_matrices();
+    // Casters in light space; every instance (all receive) in world space.
+    detail::Box3 casters, world;
+    auto add_instance = [&](detail::Box3& box, const Scene::Instance& instance,
+                            const glm::mat4& to_box) {
+      const GpuMesh& mesh = meshes[instance.mesh.index];
+      if (instance.joint_count == 0) {
+        box.add_transformed(mesh.bounds, to_box * instance.model);
+        return;
+      }
+      for (std::uint32_t j = 0; j < mesh.joint_count; ++j) {
+        box.add_transformed(mesh.joint_bounds[j],
+                            to_box * instance.model * joints[instance.joint_offset + j]);
+      }
+    };
+    for (const Scene::Instance& instance : scene.instances()) {
+      add_instance(world, instance, glm::mat4(1.0f));
+      if (materials[instance.material.index].casts_shadows) {
+        add_instance(casters, instance, rotation);
+      }
+    }
+    // What receives: the instances' world box cut to the view's (the view volume alone reaches
+    // far below the ground and would spread the map over nothing).
+    const detail::Box3 view =
+        detail::frustum_bounds(glm::mat4(1.0f), scene.camera, scene.shadows.distance);
+    const detail::Box3 receivers_world = detail::intersect(world, view);
+    if (receivers_world.empty()) return false;
+    detail::Box3 receivers;
+    receivers.add_transformed(receivers_world, rotation);
+    const detail::ShadowFit fit =
+        detail::fit_shadow_map(rotation, casters, receivers, detail::kShadowMapSize);
+    if (!fit.valid) return false;
+    uniforms->shadow_view_projection = fit.view_projection;
+    uniforms->shadow_params =
+        glm::vec4(1.0f, fit.texel_metres, 1.0f / float(detail::kShadowMapSize), 0.0f);
+    return true;
   }
 
   int variant_of(const Scene::Instance& instance) const {
     const GpuMaterial& material = materials[instance.material.index];
     return (instance.joint_count > 0 ? kVariantSkinned : 0) |
            (material.double_sided ? kVariantDoubleSided : 0) |
-           (material.textured ? kVariantTextured : 0) | (material.specular ? kVariantSpecular : 0);
+           (material.textured ? kVariantTextured : 0) | (material.specular ? kVariantSpecular : 0) |
+           (material.gouraud ? kVariantGouraud : 0);
   }
 
   // Instances sorted by (pipeline variant, mesh, material) into `order`, and written in that order
@@ -558,12 +704,10 @@ struct Renderer::Impl {
     vkCmdBindIndexBuffer(cmd, b, mesh.indices, VK_INDEX_TYPE_UINT32);
   }
 
-  // One instanced draw per run of equal (variant, mesh, material) in `order`.
-  void draw_geometry(VkCommandBuffer cmd, std::span<const Scene::Instance> instances,
-                     const detail::TargetImpl& target, std::uint32_t light_types,
-                     FrameStats& stats) {
-    const VkFormat color_format = target.color_format(), depth_format = target.depth_format();
-    int bound_variant = -1;
+  // Calls draw(first, count, variant) for each run of equal (variant, mesh, material) in `order`:
+  // instances [first, first + count) of the frame's instance buffer.
+  template <class Draw>
+  void for_each_run(std::span<const Scene::Instance> instances, Draw&& draw) const {
     for (std::size_t k = 0; k < order.size();) {
       const Scene::Instance& first = instances[order[k]];
       const int variant = variant_of(first);
@@ -573,32 +717,95 @@ struct Renderer::Impl {
              variant_of(instances[order[end]]) == variant) {
         ++end;
       }
+      draw(first, std::uint32_t(k), std::uint32_t(end - k), variant);
+      k = end;
+    }
+  }
+
+  void bind_material(VkCommandBuffer cmd, const GpuMaterial& material) const {
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout, 1, 1,
+                            &material.set, 0, nullptr);
+    vkCmdPushConstants(cmd, pipeline_layout, kMaterialStages, 0, sizeof(detail::MaterialConstants),
+                       &material.constants);
+  }
+
+  // The casting instances into the shadow map from the sun (depth only), which then goes back to
+  // being read by the main pass's fragment shaders.
+  void draw_shadow_pass(VkCommandBuffer cmd, const FrameResources& frame,
+                        std::span<const Scene::Instance> instances, FrameStats& stats) {
+    // Old contents are cleared: UNDEFINED. The source stage waits for the previous frame's reads.
+    detail::transition(
+        cmd, shadow_map.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+        VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, 0,
+        VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
+        VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    depth.imageView = shadow_map.view;
+    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    depth.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, shadow_map.extent};
+    rendering.layerCount = 1;
+    rendering.pDepthAttachment = &depth;
+    d.cmd_begin_rendering(cmd, &rendering);
+    set_viewport(cmd, shadow_map.extent);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout, 0, 1, &frame.set,
+                            0, nullptr);
+    int bound = -1;
+    for_each_run(instances, [&](const Scene::Instance& first, std::uint32_t start,
+                                std::uint32_t count, int variant) {
+      const GpuMaterial& material = materials[first.material.index];
+      if (!material.casts_shadows) return;
+      const int shadow_variant = kVariantShadowPass | (variant & kVariantSkinned);
+      if (shadow_variant != bound) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                          pipeline_for(VK_FORMAT_UNDEFINED, shadow_map.format, shadow_variant));
+        bound = shadow_variant;
+      }
+      bind_material(cmd, material);
+      const GpuMesh& mesh = meshes[first.mesh.index];
+      bind_mesh(cmd, mesh, (variant & kVariantSkinned) != 0);
+      vkCmdDrawIndexed(cmd, mesh.index_count, count, 0, 0, start);
+      ++stats.shadow_draw_calls;
+      stats.shadow_casters += count;
+    });
+    d.cmd_end_rendering(cmd);
+    detail::transition(
+        cmd, shadow_map.image, VK_IMAGE_ASPECT_DEPTH_BIT,
+        VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+        VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+        VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
+  }
+
+  // One instanced draw per run of equal (variant, mesh, material).
+  void draw_geometry(VkCommandBuffer cmd, std::span<const Scene::Instance> instances,
+                     const detail::TargetImpl& target, LightConfig lights, FrameStats& stats) {
+    const VkFormat color_format = target.color_format(), depth_format = target.depth_format();
+    int bound_variant = -1;
+    for_each_run(instances, [&](const Scene::Instance& first, std::uint32_t start,
+                                std::uint32_t count, int variant) {
       if (variant != bound_variant) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                          pipeline_for(color_format, depth_format, variant, light_types));
+                          pipeline_for(color_format, depth_format, variant, lights));
         bound_variant = variant;
       }
       const GpuMesh& mesh = meshes[first.mesh.index];
-      const GpuMaterial& material = materials[first.material.index];
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout, 1, 1,
-                              &material.set, 0, nullptr);
-      vkCmdPushConstants(cmd, pipeline_layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                         sizeof(detail::MaterialConstants), &material.constants);
+      bind_material(cmd, materials[first.material.index]);
       bind_mesh(cmd, mesh, (variant & kVariantSkinned) != 0);
-      const auto count = std::uint32_t(end - k);
-      vkCmdDrawIndexed(cmd, mesh.index_count, count, 0, 0, std::uint32_t(k));
+      vkCmdDrawIndexed(cmd, mesh.index_count, count, 0, 0, start);
       ++stats.draw_calls;
       stats.instances += count;
       stats.triangles += std::uint64_t(mesh.index_count / 3) * count;
-      k = end;
-    }
+    });
   }
 
   void draw_lines(VkCommandBuffer cmd, const FrameResources& frame, std::size_t vertex_count,
                   const detail::TargetImpl& target, FrameStats& stats) {
     if (vertex_count == 0) return;
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                      pipeline_for(target.color_format(), target.depth_format(), kVariantLines, 0));
+                      pipeline_for(target.color_format(), target.depth_format(), kVariantLines));
     const VkDeviceSize zero = 0;
     vkCmdBindVertexBuffers(cmd, 0, 1, &frame.lines.buffer, &zero);
     vkCmdDraw(cmd, std::uint32_t(vertex_count), 1, 0, 0);
@@ -636,6 +843,7 @@ Renderer::Renderer(Device& device) : impl_(std::make_unique<Impl>(device.impl())
   impl_->create_layouts();
   impl_->create_shaders();
   impl_->create_samplers();
+  impl_->create_shadow_map();
   impl_->create_frames();
   TextureData white;
   white.width = white.height = 1;
@@ -694,7 +902,16 @@ MeshHandle Renderer::create_mesh(const MeshData& mesh) {
       gpu.joint_count = std::max<std::uint32_t>(
           gpu.joint_count, std::max(std::max(j.x, j.y), std::max(j.z, j.w)) + 1u);
     }
+    // A skinned vertex is a weighted mean of its joints' transforms of it, so it lies in the
+    // union of each weighted joint's transformed box of the vertices it moves.
+    gpu.joint_bounds.resize(gpu.joint_count);
+    for (std::size_t v = 0; v < n; ++v) {
+      for (int k = 0; k < 4; ++k) {
+        if (mesh.weights[v][k] > 0.0f) gpu.joint_bounds[mesh.joints[v][k]].add(mesh.positions[v]);
+      }
+    }
   }
+  for (const glm::vec3& p : mesh.positions) gpu.bounds.add(p);
   std::memcpy(&bytes[gpu.indices], indices->data(), indices->size() * 4);
   gpu.buffer = detail::create_buffer_with_data(r.d, bytes.data(), bytes.size(),
                                                VK_BUFFER_USAGE_VERTEX_BUFFER_BIT |
@@ -725,6 +942,8 @@ MaterialHandle Renderer::create_material(const MaterialDesc& material) {
   gpu.double_sided = material.double_sided;
   gpu.textured = material.base_color_texture.valid();
   gpu.specular = material.specular_color != glm::vec3(0.0f);
+  gpu.gouraud = material.shading == Shading::kGouraud;
+  gpu.casts_shadows = material.casts_shadows;
   gpu.set = r.allocate_material_set();
   detail::DescriptorWriter()
       .image(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, r.samplers[int(material.filter)],
@@ -753,11 +972,13 @@ bool Renderer::draw(FrameTarget& target, const Scene& scene, ImGuiLayer* overlay
   if (!t.acquire(r.frame_index, image)) return false;
   SKITTER_VK_CHECK(vkResetFences(r.d.device, 1, &frame.fence));
 
-  const std::uint32_t light_types = r.upload_frame_data(frame, scene);
+  const LightConfig lights = r.upload_frame_data(frame, scene);
+  const bool shadow_pass = r.fit_shadows(frame, scene, lights);
   r.sort_instances(frame, scene.instances());
   VkCommandBuffer cmd = r.begin_commands(frame);
+  if (shadow_pass) r.draw_shadow_pass(cmd, frame, scene.instances(), stats_);
   r.begin_main_pass(cmd, frame, image, scene.clear_color);
-  r.draw_geometry(cmd, scene.instances(), t, light_types, stats_);
+  r.draw_geometry(cmd, scene.instances(), t, lights, stats_);
   r.draw_lines(cmd, frame, scene.line_vertices().size(), t, stats_);
   r.d.cmd_end_rendering(cmd);
   if (overlay) overlay->impl().record(cmd, image, t);

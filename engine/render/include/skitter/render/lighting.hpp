@@ -1,8 +1,11 @@
 #pragma once
 // The light types of the thesis's model (section 1.3): ambient (a scene colour), directional,
 // point and spot, with attenuation 1 / (kc + kl*d + kq*d^2) and the spot factor max(-R.L, 0)^p.
-// The fragment shader computes, per pixel, with diffuse colour D and ambient A:
+// The shaders compute, per pixel (Phong) or per vertex (Gouraud, MaterialDesc::shading), with
+// diffuse colour D and ambient A:
 //   K = D*A + D * sum_i C_i * max(N.L_i, 0) + Ks * sum_i C_i * max(N.H_i, 0)^shininess  (N.L_i > 0)
+// where the sun's C_0 (the first directional light) is scaled per pixel by the fraction of it that
+// the shadow map lets through.
 
 #include <glm/vec3.hpp>
 
@@ -40,6 +43,15 @@ struct Fog {
   glm::vec3 color{0.7f};
   float start = 10.0f;
   float end = 50.0f;  // > start
+};
+
+// The sun's shadow: the scene's first directional light casts shadows of the instances whose
+// material casts (MaterialDesc::casts_shadows) onto everything. The shadow map (1024 x 1024) covers
+// the casters' bounds that lie in view, up to `distance` from the eye, snapped to whole texels so
+// that edges stay put as the camera moves; edges are filtered (PCF over 3 x 3 texels).
+struct Shadows {
+  bool enabled = true;
+  float distance = 60.0f;  // metres from the eye past which nothing receives a shadow; > 0
 };
 
 }  // namespace skitter::render

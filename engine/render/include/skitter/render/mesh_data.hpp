@@ -48,6 +48,10 @@ enum class TextureFilter {
   kTrilinear,  // linear within and between mip levels
 };
 
+// Where the light sum of lighting.hpp is evaluated: per pixel (Phong) or per vertex and
+// interpolated (Gouraud). The sun's shadow is applied per pixel in both.
+enum class Shading : std::uint8_t { kPhong, kGouraud };
+
 struct MaterialDesc {
   glm::vec4 base_color_factor{1.0f};
   TextureHandle base_color_texture{};  // invalid: plain white
@@ -55,6 +59,11 @@ struct MaterialDesc {
   bool double_sided = false;       // no back-face culling; back faces lit with the flipped normal
   glm::vec3 specular_color{0.2f};  // Blinn-Phong Ks; zero leaves the specular term out
   float shininess = 32.0f;         // Blinn-Phong exponent, > 0
+  Shading shading = Shading::kPhong;
+  // Whether instances with this material are drawn into the sun's shadow map. Every material
+  // receives shadows; leave this off for ground that nothing lies under (cheaper, and a tighter
+  // shadow map for what does cast).
+  bool casts_shadows = true;
 
   // Throws render::Error for non-finite or negative factors or shininess <= 0.
   void validate() const;

@@ -30,6 +30,8 @@ struct FrameStats {
   std::uint32_t instances = 0;
   std::uint64_t triangles = 0;
   std::uint32_t lines = 0;
+  std::uint32_t shadow_draw_calls = 0;  // into the sun's shadow map; 0 when nothing cast
+  std::uint32_t shadow_casters = 0;     // instances drawn into it
 };
 
 // What a renderer holds on the device: everything it created lives until the renderer does.

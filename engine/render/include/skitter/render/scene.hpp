@@ -49,10 +49,11 @@ class Scene {
   Camera camera;
   glm::vec3 ambient{0.1f};  // A
   Fog fog;
+  Shadows shadows;  // on by default
   glm::vec4 clear_color{0.0f, 0.0f, 0.0f, 1.0f};
 
-  // Removes instances, joint matrices, lights and lines; camera, ambient, fog and clear colour
-  // stay.
+  // Removes instances, joint matrices, lights and lines; camera, ambient, fog, shadows and clear
+  // colour stay.
   void clear();
 
   // Each throws render::Error for non-finite values, a zero direction, a negative colour,
