@@ -105,6 +105,7 @@ int run_headless(const GameOptions& o, const std::filesystem::path& asset_dir) {
     GameSession session(renderer, config);
     render::OffscreenTarget target(*device, o.width, o.height);
     render::Scene scene;
+    scene.shadows.enabled = o.shadows;
     render::RgbaImage image;
     InputState input;
     input.set_overlay_visible(o.overlay);
@@ -259,6 +260,7 @@ int run_windowed(const GameOptions& o, const std::filesystem::path& asset_dir) {
                                              o.threads, o.model});
     render::WindowTarget target(*device, *window);
     render::Scene scene;
+    scene.shadows.enabled = o.shadows;
     InputState input;
     input.set_overlay_visible(o.overlay);
     render::ImGuiLayer layer(renderer, target, &*window);

@@ -9,7 +9,7 @@ namespace skitter::game {
 GameOptions parse_game_options(const std::vector<std::string>& args) {
   const cli::Args a(args,
                     {"frames", "size", "out-dir", "script", "legs", "seed", "assets", "model",
-                     "creature", "crowd", "threads"},
+                     "creature", "crowd", "threads", "shadows"},
                     {"headless", "demo", "validate", "overlay"});
   GameOptions o;
   if (a.help()) {
@@ -37,6 +37,7 @@ GameOptions parse_game_options(const std::vector<std::string>& args) {
   if (a.has("creature")) o.creature = a.required_text("creature");
   o.crowd = static_cast<int>(a.integer("crowd", 0, 0, 4096));
   o.threads = static_cast<int>(a.integer("threads", 0, 0, core::WorkerPool::kMaxThreads));
+  o.shadows = a.choice("shadows", {"off", "on"}, 1) == 1;
   if (o.demo && o.script) throw cli::UsageError("--demo and --script exclude each other");
   return o;
 }

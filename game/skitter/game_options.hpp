@@ -2,7 +2,8 @@
 // The command line of `skitter`:
 //   skitter [--headless] [--frames N] [--size WxH] [--out-dir DIR] [--demo] [--script FILE]
 //           [--legs N] [--seed K] [--validate] [--overlay] [--assets DIR]
-//           [--model FILE.glb] [--creature FILE] [--crowd N] [--threads T] [--help]
+//           [--model FILE.glb] [--creature FILE] [--crowd N] [--threads T] [--shadows on|off]
+//           [--help]
 
 #include <cstdint>
 #include <filesystem>
@@ -29,6 +30,7 @@ struct GameOptions {
   std::optional<std::filesystem::path> creature;  // the player's creature file, watched for edits
   int crowd = 0;                                  // built-in spiders around the player, 0..4096
   int threads = 0;                                // locomotion worker threads, 0: the hardware's
+  bool shadows = true;                            // the sun's shadows
 };
 
 // Throws cli::UsageError naming the bad argument.

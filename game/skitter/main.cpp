@@ -30,7 +30,7 @@ constexpr const char* kUsage =
     "FILE]\n"
     "               [--legs 4|6|8] [--seed K] [--validate] [--overlay] [--assets DIR]\n"
     "               [--model FILE.glb] [--creature FILE] [--crowd 0..4096] [--threads T]\n"
-    "               [--help]\n";
+    "               [--shadows on|off] [--help]\n";
 
 bool have_display() {
   const char* x = std::getenv("DISPLAY");

@@ -83,10 +83,10 @@ std::vector<WorldChunk> world_chunks(const WorldGeometry& world, int chunk_cells
     const glm::vec3 centre = (a + b + c) / 3.0f;
     WorldChunk& chunk = chunk_of(centre.x, centre.z);
     for (const glm::vec3& p : {a, b, c}) {
-      chunk.mesh.indices.push_back(static_cast<std::uint32_t>(chunk.mesh.positions.size()));
-      chunk.mesh.positions.push_back(p);
-      chunk.mesh.normals.push_back(n);
-      chunk.mesh.colors.push_back(glm::vec4(crate * shade, 1.0f));
+      chunk.props.indices.push_back(static_cast<std::uint32_t>(chunk.props.positions.size()));
+      chunk.props.positions.push_back(p);
+      chunk.props.normals.push_back(n);
+      chunk.props.colors.push_back(glm::vec4(crate * shade, 1.0f));
       chunk.bounds_min = glm::min(chunk.bounds_min, p);
       chunk.bounds_max = glm::max(chunk.bounds_max, p);
     }
@@ -115,13 +115,20 @@ bool box_in_frustum(const glm::mat4& m, const glm::vec3& lo, const glm::vec3& hi
 WorldScene::WorldScene(render::Renderer& renderer, const WorldGeometry& world) {
   for (const WorldChunk& chunk : world_chunks(world, 32)) {
     if (chunk.mesh.positions.empty()) continue;
-    chunks_.push_back(Chunk{renderer.create_mesh(chunk.mesh), chunk.bounds_min, chunk.bounds_max});
+    chunks_.push_back(Chunk{
+        renderer.create_mesh(chunk.mesh),
+        chunk.props.positions.empty() ? render::MeshHandle{} : renderer.create_mesh(chunk.props),
+        chunk.bounds_min, chunk.bounds_max});
   }
   render::MaterialDesc material;
-  // Matte ground: no specular term at all, which the renderer compiles out (a 5% highlight was
+  // Matte: no specular term at all, which the renderer compiles out (a 5% highlight was
   // invisible on grass and cost a tenth of the frame on a CPU device).
   material.specular_color = glm::vec3(0.0f);
-  material_ = renderer.create_material(material);
+  prop_material_ = renderer.create_material(material);
+  // The ground receives shadows but casts none: nothing lies under it, and the shadow map then
+  // covers only what stands on it.
+  material.casts_shadows = false;
+  ground_material_ = renderer.create_material(material);
   const physics::Heightfield& h = world.heightfield;
   // A warm lamp at the top of the ramp, a cool one by the staircase, one among the boxes; a spot
   // over the top of the stairs.
@@ -152,7 +159,8 @@ void WorldScene::add_to_scene(render::Scene& scene) const {
   chunks_drawn_ = 0;
   for (const Chunk& chunk : chunks_) {
     if (!box_in_frustum(view_projection, chunk.bounds_min, chunk.bounds_max)) continue;
-    scene.add_instance(chunk.mesh, material_, glm::mat4(1.0f));
+    scene.add_instance(chunk.mesh, ground_material_, glm::mat4(1.0f));
+    if (chunk.props.valid()) scene.add_instance(chunk.props, prop_material_, glm::mat4(1.0f));
     ++chunks_drawn_;
   }
 }

@@ -16,9 +16,11 @@ namespace skitter::game {
 
 // The terrain and boxes with colours per vertex, cut into square chunks of `chunk_cells` cells so
 // a frame draws only the chunks in view (boxes get their own vertices, so their faces stay
-// flat-shaded; each box goes with the chunk under its centre).
+// flat-shaded; each box goes with the chunk under its centre). The boxes are a mesh apart: they
+// cast the sun's shadow, the ground only receives it.
 struct WorldChunk {
-  render::MeshData mesh;
+  render::MeshData mesh;   // terrain
+  render::MeshData props;  // the boxes whose centre lies over this chunk; may be empty
   glm::vec3 bounds_min{0.0f}, bounds_max{0.0f};
 };
 std::vector<WorldChunk> world_chunks(const WorldGeometry& world, int chunk_cells);
@@ -43,11 +45,13 @@ class WorldScene {
  private:
   struct Chunk {
     render::MeshHandle mesh;
+    render::MeshHandle props;  // invalid: no boxes here
     glm::vec3 bounds_min, bounds_max;
   };
   std::vector<Chunk> chunks_;
   mutable std::size_t chunks_drawn_ = 0;
-  render::MaterialHandle material_;
+  render::MaterialHandle ground_material_;
+  render::MaterialHandle prop_material_;
   glm::vec3 spot_position_{0.0f};
   glm::vec3 point_positions_[3]{};
 };

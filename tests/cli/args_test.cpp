@@ -64,6 +64,21 @@ TEST(CliArgs, NumbersAreFiniteAndWhole) {
   }
 }
 
+TEST(CliArgs, ChoicesAreExactAndListedWhenWrong) {
+  const Args a({"--shading", "gouraud"}, {"shading", "shadows"}, {});
+  EXPECT_EQ(a.choice("shading", {"phong", "gouraud"}, 0), 1u);
+  EXPECT_EQ(a.choice("shadows", {"off", "on"}, 1), 1u) << "absent: the fallback";
+  EXPECT_EQ(
+      error_of([] {
+        Args({"--shading", "Gouraud"}, {"shading"}, {}).choice("shading", {"phong", "gouraud"}, 0);
+      }),
+      "option --shading: 'Gouraud' is not phong or gouraud");
+  EXPECT_EQ(error_of([] {
+              Args({"--m", "x"}, {"m"}, {}).choice("m", {"a", "b", "c"}, 0);
+            }),
+            "option --m: 'x' is not a, b or c");
+}
+
 TEST(CliArgs, ImageSizesDoNotWrap) {
   const ImageSize s = parse_image_size("--size", "320x200");
   EXPECT_EQ(s.width, 320u);

@@ -45,6 +45,20 @@ TEST(GameOptions, ParsesCreatureCrowdAndThreads) {
   }
 }
 
+TEST(GameOptions, ShadowsOnByDefaultAndOnOrOff) {
+  EXPECT_TRUE(parse_game_options({}).shadows);
+  EXPECT_TRUE(parse_game_options({"--shadows", "on"}).shadows);
+  EXPECT_FALSE(parse_game_options({"--shadows", "off"}).shadows);
+  try {
+    parse_game_options({"--shadows", "yes"});
+    ADD_FAILURE() << "--shadows yes was accepted";
+  } catch (const cli::UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("--shadows"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("off or on"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(parse_game_options({"--shadows"}), cli::UsageError);
+}
+
 TEST(GameOptions, ParsesAModelButNotWithLegs) {
   const GameOptions o = parse_game_options({"--model", "m/fox.glb", "--creature", "fox.json"});
   EXPECT_EQ(o.model, std::filesystem::path("m/fox.glb"));

@@ -112,6 +112,38 @@ TEST_F(HeadlessDemo, FramesMatchTheirGoldens) {
   }
 }
 
+TEST_F(HeadlessDemo, SunShadowDarkensTheGroundUnderTheSpider) {
+  ASSERT_EQ(run_a_->exit_code, 0) << run_a_->err;
+  const std::string dir = temp_path("demo_no_shadows");
+  const ProcessResult off = run_tool("skitter",
+                                     " --headless --frames 13 --size 192x108 --validate "
+                                     "--shadows off --out-dir '" +
+                                         dir + "'");
+  ASSERT_EQ(off.exit_code, 0) << off.err;
+  const RgbaImage with = read_png(frame(*dir_a_, 12));
+  const RgbaImage without = read_png(frame(dir, 12));
+  std::filesystem::remove_all(dir);
+  // A shadow only takes light away: no pixel is brighter with it. The pixels it darkens lie under
+  // the spider, which the follow camera keeps in the middle of the frame, and there are many.
+  int darker = 0, darker_below_middle = 0, brighter = 0;
+  for (std::uint32_t y = 0; y < with.height; ++y) {
+    for (std::uint32_t x = 0; x < with.width; ++x) {
+      const auto a = with.at(x, y), b = without.at(x, y);
+      const int d = (a.r + a.g + a.b) - (b.r + b.g + b.b);
+      if (d > 3) ++brighter;
+      if (d >= -6) continue;
+      ++darker;
+      if (x > with.width / 4 && x < 3 * with.width / 4 && y > with.height / 2 &&
+          y < 4 * with.height / 5) {
+        ++darker_below_middle;
+      }
+    }
+  }
+  EXPECT_EQ(brighter, 0);
+  EXPECT_GT(darker, 100) << "a visible shadow";
+  EXPECT_GT(darker_below_middle, darker * 3 / 4) << "under the spider";
+}
+
 TEST_F(HeadlessDemo, WritesAContactSheetOfEveryKthFrame) {
   ASSERT_EQ(run_a_->exit_code, 0) << run_a_->err;
   const RgbaImage sheet = read_png((std::filesystem::path(*dir_a_) / "contact_sheet.png").string());
@@ -370,6 +402,7 @@ TEST(SkitterGame, BadInputIsOneClearLineAndAnExitCodeBelow128) {
       {"--headless --frames 1 --creature '" + bad_script + "'" + out, 3, "bad.script"},
       {"--crowd 5000", 2, "--crowd"},
       {"--threads -1", 2, "--threads"},
+      {"--shadows maybe", 2, "--shadows"},
   };
   for (const Case& c : cases) {
     const ProcessResult r = run_tool("skitter", c.args);

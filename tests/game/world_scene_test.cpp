@@ -16,8 +16,11 @@ TEST(WorldChunks, CoverEveryTerrainAndBoxTriangleOnce) {
   ASSERT_EQ(chunks.size(), 64u);
   std::size_t triangles = 0;
   for (const WorldChunk& c : chunks) {
-    triangles += c.mesh.indices.size() / 3;
+    triangles += c.mesh.indices.size() / 3 + c.props.indices.size() / 3;
     EXPECT_NO_THROW(c.mesh.validate());
+    if (!c.props.positions.empty()) {
+      EXPECT_NO_THROW(c.props.validate());
+    }
     for (const glm::vec3& p : c.mesh.positions) {
       EXPECT_GE(p.x, c.bounds_min.x);
       EXPECT_LE(p.y, c.bounds_max.y);

@@ -77,7 +77,7 @@ class ShadowTest : public RenderTest {
         Camera::orthographic(eye, eye - glm::vec3(0, 5, 0), {0, 0, -1}, 1.0f, 1.0f, 0.1f, 20.0f);
     scene.ambient = kAmbient;
     scene.add_light(DirectionalLight{sun, kSunColor});
-    scene.add_instance(plane, material, glm::mat4(1.0f));
+    scene.add_instance(plane, plane_material.valid() ? plane_material : material, glm::mat4(1.0f));
     for (int b = 0; b < 2; ++b) {
       scene.add_instance(box_meshes[b], material, glm::translate(glm::mat4(1.0f), boxes[b].center));
     }
@@ -96,7 +96,37 @@ class ShadowTest : public RenderTest {
     return false;
   }
 
+  // Every plane pixel clear of the outline and of the boxes is lit or dark as the ray test says.
+  void check_outline(const RgbaImage& image) const {
+    const glm::vec3 lit = kDiffuse * kAmbient + kDiffuse * kSunColor * -sun.y;  // N.L = -sun.y
+    const glm::vec3 dark = kDiffuse * kAmbient;
+    int checked_lit = 0, checked_dark = 0;
+    for (int j = 0; j < kPixels; ++j) {
+      for (int i = 0; i < kPixels; ++i) {
+        const float x = -1.0f + (float(i) + 0.5f) * kPixel, z = -1.0f + (float(j) + 0.5f) * kPixel;
+        // Only points whose whole one-pixel neighbourhood is on one side of the outline, and clear
+        // of the boxes' footprints, are checked.
+        const bool in_shadow = shadowed(x, z);
+        bool clear = true;
+        for (int dj = -1; dj <= 1 && clear; ++dj) {
+          for (int di = -1; di <= 1 && clear; ++di) {
+            const float nx = x + float(di) * kPixel, nz = z + float(dj) * kPixel;
+            clear = shadowed(nx, nz) == in_shadow && !under_box(nx, nz);
+          }
+        }
+        if (!clear) continue;
+        ASSERT_TRUE(pixel_near(image, i, j, in_shadow ? dark : lit))
+            << (in_shadow ? "dark" : "lit");
+        ++(in_shadow ? checked_dark : checked_lit);
+      }
+    }
+    // Both shadows are large (hundreds of pixels each) and most of the plane is lit.
+    EXPECT_GT(checked_dark, 600);
+    EXPECT_GT(checked_lit, 8000);
+  }
+
   MaterialHandle material;
+  MaterialHandle plane_material;  // the plane's, when not `material`
   MeshHandle plane;
   MeshHandle box_meshes[2];
 };
@@ -106,30 +136,19 @@ TEST_F(ShadowTest, OutlineLiesWithinAPixelOfTheProjectedBoxes) {
   fill(scene, {0, 5, 0});
   const RgbaImage image = render(scene);
   EXPECT_EQ(renderer->last_frame_stats().shadow_casters, 3u);
-  const glm::vec3 lit = kDiffuse * kAmbient + kDiffuse * kSunColor * -sun.y;  // N.L = -sun.y
-  const glm::vec3 dark = kDiffuse * kAmbient;
-  int checked_lit = 0, checked_dark = 0;
-  for (int j = 0; j < kPixels; ++j) {
-    for (int i = 0; i < kPixels; ++i) {
-      const float x = -1.0f + (float(i) + 0.5f) * kPixel, z = -1.0f + (float(j) + 0.5f) * kPixel;
-      // Only points whose whole one-pixel neighbourhood is on one side of the outline, and clear
-      // of the boxes' footprints, are checked.
-      const bool in_shadow = shadowed(x, z);
-      bool clear = true;
-      for (int dj = -1; dj <= 1 && clear; ++dj) {
-        for (int di = -1; di <= 1 && clear; ++di) {
-          const float nx = x + float(di) * kPixel, nz = z + float(dj) * kPixel;
-          clear = shadowed(nx, nz) == in_shadow && !under_box(nx, nz);
-        }
-      }
-      if (!clear) continue;
-      ASSERT_TRUE(pixel_near(image, i, j, in_shadow ? dark : lit)) << (in_shadow ? "dark" : "lit");
-      ++(in_shadow ? checked_dark : checked_lit);
-    }
-  }
-  // Both shadows are large (hundreds of pixels each) and most of the plane is lit.
-  EXPECT_GT(checked_dark, 600);
-  EXPECT_GT(checked_lit, 8000);
+  check_outline(image);
+}
+
+TEST_F(ShadowTest, GouraudShadowsPerPixelAlike) {
+  // The plane's four vertices lie 20 m out: a per-vertex shadow could not draw these outlines.
+  MaterialDesc matte;
+  matte.base_color_factor = glm::vec4(kDiffuse, 1.0f);
+  matte.specular_color = glm::vec3(0.0f);
+  matte.shading = Shading::kGouraud;
+  plane_material = renderer->create_material(matte);
+  Scene scene;
+  fill(scene, {0, 5, 0});
+  check_outline(render(scene));
 }
 
 TEST_F(ShadowTest, EdgesStayPutAsTheCameraMoves) {

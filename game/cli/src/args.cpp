@@ -112,6 +112,18 @@ std::string Args::required_text(const std::string& name) const {
   return it->second;
 }
 
+std::size_t Args::choice(const std::string& name, const std::vector<std::string>& choices,
+                         std::size_t fallback) const {
+  const auto it = values_.find(name);
+  if (it == values_.end()) return fallback;
+  std::string why = "is not ";
+  for (std::size_t i = 0; i < choices.size(); ++i) {
+    if (it->second == choices[i]) return i;
+    why.append(i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ").append(choices[i]);
+  }
+  fail("--" + name, it->second, why);
+}
+
 double Args::number(const std::string& name, double fallback) const {
   const auto it = values_.find(name);
   return it == values_.end() ? fallback : parse_number("--" + name, it->second);

@@ -49,6 +49,9 @@ class Args {
   double number(const std::string& name, double fallback) const;
   double required_number(const std::string& name) const;
   long long integer(const std::string& name, long long fallback, long long lo, long long hi) const;
+  // One of `choices` (exactly as written): its index; `fallback` when the option is absent.
+  std::size_t choice(const std::string& name, const std::vector<std::string>& choices,
+                     std::size_t fallback) const;
   ImageSize image_size(const std::string& name, ImageSize fallback) const;
 
  private:
