@@ -1,5 +1,5 @@
 // skitter-view MODEL [--time T] [--size WxH] [--out FILE.png] [--frames N --fps F --out-dir DIR]
-//              [--validate]
+//              [--shadows on|off] [--shading phong|gouraud] [--validate]
 // Frames a glTF model automatically (camera from its bounds), samples its first animation and
 // writes PNGs, on any Vulkan device (lavapipe included).
 //
@@ -42,7 +42,8 @@ static_assert(cli::kMaxImageSide <= render::OffscreenTarget::kMaxSize);
 
 constexpr const char* kUsage =
     "usage: skitter-view MODEL [--time T] [--size WxH] [--out FILE.png]\n"
-    "                    [--frames N --fps F --out-dir DIR] [--validate] [--help]\n";
+    "                    [--frames N --fps F --out-dir DIR] [--shadows on|off]\n"
+    "                    [--shading phong|gouraud] [--validate] [--help]\n";
 
 struct Options {
   bool help = false;
@@ -54,11 +55,14 @@ struct Options {
   double fps = 30.0;
   std::string out_dir;
   bool validate = false;
+  bool shadows = true;
+  render::Shading shading = render::Shading::kPhong;  // for every material of the model
 };
 
 Options parse(int argc, char** argv) {
   const cli::Args a(std::vector<std::string>(argv + 1, argv + argc),
-                    {"time", "size", "out", "frames", "fps", "out-dir"}, {"validate"}, 1);
+                    {"time", "size", "out", "frames", "fps", "out-dir", "shadows", "shading"},
+                    {"validate"}, 1);
   Options o;
   if (a.help()) {
     o.help = true;
@@ -76,6 +80,9 @@ Options parse(int argc, char** argv) {
   if (!(o.fps > 0.0 && o.fps <= 1000.0)) throw cli::UsageError("--fps must be in (0, 1000]");
   o.out_dir = a.text("out-dir", "");
   o.validate = a.has("validate");
+  o.shadows = a.choice("shadows", {"off", "on"}, 1) == 1;
+  o.shading = a.choice("shading", {"phong", "gouraud"}, 0) == 1 ? render::Shading::kGouraud
+                                                                : render::Shading::kPhong;
   if (o.frames > 0 && o.out_dir.empty()) throw cli::UsageError("--frames needs --out-dir");
   if (o.frames == 0 && !o.out_dir.empty()) throw cli::UsageError("--out-dir needs --frames");
   if (o.frames == 0 && o.out.empty()) {
@@ -116,6 +123,7 @@ int run(const Options& o) {
   view::ModelUpload upload;
   try {
     upload = view::convert_model(model);
+    for (view::MaterialUpload& m : upload.materials) m.desc.shading = o.shading;
   } catch (const view::ModelUploadError& e) {
     std::cerr << "skitter-view: " << model.source_name << ": " << e.what() << "\n";
     return 3;
@@ -135,6 +143,7 @@ int run(const Options& o) {
     for (const std::string& s : view.skipped()) std::cerr << "skitter-view: skipped " << s << "\n";
     render::OffscreenTarget target(*device, o.width, o.height);
     render::Scene scene;
+    scene.shadows.enabled = o.shadows;
     assets::Pose pose = assets::make_rest_pose(model);
     std::vector<glm::mat4> globals(model.nodes.size());
     const bool animated = !model.animations.empty();

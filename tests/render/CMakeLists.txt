@@ -15,6 +15,7 @@ skitter_add_test(skitter_render_tests
     mesh_data_test.cpp
     renderer_test.cpp
     scene_test.cpp
+    shading_test.cpp
     shadow_test.cpp
     skinning_test.cpp
     texture_test.cpp

@@ -49,6 +49,26 @@ inline MeshData make_sphere(float radius, int rings = 16, int segments = 32) {
   return m;
 }
 
+// A flat grid on y = 0 facing +Y: (n + 1) x (n + 1) vertices from (x0, z0) in steps of `step`;
+// each cell is split along its diagonal from (x, z) to (x + step, z + step), wound as make_quad.
+inline MeshData make_grid(float x0, float z0, float step, int n) {
+  MeshData m;
+  for (int iz = 0; iz <= n; ++iz) {
+    for (int ix = 0; ix <= n; ++ix) {
+      m.positions.push_back({x0 + float(ix) * step, 0.0f, z0 + float(iz) * step});
+      m.normals.push_back({0, 1, 0});
+    }
+  }
+  for (int iz = 0; iz < n; ++iz) {
+    for (int ix = 0; ix < n; ++ix) {
+      const auto a = std::uint32_t(iz * (n + 1) + ix), b = a + 1, c = a + std::uint32_t(n + 1),
+                 d = c + 1;
+      m.indices.insert(m.indices.end(), {a, c, d, a, d, b});
+    }
+  }
+  return m;
+}
+
 // An axis-aligned box with the given half extents around the origin: 6 faces of 4 vertices with
 // the face normal, counter-clockwise seen from outside.
 inline MeshData make_box(glm::vec3 half) {

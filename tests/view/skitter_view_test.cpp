@@ -91,6 +91,8 @@ TEST(SkitterView, BadInputGivesOneLineAndAnExitCodeBelow128) {
       {model("Fox.glb") + " --time nan", 2, "--time"},
       {model("Fox.glb") + " --frames 2", 2, "--out-dir"},
       {model("Fox.glb") + " --bogus", 2, "--bogus"},
+      {model("Fox.glb") + " --shadows 1", 2, "--shadows"},
+      {model("Fox.glb") + " --shading flat", 2, "--shading"},
       // With --out in the temp folder, so a wrongly accepted file leaves nothing in the cwd.
       {"/nonexistent/model.glb --out '" + temp_path("none.png") + "'", 3, "model.glb"},
       {"'" + bad_file + "' --out '" + temp_path("broken.png") + "'", 3, "/accessors/0"},
