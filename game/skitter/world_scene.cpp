@@ -128,6 +128,9 @@ WorldScene::WorldScene(render::Renderer& renderer, const WorldGeometry& world) {
   // The ground receives shadows but casts none: nothing lies under it, and the shadow map then
   // covers only what stands on it.
   material.casts_shadows = false;
+  // Per-vertex light on the ground: its 0.25 m cells are small beside the lamps' falloff, so it
+  // looks the same as per pixel and costs less (README, "Shading").
+  material.shading = render::Shading::kGouraud;
   ground_material_ = renderer.create_material(material);
   const physics::Heightfield& h = world.heightfield;
   // A warm lamp at the top of the ramp, a cool one by the staircase, one among the boxes; a spot
@@ -145,6 +148,9 @@ void WorldScene::add_to_scene(render::Scene& scene) const {
   scene.clear_color = glm::vec4(sky, 1.0f);
   scene.ambient = glm::vec3(0.26f, 0.28f, 0.32f);
   scene.fog = render::Fog{true, sky, 16.0f, 48.0f};
+  // Shadows on the ground near the camera only: boxes farther off would stretch the shadow map
+  // from the spider to them and coarsen the spider's shadow.
+  scene.shadows.distance = 10.0f;
   scene.add_light(
       render::DirectionalLight{glm::vec3(-0.35f, -1.0f, -0.25f), glm::vec3(0.9f, 0.86f, 0.78f)});
   const glm::vec3 colours[3] = {{1.0f, 0.55f, 0.2f}, {0.25f, 0.8f, 1.0f}, {1.0f, 0.3f, 0.8f}};

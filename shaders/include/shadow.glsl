@@ -8,33 +8,23 @@ layout(set = 0, binding = 3) uniform sampler2DShadow shadow_map;
 const float kNormalOffsetTexels = 1.5;
 
 // The fraction of the sun that reaches P (unit normal N): 1 lit, 0 in shadow. Percentage-closer
-// filtering over 4 x 4 texels: the mean of three by three bilinearly weighted depth comparisons a
-// texel apart, which is weights (1 - f, 1, 1, f) / 3 on the four texel columns (and rows) around
-// the point, f its fraction past the texel centre. Four gathers of four comparisons each (no
-// device here filters depth comparisons linearly, lavapipe included).
+// filtering over the 2 x 2 texels around the point: their four depth comparisons (one gather)
+// weighted bilinearly, so an edge ramps over a texel instead of stepping. No device here filters
+// depth comparisons linearly (lavapipe included), and on a CPU device every gather is paid by
+// every pixel of a receiving draw (both sides of a branch run), so one it is: wider kernels cost
+// about 10 ms a 1280 x 720 frame per extra gather on lavapipe.
 float shadow_factor(vec3 P, vec3 N) {
   vec3 lookup = P + N * (kNormalOffsetTexels * frame.shadow_params.y);
   vec4 clip = frame.shadow_view_projection * vec4(lookup, 1.0);
-  vec2 uv = clip.xy * 0.5 + 0.5;
-  if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return 1.0;  // no caster
-  // Past the far end of the map is behind every caster: compare against the far end (1).
+  // Past the far end of the map is behind every caster: compare against the far end (1). Outside
+  // the map the border (far end) leaves the point lit.
   float depth = clamp(clip.z, 0.0, 1.0);
   float texel = frame.shadow_params.z;
-  vec2 st = uv / texel - 0.5;  // in texels, texel centres at integers
+  vec2 st = (clip.xy * 0.5 + 0.5) / texel - 0.5;  // in texels, texel centres at integers
   vec2 b = floor(st);
   vec2 f = st - b;
-  vec4 wx = vec4(1.0 - f.x, 1.0, 1.0, f.x);  // columns b-1, b, b+1, b+2
-  vec4 wy = vec4(1.0 - f.y, 1.0, 1.0, f.y);
-  float lit = 0.0;
-  for (int by = 0; by < 2; ++by) {
-    for (int bx = 0; bx < 2; ++bx) {
-      // The 2 x 2 block from texel (b.x - 1 + 2 bx, b.y - 1 + 2 by): gather at its centre corner.
-      // Gather order: (x0, y1), (x1, y1), (x1, y0), (x0, y0).
-      vec2 corner = (b + vec2(2 * bx, 2 * by)) * texel;
-      vec4 g = textureGather(shadow_map, corner, depth);
-      float x0 = wx[2 * bx], x1 = wx[2 * bx + 1], y0 = wy[2 * by], y1 = wy[2 * by + 1];
-      lit += g.x * x0 * y1 + g.y * x1 * y1 + g.z * x1 * y0 + g.w * x0 * y0;
-    }
-  }
-  return lit / 9.0;
+  // The 2 x 2 block from texel b: gathered at its centre corner, in the order (x0, y1), (x1, y1),
+  // (x1, y0), (x0, y0).
+  vec4 g = textureGather(shadow_map, (b + 1.0) * texel, depth);
+  return mix(mix(g.w, g.z, f.x), mix(g.x, g.y, f.x), f.y);
 }

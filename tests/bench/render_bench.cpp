@@ -148,6 +148,10 @@ render::MeshData make_terrain_mesh() {
   return m;
 }
 
+// Case flags: the sun's shadow off; the ground shaded per vertex.
+constexpr int kNoShadows = 1;
+constexpr int kGouraudGround = 2;
+
 struct Bench {
   render::Device device{render::DeviceDesc{}};
   render::Renderer renderer{device};
@@ -155,7 +159,7 @@ struct Bench {
   SpiderRig spider = make_spider();
   physics::Heightfield field{physics::TerrainDesc::hills(7)};
   render::MeshHandle spider_mesh, terrain_mesh;
-  render::MaterialHandle spider_material, terrain_material;
+  render::MaterialHandle spider_material, terrain_material, terrain_gouraud_material;
   std::vector<glm::mat4> joints;
   render::RgbaImage pixels;
 
@@ -172,14 +176,19 @@ struct Bench {
       grass[i + 2] = v / 3;
       grass[i + 3] = 255;
     }
-    terrain_material =
-        renderer.create_material({.base_color_texture = renderer.create_texture({64, 64, grass}),
-                                  .specular_color = glm::vec3(0.0f)});
+    // The ground receives the sun's shadow but casts none, as in the game.
+    render::MaterialDesc ground{.base_color_texture = renderer.create_texture({64, 64, grass}),
+                                .specular_color = glm::vec3(0.0f),
+                                .casts_shadows = false};
+    terrain_material = renderer.create_material(ground);
+    ground.shading = render::Shading::kGouraud;
+    terrain_gouraud_material = renderer.create_material(ground);
     std::printf("render bench device: %s\n", device.info().name.c_str());
   }
 
-  void fill(render::Scene& scene, int spiders, bool terrain, float t) {
+  void fill(render::Scene& scene, int spiders, bool terrain, float t, int flags) {
     scene.clear();
+    scene.shadows.enabled = (flags & kNoShadows) == 0;
     scene.camera = render::Camera::perspective({0, 6, 12}, {0, 0, 0}, {0, 1, 0}, 0.9f,
                                                1280.0f / 720.0f, 0.1f, 200.0f);
     scene.ambient = glm::vec3(0.15f);
@@ -187,7 +196,11 @@ struct Bench {
     scene.fog = {true, {0.55f, 0.65f, 0.8f}, 20.0f, 60.0f};
     scene.add_light(render::DirectionalLight{{-0.4f, -1.0f, -0.3f}, glm::vec3(0.9f)});
     scene.add_light(render::PointLight{{0, 3, 2}, {1, 0.8f, 0.6f}, {1, 0.2f, 0.05f}});
-    if (terrain) scene.add_instance(terrain_mesh, terrain_material, glm::mat4(1.0f));
+    if (terrain) {
+      scene.add_instance(terrain_mesh,
+                         (flags & kGouraudGround) ? terrain_gouraud_material : terrain_material,
+                         glm::mat4(1.0f));
+    }
     const int per_row = 8;
     for (int k = 0; k < spiders; ++k) {
       const float x = (float(k % per_row) - 3.5f) * 1.4f, z = (float(k / per_row) - 3.5f) * 1.4f;
@@ -204,19 +217,20 @@ Bench& bench() {
   return instance;
 }
 
-void BM_OffscreenFrame(benchmark::State& state, const char* name, int spiders, bool terrain) {
+void BM_OffscreenFrame(benchmark::State& state, const char* name, int spiders, bool terrain,
+                       int flags = 0) {
   Bench& b = bench();
   render::Scene scene;
   using clock = std::chrono::steady_clock;
   double render_s = 0, readback_s = 0;
   float t = 0;
   for (int warm = 0; warm < 3; ++warm) {
-    b.fill(scene, spiders, terrain, t);
+    b.fill(scene, spiders, terrain, t, flags);
     b.renderer.draw(b.target, scene);
     b.target.read_pixels(b.pixels);
   }
   for (auto _ : state) {
-    b.fill(scene, spiders, terrain, t += 1.0f / 60);
+    b.fill(scene, spiders, terrain, t += 1.0f / 60, flags);
     const auto start = clock::now();
     b.renderer.draw(b.target, scene);
     b.renderer.wait_idle();
@@ -233,6 +247,7 @@ void BM_OffscreenFrame(benchmark::State& state, const char* name, int spiders, b
   state.counters["readback_ms"] = 1e3 * readback_s / n;
   state.counters["triangles"] = double(b.renderer.last_frame_stats().triangles);
   state.counters["draw_calls"] = double(b.renderer.last_frame_stats().draw_calls);
+  state.counters["shadow_casters"] = double(b.renderer.last_frame_stats().shadow_casters);
   // SKITTER_RENDER_BENCH_PNG=DIR writes each case's last frame, to see what was measured.
   if (const char* dir = std::getenv("SKITTER_RENDER_BENCH_PNG")) {
     render::write_png(std::string(dir) + "/" + name + ".png", b.pixels);
@@ -260,6 +275,26 @@ BENCHMARK_CAPTURE(BM_OffscreenFrame, skinned_32_on_terrain, "skinned_32_on_terra
     ->Unit(benchmark::kMillisecond)
     ->MinTime(1.0);
 BENCHMARK_CAPTURE(BM_OffscreenFrame, skinned_64_on_terrain, "skinned_64_on_terrain", 64, true)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0);
+// The cost of the sun's shadow, and of Phong against Gouraud on the ground.
+BENCHMARK_CAPTURE(BM_OffscreenFrame, skinned_32_on_terrain_no_shadows,
+                  "skinned_32_on_terrain_no_shadows", 32, true, kNoShadows)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_OffscreenFrame, skinned_1_on_terrain, "skinned_1_on_terrain", 1, true)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_OffscreenFrame, skinned_1_on_terrain_no_shadows,
+                  "skinned_1_on_terrain_no_shadows", 1, true, kNoShadows)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_OffscreenFrame, skinned_32_on_gouraud_terrain, "skinned_32_on_gouraud_terrain",
+                  32, true, kGouraudGround)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
     ->MinTime(1.0);

@@ -67,6 +67,11 @@ constexpr int kVariantSpecular = 8;
 constexpr int kVariantLines = 16;
 constexpr int kVariantGouraud = 32;
 constexpr int kVariantShadowPass = 64;  // depth only into the shadow map, with kVariantSkinned
+// Receives the sun's shadow this frame: the instance overlaps the shadow map. Others are drawn
+// without the lookup: a CPU device runs both sides of a branch, so the shader cannot skip it
+// cheaply per pixel.
+constexpr int kVariantShadowed = 128;
+constexpr int kVariantCasts = 256;  // drawn into the shadow map this frame
 
 // The shader's light configuration: kLightTypes and kShadowSlot (shaders/include/lighting.glsl).
 struct LightConfig {
@@ -158,6 +163,8 @@ struct Renderer::Impl {
 
   // Per-frame scratch, kept between frames.
   std::vector<std::uint32_t> order;
+  std::vector<int> variants;              // per scene instance: kVariant* bits
+  std::vector<detail::Box3> light_boxes;  // per scene instance: its bounds in the sun's space
 
   explicit Impl(Device::Impl& device) : d(device) {}
 
@@ -418,7 +425,7 @@ struct Renderer::Impl {
       builder.constants = {lights.types,
                            (variant & kVariantTextured) ? 1u : 0u,
                            (variant & kVariantSpecular) ? 1u : 0u,
-                           std::uint32_t(lights.shadow_slot),
+                           std::uint32_t((variant & kVariantShadowed) ? lights.shadow_slot : -1),
                            (variant & kVariantGouraud) ? 1u : 0u,
                            shadow_pass ? 1u : 0u,
                            (variant & kVariantDoubleSided) ? 1u : 0u};
@@ -566,8 +573,9 @@ struct Renderer::Impl {
     const glm::vec3 direction = scene.lights()[std::size_t(lights.shadow_slot)].direction;
     const glm::mat4 rotation = detail::light_rotation(direction);
     const auto joints = scene.joint_matrices();
-    // Casters in light space; every instance (all receive) in world space.
-    detail::Box3 casters, world;
+    // Every instance (all receive) in world space, and each in light space.
+    detail::Box3 world;
+    light_boxes.assign(scene.instances().size(), detail::Box3{});
     auto add_instance = [&](detail::Box3& box, const Scene::Instance& instance,
                             const glm::mat4& to_box) {
       const GpuMesh& mesh = meshes[instance.mesh.index];
@@ -580,11 +588,10 @@ struct Renderer::Impl {
                             to_box * instance.model * joints[instance.joint_offset + j]);
       }
     };
-    for (const Scene::Instance& instance : scene.instances()) {
+    for (std::size_t i = 0; i < scene.instances().size(); ++i) {
+      const Scene::Instance& instance = scene.instances()[i];
       add_instance(world, instance, glm::mat4(1.0f));
-      if (materials[instance.material.index].casts_shadows) {
-        add_instance(casters, instance, rotation);
-      }
+      add_instance(light_boxes[i], instance, rotation);
     }
     // What receives: the instances' world box cut to the view's (the view volume alone reaches
     // far below the ground and would spread the map over nothing).
@@ -594,13 +601,41 @@ struct Renderer::Impl {
     if (receivers_world.empty()) return false;
     detail::Box3 receivers;
     receivers.add_transformed(receivers_world, rotation);
+    // Casters, each cut to the receivers across the light (its shadow falls at its own light-space
+    // xy; its depth range stays whole): one far off then neither stretches the map nor is drawn.
+    detail::Box3 casters;
+    for (std::size_t i = 0; i < light_boxes.size(); ++i) {
+      if (!materials[scene.instances()[i].material.index].casts_shadows) continue;
+      detail::Box3 cut = detail::intersect(light_boxes[i], receivers);
+      if (cut.lo.x > cut.hi.x || cut.lo.y > cut.hi.y) continue;
+      cut.lo.z = light_boxes[i].lo.z;
+      cut.hi.z = light_boxes[i].hi.z;
+      casters.add(cut.lo);
+      casters.add(cut.hi);
+      variants[i] |= kVariantCasts;
+    }
     const detail::ShadowFit fit =
         detail::fit_shadow_map(rotation, casters, receivers, detail::kShadowMapSize);
     if (!fit.valid) return false;
+    // What overlaps the map and reaches behind the nearest caster can be in shadow.
+    for (std::size_t i = 0; i < light_boxes.size(); ++i) {
+      const detail::Box3& b = light_boxes[i];
+      const detail::Box3& m = fit.region;
+      if (b.lo.x <= m.hi.x && b.hi.x >= m.lo.x && b.lo.y <= m.hi.y && b.hi.y >= m.lo.y &&
+          b.hi.z >= m.lo.z) {
+        variants[i] |= kVariantShadowed;
+      }
+    }
     uniforms->shadow_view_projection = fit.view_projection;
     uniforms->shadow_params =
         glm::vec4(1.0f, fit.texel_metres, 1.0f / float(detail::kShadowMapSize), 0.0f);
     return true;
+  }
+
+  // Each instance's pipeline variant into `variants` (the shadow bit comes with fit_shadows).
+  void classify_instances(std::span<const Scene::Instance> instances) {
+    variants.resize(instances.size());
+    for (std::size_t i = 0; i < instances.size(); ++i) variants[i] = variant_of(instances[i]);
   }
 
   int variant_of(const Scene::Instance& instance) const {
@@ -620,7 +655,7 @@ struct Renderer::Impl {
     std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
       const Scene::Instance& x = instances[a];
       const Scene::Instance& y = instances[b];
-      const int vx = variant_of(x), vy = variant_of(y);
+      const int vx = variants[a], vy = variants[b];
       if (vx != vy) return vx < vy;
       if (x.mesh.index != y.mesh.index) return x.mesh.index < y.mesh.index;
       if (x.material.index != y.material.index) return x.material.index < y.material.index;
@@ -710,11 +745,10 @@ struct Renderer::Impl {
   void for_each_run(std::span<const Scene::Instance> instances, Draw&& draw) const {
     for (std::size_t k = 0; k < order.size();) {
       const Scene::Instance& first = instances[order[k]];
-      const int variant = variant_of(first);
+      const int variant = variants[order[k]];
       std::size_t end = k + 1;
       while (end < order.size() && instances[order[end]].mesh == first.mesh &&
-             instances[order[end]].material == first.material &&
-             variant_of(instances[order[end]]) == variant) {
+             instances[order[end]].material == first.material && variants[order[end]] == variant) {
         ++end;
       }
       draw(first, std::uint32_t(k), std::uint32_t(end - k), variant);
@@ -757,7 +791,7 @@ struct Renderer::Impl {
     for_each_run(instances, [&](const Scene::Instance& first, std::uint32_t start,
                                 std::uint32_t count, int variant) {
       const GpuMaterial& material = materials[first.material.index];
-      if (!material.casts_shadows) return;
+      if (!(variant & kVariantCasts)) return;
       const int shadow_variant = kVariantShadowPass | (variant & kVariantSkinned);
       if (shadow_variant != bound) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
@@ -787,8 +821,9 @@ struct Renderer::Impl {
     for_each_run(instances, [&](const Scene::Instance& first, std::uint32_t start,
                                 std::uint32_t count, int variant) {
       if (variant != bound_variant) {
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                          pipeline_for(color_format, depth_format, variant, lights));
+        vkCmdBindPipeline(
+            cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+            pipeline_for(color_format, depth_format, variant & ~kVariantCasts, lights));
         bound_variant = variant;
       }
       const GpuMesh& mesh = meshes[first.mesh.index];
@@ -973,6 +1008,7 @@ bool Renderer::draw(FrameTarget& target, const Scene& scene, ImGuiLayer* overlay
   SKITTER_VK_CHECK(vkResetFences(r.d.device, 1, &frame.fence));
 
   const LightConfig lights = r.upload_frame_data(frame, scene);
+  r.classify_instances(scene.instances());
   const bool shadow_pass = r.fit_shadows(frame, scene, lights);
   r.sort_instances(frame, scene.instances());
   VkCommandBuffer cmd = r.begin_commands(frame);

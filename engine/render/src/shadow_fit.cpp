@@ -91,6 +91,7 @@ ShadowFit fit_shadow_map(const glm::mat4& light_rotation, const Box3& casters,
   fit.valid = true;
   fit.view_projection = projection * light_rotation;
   fit.texel_metres = texel;
+  fit.region = {{x0, y0, z0}, {x0 + side, y0 + side, z1}};
   return fit;
 }
 

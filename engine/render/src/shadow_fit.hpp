@@ -39,6 +39,7 @@ struct ShadowFit {
   bool valid = false;            // false: no caster lies in view; no shadow pass this frame
   glm::mat4 view_projection{1};  // world -> shadow clip space: xy in -1..1, depth 0..1
   float texel_metres = 0.0f;
+  Box3 region;  // in light space: what the map covers (xy) and its depth range (z)
 };
 
 // Fits a `size` x `size` map over the light-space xy overlap of `casters` and `receivers` (a
