@@ -293,6 +293,11 @@ BENCHMARK_CAPTURE(BM_OffscreenFrame, skinned_1_on_terrain_no_shadows,
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
     ->MinTime(1.0);
+BENCHMARK_CAPTURE(BM_OffscreenFrame, skinned_1_on_gouraud_terrain, "skinned_1_on_gouraud_terrain",
+                  1, true, kGouraudGround)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0);
 BENCHMARK_CAPTURE(BM_OffscreenFrame, skinned_32_on_gouraud_terrain, "skinned_32_on_gouraud_terrain",
                   32, true, kGouraudGround)
     ->UseManualTime()

@@ -152,10 +152,9 @@ TEST_F(ShadowTest, GouraudShadowsPerPixelAlike) {
 }
 
 TEST_F(ShadowTest, EdgesStayPutAsTheCameraMoves) {
-  // The camera moves by 9 pixels and a fraction of one; the shadow map, fitted to the view,
-  // moves with it in whole texels, so the shadow edges sample the same texels: the image moves by
-  // 9 pixels (to within the sub-pixel shift of the plane's rasterisation: no edge may change
-  // more than that).
+  // The camera moves by 9 pixels (14 cm, not a whole number of shadow map texels); the map,
+  // fitted to the view, moves with it in whole texels, so the shadow edges sample the same texels
+  // and the image moves by 9 pixels. Without the snapping edges change by up to 46/255 here.
   Scene scene;
   fill(scene, {0, 5, 0});
   const RgbaImage first = render(scene);
