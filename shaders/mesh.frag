@@ -40,8 +40,9 @@ void main() {
   if (kShadowSlot >= 0 && frame.shadow_params.x > 0.0 && sun.diffuse != vec3(0.0)) {
     lit = shadow_factor(in_world_position, N);
   }
-  vec3 color = D * frame.ambient.rgb + D * (rest.diffuse + lit * sun.diffuse) +
-               material.specular.rgb * (rest.specular + lit * sun.specular);
+  vec3 color = D * frame.ambient.rgb + D * (rest.diffuse + lit * sun.diffuse);
+  // Without specular the Gouraud specular sums are not even interpolated.
+  if (kSpecular) color += material.specular.rgb * (rest.specular + lit * sun.specular);
 
   // Linear distance fog: f = 1 up to the start distance, 0 from the end distance on.
   if (frame.fog_color.a > 0.0) {
