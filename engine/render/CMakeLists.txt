@@ -83,6 +83,7 @@ endforeach()
 skitter_add_module(render
   SOURCES
     src/camera.cpp
+    src/descriptor_writer.cpp
     src/device.cpp
     src/frame_target.cpp
     src/gpu_buffer.cpp
@@ -94,6 +95,7 @@ skitter_add_module(render
     src/png_encoder.cpp
     src/renderer.cpp
     src/scene.cpp
+    src/shadow_fit.cpp
     src/shader_library.cpp
     src/vk_check.cpp
     src/window.cpp

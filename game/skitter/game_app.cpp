@@ -123,6 +123,7 @@ int run_headless(const GameOptions& o, const std::filesystem::path& asset_dir) {
     GameSession session(renderer, config);
     render::OffscreenTarget target(*device, o.width, o.height);
     render::Scene scene;
+    scene.shadows.enabled = o.shadows;
     InputState input;
     input.set_overlay_visible(o.overlay);
     render::ImGuiLayer layer(renderer, target);
@@ -306,6 +307,7 @@ int run_windowed(const GameOptions& o, const std::filesystem::path& asset_dir) {
                                              o.threads, o.model});
     render::WindowTarget target(*device, *window);
     render::Scene scene;
+    scene.shadows.enabled = o.shadows;
     InputState input;
     input.set_overlay_visible(o.overlay);
     render::ImGuiLayer layer(renderer, target, &*window);

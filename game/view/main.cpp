@@ -1,6 +1,6 @@
 // skitter-view MODEL [--time T] [--size WxH] [--out FILE.png]
 //              [--frames N --fps F [--out-dir DIR] [--video FILE.mp4|.webm] | --discard]
-//              [--validate]
+//              [--shadows on|off] [--shading phong|gouraud] [--validate]
 // Frames a glTF model automatically (camera from its bounds), samples its first animation and
 // writes PNGs, on any Vulkan device (lavapipe included).
 //
@@ -47,7 +47,8 @@ static_assert(cli::kMaxImageSide <= render::OffscreenTarget::kMaxSize);
 constexpr const char* kUsage =
     "usage: skitter-view MODEL [--time T] [--size WxH] [--out FILE.png]\n"
     "                    [--frames N --fps F [--out-dir DIR] [--video FILE.mp4|.webm]\n"
-    "                    [--discard]] [--validate] [--help]\n";
+    "                    [--discard]] [--shadows on|off] [--shading phong|gouraud]\n"
+    "                    [--validate] [--help]\n";
 
 struct Options {
   bool help = false;
@@ -61,11 +62,14 @@ struct Options {
   std::string video;
   bool discard = false;  // --frames: render and read back, write nothing
   bool validate = false;
+  bool shadows = true;
+  render::Shading shading = render::Shading::kPhong;  // for every material of the model
 };
 
 Options parse(int argc, char** argv) {
   const cli::Args a(std::vector<std::string>(argv + 1, argv + argc),
-                    {"time", "size", "out", "frames", "fps", "out-dir", "video"},
+                    {"time", "size", "out", "frames", "fps", "out-dir", "video", "shadows",
+                     "shading"},
                     {"validate", "discard"}, 1);
   Options o;
   if (a.help()) {
@@ -94,6 +98,9 @@ Options parse(int argc, char** argv) {
     throw cli::UsageError("--discard writes nothing: give it without --out-dir and --video");
   if (o.frames > 0 && o.out_dir.empty() && o.video.empty() && !o.discard)
     throw cli::UsageError("--frames needs --out-dir, --video or --discard");
+  o.shadows = a.choice("shadows", {"off", "on"}, 1) == 1;
+  o.shading = a.choice("shading", {"phong", "gouraud"}, 0) == 1 ? render::Shading::kGouraud
+                                                                : render::Shading::kPhong;
   if (o.frames == 0 && !o.out_dir.empty()) throw cli::UsageError("--out-dir needs --frames");
   if (o.frames == 0 && !o.video.empty()) throw cli::UsageError("--video needs --frames");
   if (o.frames == 0 && o.discard) throw cli::UsageError("--discard needs --frames");
@@ -122,6 +129,7 @@ int run(const Options& o) {
   model::ModelUpload upload;
   try {
     upload = model::convert_model(model);
+    for (model::MaterialUpload& m : upload.materials) m.desc.shading = o.shading;
   } catch (const model::ModelUploadError& e) {
     std::cerr << "skitter-view: " << model.source_name << ": " << e.what() << "\n";
     return 3;
@@ -141,6 +149,7 @@ int run(const Options& o) {
     for (const std::string& s : view.skipped()) std::cerr << "skitter-view: skipped " << s << "\n";
     render::OffscreenTarget target(*device, o.width, o.height);
     render::Scene scene;
+    scene.shadows.enabled = o.shadows;
     assets::Pose pose = assets::make_rest_pose(model);
     std::vector<glm::mat4> globals(model.nodes.size());
     const bool animated = !model.animations.empty();

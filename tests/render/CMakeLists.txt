@@ -16,6 +16,8 @@ skitter_add_test(skitter_render_tests
     png_encoder_test.cpp
     renderer_test.cpp
     scene_test.cpp
+    shading_test.cpp
+    shadow_test.cpp
     skinning_test.cpp
     texture_test.cpp
   DEPENDS skitter::render Vulkan::Vulkan)
