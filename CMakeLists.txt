@@ -19,11 +19,16 @@ option(SKITTER_BUILD_BENCHMARKS "Build skitter-bench (needs Google Benchmark and
 option(SKITTER_BUILD_ASSETS "Build skitter::assets (needs tinygltf and stb)" ON)
 option(SKITTER_BUILD_RENDER "Build skitter::render (needs Vulkan, glslang, GLFW, Dear ImGui, stb, libdeflate)" ON)
 option(SKITTER_BUILD_VIDEO "Build skitter::video (needs FFmpeg's libavformat, libavcodec, libswscale)" ON)
-# The game, skitter-view and their tests need all three.
+# The game, skitter-view and their tests need all three; skitter::model only assets and render.
 if(SKITTER_BUILD_ASSETS AND SKITTER_BUILD_RENDER AND SKITTER_BUILD_VIDEO)
   set(SKITTER_HAVE_GRAPHICS ON)
 else()
   set(SKITTER_HAVE_GRAPHICS OFF)
+endif()
+if(SKITTER_BUILD_ASSETS AND SKITTER_BUILD_RENDER)
+  set(SKITTER_HAVE_MODEL ON)
+else()
+  set(SKITTER_HAVE_MODEL OFF)
 endif()
 
 if(SKITTER_IS_TOP_LEVEL)

@@ -8,7 +8,7 @@ if(SKITTER_BUILD_RENDER)
   add_subdirectory(render)
 endif()
 # Drawing glTF models needs both.
-if(SKITTER_HAVE_GRAPHICS)
+if(SKITTER_HAVE_MODEL)
   add_subdirectory(model)
 endif()
 # Rig binding needs the glTF model types.

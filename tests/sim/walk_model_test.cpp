@@ -210,6 +210,7 @@ TEST(WalkModel, ExportGltfBakesAWalkThatSkitterViewPlays) {
                               out + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   ASSERT_TRUE(std::filesystem::is_regular_file(out));
+  if (!SKITTER_VIEW_BUILT) GTEST_SKIP() << "skitter-view is not built (no graphics modules)";
   // skitter-view plays the first clip, which is the bake's skitter_walk.
   const std::string png = temp_path("fox_walk.png");
   std::filesystem::remove(png);
