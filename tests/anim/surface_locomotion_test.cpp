@@ -195,6 +195,39 @@ TEST(SurfaceLocomotion, UpABoxAndOverItsCorner) {
   }
 }
 
+// Round every transition kind, each planted foot's solved tip stays where it was planted (within
+// 2 mm, the climbing courses' slide bar): the body neither moves nor turns a hip out of reach.
+TEST(SurfaceLocomotion, PlantedFeetStayInReachRoundEveryTransition) {
+  struct Course {
+    const char* name;
+    physics::MeshCollider ground;
+    glm::vec3 start;
+    float seconds;
+  };
+  const Course courses[] = {{"floor to wall", floor_and_wall(), glm::vec3(0.0f), 6.0f},
+                            {"ledge edge", ledge(), glm::vec3(0.0f, 1.0f, -2.0f), 7.0f},
+                            {"box corner", floor_and_box(), glm::vec3(0.0f), 6.0f}};
+  for (const Course& course : courses) {
+    for (const int legs : {4, 6, 8}) {
+      Spider spider(climber(legs), course.ground, course.start);
+      SpiderInput input;
+      input.forward = 1.0f;
+      spider.set_input(input);
+      float worst = 0.0f;
+      for (int i = 0; i < static_cast<int>(course.seconds * 50.0f); ++i) {
+        spider.step(0.02f);
+        for (int k = 0; k < legs; ++k) {
+          const auto leg = static_cast<std::size_t>(k);
+          if (spider.legs()[leg].airborne()) continue;
+          const glm::vec3 tip = spider.pose().legs[leg].foot();
+          worst = std::max(worst, glm::length(tip - spider.legs()[leg].planted_at));
+        }
+      }
+      EXPECT_LE(worst, 0.002f) << course.name << ", " << legs << " legs";
+    }
+  }
+}
+
 // The same climbing walk twice gives the same state.
 TEST(SurfaceLocomotion, ClimbingWalkIsDeterministic) {
   const physics::MeshCollider ground = floor_and_wall();

@@ -50,13 +50,13 @@ TEST_P(ClimbCourse, FloorWallCeilingWallFloor) {
   EXPECT_LT(json_number(r.out, "path_error_max"), 0.25) << r.out;
 }
 
-// Up the pillar in a spiral and back down. Asserted: finished, no penetration, no overlaps, no
-// detachments, time on its walls. Not met yet (README "Climbing"): slide <= 2 mm for 4 and 6
-// legs and the up angle <= 25 degrees round the pillar's edges.
+// Up the pillar in a spiral and back down: finished within the bars. Not asserted: the up angle
+// <= 25 degrees round the pillar's edges, which the walk does not meet yet (README "Climbing").
 TEST_P(ClimbCourse, PillarSpiralUpAndDown) {
   const RunResult r = climb(GetParam(), "pillar");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(json_field(r.out, "course_finished"), "true") << r.out;
+  EXPECT_LE(json_number(r.out, "max_planted_slide"), 0.002) << r.out;
   EXPECT_LE(json_number(r.out, "foot_penetration_max"), 0.01) << r.out;
   EXPECT_EQ(json_number(r.out, "body_penetration_max"), 0.0) << r.out;
   EXPECT_EQ(json_number(r.out, "adjacent_swing_overlaps"), 0.0) << r.out;

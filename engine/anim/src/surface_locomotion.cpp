@@ -109,6 +109,52 @@ glm::vec3 climb_arc_position(const LegFix& leg, float phase) {
          lift * (height * std::sin(core::kPi * t));
 }
 
+// Where the body centre may go from p0 towards p with orientation q so that no planted foot is
+// folded nearer its hip than kMinReachFraction of the leg (the move is cut back for that, as a
+// whole), then pulled towards every planted foot stretched past kMaxReachFraction by the excess
+// (a few projection passes, since one leg's pull can stretch another): a turn of the body, not
+// only a move, can stretch a leg, and a foot out of reach slides.
+glm::vec3 keep_planted_feet_in_reach(const SpiderConfig& config, std::span<const LegFix> legs,
+                                     const glm::quat& q0, const glm::quat& q, const glm::vec3& p0,
+                                     glm::vec3 p) {
+  const glm::vec3 up = q * glm::vec3(0, 1, 0);
+  const glm::vec3 up0 = q0 * glm::vec3(0, 1, 0);
+  const auto folds = [&](const glm::vec3& centre, std::size_t k) {
+    const LegLayout& layout = config.legs[k];
+    return leg_stretch(layout, centre + q * layout.hip_local, up, legs[k].planted_at).from_hip;
+  };
+  float scale = 1.0f;
+  for (; scale > 0.0f; scale -= 0.25f) {
+    const glm::vec3 trial = p0 + (p - p0) * scale;
+    bool folded = false;
+    for (int i = 0; i < config.leg_count && !folded; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      if (legs[k].airborne()) continue;
+      const float limit = kMinReachFraction * config.legs[k].reach();
+      folded = folds(trial, k) < limit && folds(trial, k) < folds(p0, k);
+    }
+    if (!folded) break;
+  }
+  p = p0 + (p - p0) * std::max(scale, 0.0f);
+  for (int pass = 0; pass < 4; ++pass) {
+    for (int i = 0; i < config.leg_count; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      if (legs[k].airborne()) continue;
+      const LegLayout& layout = config.legs[k];
+      const glm::vec3 hip = p + q * layout.hip_local;
+      const Stretch stretch = leg_stretch(layout, hip, up, legs[k].planted_at);
+      const float before =
+          leg_stretch(layout, p0 + q0 * layout.hip_local, up0, legs[k].planted_at).fraction;
+      const float allowed = std::max(kMaxReachFraction, before);
+      if (stretch.fraction <= allowed) continue;
+      const float chain = layout.reach() - (layout.has_coxa() ? layout.bone_lengths[0] : 0.0f);
+      const glm::vec3 to_foot = core::normalize_or(legs[k].planted_at - hip, glm::vec3(0.0f));
+      p += to_foot * ((stretch.fraction - allowed) * chain);
+    }
+  }
+  return p;
+}
+
 }  // namespace
 
 std::optional<Foothold> find_foothold(const physics::MeshCollider& ground,
@@ -271,36 +317,13 @@ void climb_body(ClimbState& state, const SpiderConfig& config, const physics::Me
     }
   }
   // Planted feet stay within reach: the body goes no farther than they allow.
+  const glm::quat q0 = body.orientation();
   body.update_surface(dt, p0, aim_orientation);
-  const glm::quat q1 = body.orientation();
-  for (float scale = 1.0f; scale > 0.0f; scale -= 0.25f) {
-    const glm::vec3 trial = p0 + (p - p0) * scale;
-    bool reachable = true;
-    for (int i = 0; i < config.leg_count && reachable; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      if (legs[k].airborne()) continue;
-      const LegLayout& layout = config.legs[k];
-      const glm::vec3 up1 = q1 * glm::vec3(0, 1, 0);
-      const Stretch before =
-          leg_stretch(layout, p0 + q1 * layout.hip_local, up1, legs[k].planted_at);
-      const Stretch after =
-          leg_stretch(layout, trial + q1 * layout.hip_local, up1, legs[k].planted_at);
-      const bool too_far = after.fraction > kMaxReachFraction && after.fraction > before.fraction;
-      const bool too_near =
-          after.from_hip < kMinReachFraction * layout.reach() && after.from_hip < before.from_hip;
-      reachable = !too_far && !too_near;
-    }
-    if (reachable) {
-      if (scale < 1.0f) {
-        p = trial;
-        state.centre.reset(p);
-      }
-      break;
-    }
-    if (scale <= 0.25f) {
-      p = p0;
-      state.centre.reset(p);
-    }
+  const glm::vec3 reachable =
+      keep_planted_feet_in_reach(config, legs, q0, body.orientation(), p0, p);
+  if (reachable != p) {
+    p = reachable;
+    state.centre.reset(p);
   }
   body.place(p);
 }
