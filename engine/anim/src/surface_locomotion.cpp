@@ -65,6 +65,15 @@ Stretch leg_stretch(const LegLayout& layout, const glm::vec3& hip, const glm::ve
   return {glm::length(foot - start) / chain, glm::length(to_foot)};
 }
 
+// Whether a planted foot at `point` is within what the leg can hold from the body as it is: no
+// farther than kMaxReachFraction of the chain after the coxa and not folded nearer the hip than
+// kMinReachFraction of its reach.
+bool in_reach(const LegLayout& layout, const SpiderBody& body, const glm::vec3& point) {
+  const Stretch stretch = leg_stretch(layout, body.to_world(layout.hip_local), body.up(), point);
+  return stretch.fraction <= kMaxReachFraction &&
+         stretch.from_hip >= kMinReachFraction * layout.reach();
+}
+
 // The first hit of the ray when it is a front face: a back face means the ray began inside
 // geometry, where no foothold or surface is.
 std::optional<RayHit> front_hit(const physics::MeshCollider& ground, const Ray& ray) {
@@ -399,7 +408,7 @@ void climb_legs(ClimbState& state, const CreatureDefinition& definition,
       leg.arc.end = hold->point;
       leg.target_normal = hold->normal;
       landing_found = true;
-    } else if (leg.ground_found) {
+    } else if (leg.ground_found && in_reach(c.legs[i], body, leg.ground_target)) {
       leg.arc.end = leg.ground_target;
       landing_found = true;
     }
@@ -412,7 +421,11 @@ void climb_legs(ClimbState& state, const CreatureDefinition& definition,
     LegFix& leg = legs[i];
     if (!leg.airborne()) continue;
     leg.swing_time += dt;
-    if (leg.swing_time >= leg.swing_duration) {
+    // A foot touches down only where its leg reaches (the body may have moved or turned since the
+    // foothold was found); it waits over the spot for up to one more swing before landing anyway.
+    const bool reachable = in_reach(c.legs[i], body, leg.arc.end);
+    if (leg.swing_time >= leg.swing_duration &&
+        (reachable || leg.swing_time >= 2.0f * leg.swing_duration)) {
       leg.phase = LegPhase::kPlanted;
       leg.foot = leg.planted_at = leg.arc.end;
       leg.planted_normal = leg.target_normal;
