@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "skitter/core/math.hpp"
+#include "surface_steering.hpp"
 
 namespace skitter::sim {
 
@@ -71,11 +72,6 @@ constexpr float kSlabThickness = 0.3f;
 constexpr float kOverhang = 0.6f;
 constexpr float kArchHalfX = 3.0f;
 
-// Signed angle from a to b about axis (all in the plane normal to axis), in (-pi, pi].
-float angle_about(const glm::vec3& a, const glm::vec3& b, const glm::vec3& axis) {
-  return std::atan2(glm::dot(glm::cross(a, b), axis), glm::dot(a, b));
-}
-
 }  // namespace
 
 physics::TriangleMesh build_climb_room() {
@@ -138,45 +134,28 @@ anim::SpiderInput ClimbCourse::steer(const anim::Spider& spider) {
   const glm::vec3 from_axis(p.x - pc.x, 0.0f, p.z - pc.y);
   glm::vec3 want(0.0f);
   if (kind_ == ClimbCourseKind::kClimb) {
-    switch (stage_) {
-      case kApproach:
-        if (up.z < -0.87f) stage_ = kUp;
-        break;
-      case kUp:
-        if (up.y < -0.7f) stage_ = kAcross;
-        break;
-      case kAcross:
-        if (up.z > 0.87f) stage_ = kDown;
-        break;
-      case kDown:
-        if (up.y > 0.9f) stage_ = kBack;
-        break;
-      case kBack:
-        if (p.z >= 0.0f) stage_ = kDone;
-        break;
-      case kDone:
-        break;
-    }
-    switch (stage_) {
-      case kApproach:
-      case kBack:
-        want = {0, 0, 1};
-        break;
-      case kUp:
-        want = y;
-        break;
-      case kAcross:
-        want = {0, 0, -1};
-        break;
-      case kDown:
-        want = -y;
-        break;
-      case kDone:
-        return {};
-    }
-    want.x -= 0.5f * p.x;  // back to the course's plane x = 0
+    // Each stage heads one way until it is done, on the course's plane x = 0.
+    auto stage = [](const glm::vec3& heading, const glm::vec3& up_along, float up_min) {
+      game::SurfaceStage s;
+      s.heading = heading;
+      s.up_along = up_along;
+      s.up_min = up_min;
+      s.keep_normal = glm::vec3(1, 0, 0);
+      return s;
+    };
+    game::SurfaceStage back = stage({0, 0, 1}, glm::vec3(0.0f), 0.0f);
+    back.past_axis = glm::vec3(0, 0, 1);
+    const game::SurfaceStage stages[] = {
+        stage({0, 0, 1}, {0, 0, -1}, 0.87f),  // approach, until on the wall at z = 3
+        stage(y, -y, 0.7f),                   // up, until under the ceiling
+        stage({0, 0, -1}, {0, 0, 1}, 0.87f),  // across, until on the wall at z = -3
+        stage(-y, y, 0.9f),                   // down, until on the floor
+        back,                                 // back to z = 0
+    };
+    while (stage_ != kDone && stages[stage_].done(p, up)) stage_ = static_cast<Stage>(stage_ + 1);
+    if (stage_ == kDone) return {};
+    want = stages[stage_].want(p, up);
   } else {
-    const glm::vec3 around = core::normalize_or(glm::cross(y, up), glm::vec3(1, 0, 0));
     switch (stage_) {
       case kApproach:
         if (std::abs(up.y) < 0.5f) stage_ = kUp;
@@ -196,15 +175,19 @@ anim::SpiderInput ClimbCourse::steer(const anim::Spider& spider) {
       default:
         break;
     }
+    game::SurfaceStage spiral;
+    spiral.around = 0.7071f;
     switch (stage_) {
       case kApproach:
         want = -from_axis;
         break;
       case kUp:
-        want = 0.7071f * y + 0.7071f * around;
+        spiral.heading = 0.7071f * y;
+        want = spiral.want(p, up);
         break;
       case kDown:
-        want = -0.7071f * y + 0.7071f * around;
+        spiral.heading = -0.7071f * y;
+        want = spiral.want(p, up);
         break;
       case kBack:
         want = from_axis;
@@ -213,15 +196,7 @@ anim::SpiderInput ClimbCourse::steer(const anim::Spider& spider) {
         return {};
     }
   }
-  // Turn towards the wanted direction in the surface plane; positive turn is clockwise about up.
-  const glm::vec3 in_plane = want - up * glm::dot(want, up);
-  anim::SpiderInput input;
-  input.forward = 1.0f;
-  if (glm::dot(in_plane, in_plane) > 1e-8f) {
-    const float a = angle_about(forward, glm::normalize(in_plane), up);
-    input.turn = std::clamp(-2.0f * a, -1.0f, 1.0f);
-  }
-  return input;
+  return game::steer_on_surface(forward, up, want);
 }
 
 float ClimbCourse::path_error(const glm::vec3& body) const {

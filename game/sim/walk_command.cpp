@@ -185,11 +185,24 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   const auto useed = static_cast<std::uint64_t>(seed);
   const anim::SpiderConfig& config = creature->config;
   // The demo course is steered by the game's autopilot, through the same input a player gives.
+  // A climber walks the climbing demo course (the climbing yard, then the ground course), steered
+  // in its surface frame.
   std::optional<game::Autopilot> autopilot;
-  std::vector<glm::vec2> demo_points{game::demo_start()};
+  std::optional<game::WorldGeometry> world;
+  const bool climbing_demo = shape == PathShape::kDemo && config.climbing;
+  if (terrain_name == "world") world.emplace(game::build_world_geometry(useed));
+  std::vector<glm::vec2> demo_points{climbing_demo ? game::climbing_demo_start()
+                                                   : game::demo_start()};
   if (shape == PathShape::kDemo) {
-    autopilot.emplace(game::demo_course());
-    for (const game::Waypoint& w : autopilot->course()) demo_points.push_back(w.position);
+    if (climbing_demo) {
+      if (!world) throw cli::UsageError("--path demo with --climbing walks --terrain world");
+      autopilot.emplace(game::climbing_demo_course(*world));
+    } else {
+      autopilot.emplace(game::demo_course());
+    }
+    for (const game::CourseStep& s : autopilot->course()) {
+      if (!s.on_surface) demo_points.push_back(s.waypoint.position);
+    }
   }
   const WalkPath path = shape == PathShape::kDemo
                             ? WalkPath(demo_points)
@@ -204,7 +217,7 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
                           " m; use --terrain flat, hills or steps, which grow to fit");
   }
   const physics::MeshCollider ground =
-      terrain_name == "world"   ? game::world_collider(game::build_world_geometry(useed))
+      terrain_name == "world"   ? game::world_collider(*world)
       : terrain_name == "climb" ? physics::MeshCollider(build_climb_room())
                                 : physics::MeshCollider(physics::Heightfield(
                                       physics::terrain_desc_from_name(terrain_name, useed)
@@ -212,7 +225,7 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   const PathSample start =
       climb_course ? PathSample{glm::vec2(climb_course->start().x, climb_course->start().z),
                                 climb_course->start_yaw()}
-      : shape == PathShape::kDemo ? PathSample{game::demo_start(), game::demo_start_yaw()}
+      : shape == PathShape::kDemo ? PathSample{demo_points.front(), game::demo_start_yaw()}
                                   : path.sample(0.0f);
   anim::Spider spider(creature, ground, glm::vec3(start.position.x, 0.0f, start.position.y),
                       start.heading);
@@ -244,6 +257,10 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
     const double t = static_cast<double>(i) * step_seconds;
     if (climb_course) {
       spider.set_input(climb_course->steer(spider));
+    } else if (climbing_demo) {
+      const anim::SpiderBody& b = spider.body();
+      spider.set_input(
+          autopilot->steer_climber(b.position(), b.orientation() * glm::vec3(0, 0, 1), b.up()));
     } else if (autopilot) {
       spider.set_input(autopilot->steer(spider.controller()));
     } else {

@@ -128,21 +128,30 @@ GameSession::GameSession(render::Renderer& renderer, const GameConfig& config)
   context_.ground = &collider_;
   context_.pool = pool_.get();
   anim::add_locomotion_systems(schedule_, context_);
-  if (config.demo) autopilot_.emplace(demo_course());
-  const glm::vec3 start(demo_start().x, 0.0f, demo_start().y);
   if (config_.creature_file) {
     creature_stamp_ = stamp_creature_file();
     if (!config_.model_file) config_.model_file = rig::model_named_in(*config_.creature_file);
   }
   if (config_.model_file) {
-    load_model(start);
+    load_model();
   } else if (config_.creature_file) {
     const anim::CreatureHandle definition = anim::load_creature_file(*config_.creature_file);
     player_drawing_ = make_drawing(definition->config);
-    player_ = anim::spawn_creature(registry_, definition, collider_, start, demo_start_yaw());
+    player_ = anim::spawn_creature(registry_, definition, collider_, start_for(definition->config),
+                                   demo_start_yaw());
     previous_pose_ = shown_pose_ = pose();
   } else {
-    spawn_builtin(config.legs, start, demo_start_yaw());
+    anim::SpiderConfig config = anim::default_spider_config(config_.legs);
+    config.climbing = true;
+    spawn_builtin(config_.legs, start_for(config), demo_start_yaw());
+  }
+  // A climber walks the climbing yard first, then the ground course.
+  if (config.demo) {
+    if (player_climbs()) {
+      autopilot_.emplace(climbing_demo_course(world_));
+    } else {
+      autopilot_.emplace(demo_course());
+    }
   }
   spawn_crowd(config.crowd, pose().body_position);
   camera_ = FollowCamera(scaled_for_size(FollowCameraSettings{}, camera_scale_),
@@ -203,7 +212,22 @@ GameSession::Drawing GameSession::make_drawing(const anim::SpiderConfig& config)
   return drawing;
 }
 
-void GameSession::load_model(const glm::vec3& start) {
+glm::vec3 GameSession::start_for(const anim::SpiderConfig& config) {
+  const glm::vec2 start = config.climbing ? climbing_demo_start() : demo_start();
+  return glm::vec3(start.x, 0.0f, start.y);
+}
+
+bool GameSession::player_climbs() const {
+  return registry_.get<anim::CreatureRef>(player_).definition->config.climbing;
+}
+
+anim::SpiderInput GameSession::demo_input() {
+  if (!player_climbs()) return autopilot_->steer(control().controller);
+  const anim::SpiderBody& b = body();
+  return autopilot_->steer_climber(b.position(), b.orientation() * glm::vec3(0, 0, 1), b.up());
+}
+
+void GameSession::load_model() {
   auto bound = std::make_unique<BoundModel>();
   bound->model = std::make_unique<assets::Model>(assets::load_gltf(*config_.model_file));
   bound->creature =
@@ -219,8 +243,8 @@ void GameSession::load_model(const glm::vec3& start) {
   } catch (const model::ModelUploadError& e) {
     throw AssetError(bound->model->source_name + ": " + e.what());
   }
-  player_ = anim::spawn_creature(registry_, bound->creature->creature, collider_, start,
-                                 demo_start_yaw());
+  player_ = anim::spawn_creature(registry_, bound->creature->creature, collider_,
+                                 start_for(bound->creature->creature->config), demo_start_yaw());
   camera_scale_ = rig::size_scale(bound->creature->rig);
   model_ = std::move(bound);
   previous_pose_ = shown_pose_ = pose();
@@ -240,7 +264,9 @@ void GameSession::rebind_model() {
 
 void GameSession::spawn_builtin(int legs, const glm::vec3& position, float yaw) {
   // Everything that can throw comes before the old spider is replaced.
-  const anim::SpiderConfig config = anim::default_spider_config(legs);
+  // The game's built-in spider climbs: the world has walls, an overhang, an arch and a pillar.
+  anim::SpiderConfig config = anim::default_spider_config(legs);
+  config.climbing = true;
   Drawing drawing = make_drawing(config);
   const anim::CreatureHandle definition =
       anim::make_creature(config, "spider" + std::to_string(legs));
@@ -382,7 +408,7 @@ void GameSession::poll_creature_file(double frame_seconds) {
 int GameSession::update(double frame_seconds, InputState& input) {
   poll_creature_file(frame_seconds);
   auto& player = registry_.get<anim::CreatureControl>(player_);
-  player.input = autopilot_ ? autopilot_->steer(player.controller) : input.spider_input();
+  player.input = autopilot_ ? demo_input() : input.spider_input();
   const int steps = clock_.advance(frame_seconds);
   for (int i = 0; i < steps; ++i) {
     previous_pose_ = pose();
@@ -390,7 +416,7 @@ int GameSession::update(double frame_seconds, InputState& input) {
       crowd_previous_[k] = registry_.get<anim::CreaturePose>(crowd_[k]);
     }
     auto& control = registry_.get<anim::CreatureControl>(player_);
-    if (autopilot_) control.input = autopilot_->steer(control.controller);
+    if (autopilot_) control.input = demo_input();
     steer_crowd(clock_.simulated_seconds() + clock_.step_seconds());
     schedule_.run(registry_, clock_.step_seconds());
   }
@@ -400,7 +426,7 @@ int GameSession::update(double frame_seconds, InputState& input) {
   const InputState::CameraDelta d = input.take_camera_delta();
   camera_.orbit(d.orbit_x, d.orbit_y);
   camera_.zoom(d.zoom);
-  if (registry_.get<anim::CreatureRef>(player_).definition->config.climbing) {
+  if (player_climbs()) {
     // On a wall or a ceiling "behind and above" is the body's, not the world's.
     camera_.update_on_surface(static_cast<float>(frame_seconds), shown_pose_.body_position,
                               shown_pose_.body_orientation * glm::vec3(0, 0, 1),

@@ -178,7 +178,11 @@ class GameSession {
   void poll_creature_file(double frame_seconds);
   CreatureStamp stamp_creature_file() const;
   void redefine_player(const anim::CreatureHandle& definition);
-  void load_model(const glm::vec3& start);
+  void load_model();
+  // Where the player starts: a climber at the climbing yard, else where the ground course starts.
+  static glm::vec3 start_for(const anim::SpiderConfig& config);
+  bool player_climbs() const;
+  anim::SpiderInput demo_input();  // the autopilot's, for the player's way of walking
   void rebind_model();
   void add_creature(render::Scene& scene, const Drawing& drawing, const anim::CreaturePose& pose);
 

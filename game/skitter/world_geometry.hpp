@@ -1,7 +1,20 @@
 #pragma once
 // The game's ground, shared by the game and by `skitter-sim walk --terrain world`: the mixed
 // heightfield (low hills, a staircase along +Z from z = 6, a ramp along +X at z = -14) at 0.25 m
-// cells so the stair edges are sharp, plus a few boxes. Renderer-free: the game adds colours.
+// cells so the stair edges are sharp, plus a few boxes, and west of the ramp the climbing yard: a
+// wall with an overhang, an arch and a pillar. Renderer-free: the game adds colours.
+//
+// The climbing yard lies along the line z = kYardZ, walked in +X by the climbing demo course
+// (autopilot.hpp); heights are above each structure's `base`, the highest ground under its
+// footprint, where it stands (the yard's ground varies by less than 0.1 m, so the gap on the low
+// side is a few centimetres):
+//   overhang wall  face x = kWallFaceX towards -X, kWallThickness thick, z within kWallHalfWidth
+//                  of kYardZ, kWallHeight high; on it a slab kSlabThickness thick whose underside
+//                  juts kOverhangDepth out over the face, towards -X
+//   arch           two legs kArchLegThickness thick whose inner faces are z = kYardZ -+
+//                  kArchInnerHalfWidth, x within kArchHalfDepth of kArchX, kArchHeight high, under
+//                  a lintel kSlabThickness thick: the course passes through it along +X
+//   pillar         kPillarHalf square half-side, kPillarHeight high, centred at (kPillarX, kYardZ)
 
 #include <cstdint>
 #include <vector>
@@ -20,13 +33,42 @@ struct WorldBox {
   float yaw = 0.0f;
 };
 
+inline constexpr float kYardZ = -14.0f;
+inline constexpr float kSlabThickness = 0.3f;
+inline constexpr float kWallFaceX = -25.0f;
+inline constexpr float kWallThickness = 0.4f;
+inline constexpr float kWallHalfWidth = 2.0f;
+inline constexpr float kWallHeight = 2.5f;
+inline constexpr float kOverhangDepth = 1.2f;
+inline constexpr float kArchX = -20.0f;
+inline constexpr float kArchHalfDepth = 1.0f;
+inline constexpr float kArchInnerHalfWidth = 2.0f;
+inline constexpr float kArchLegThickness = 0.4f;
+inline constexpr float kArchHeight = 2.5f;
+inline constexpr float kPillarX = -15.0f;
+inline constexpr float kPillarHalf = 0.3f;
+inline constexpr float kPillarHeight = 2.4f;
+
+// An axis-aligned solid of a climbing structure.
+struct WorldBlock {
+  glm::vec3 lo{0.0f}, hi{0.0f};
+};
+
+// The climbing yard's ground heights (the `base` of each structure) and its solids.
+struct ClimbingYard {
+  float wall_base = 0.0f, arch_base = 0.0f, pillar_base = 0.0f;
+  std::vector<WorldBlock> blocks;  // the wall, its slab, the arch's legs and lintel, the pillar
+};
+
 struct WorldGeometry {
   physics::TerrainDesc terrain;
   physics::Heightfield heightfield;
   std::vector<WorldBox> boxes;
-  physics::TriangleMesh mesh;  // terrain triangles first, then each box's 12
+  ClimbingYard yard;
+  physics::TriangleMesh mesh;  // terrain triangles first, then each box's 12, then each block's
   std::size_t terrain_triangle_count = 0;
-  physics::TriangleMesh props;  // the boxes alone, in the order mesh has them
+  std::size_t box_triangle_count = 0;  // of the boxes, after the terrain's
+  physics::TriangleMesh props;         // the boxes and blocks alone, in the order mesh has them
 };
 
 WorldGeometry build_world_geometry(std::uint64_t seed);
