@@ -8,64 +8,17 @@
 #include <glm/geometric.hpp>
 
 #include "skitter/core/math.hpp"
+#include "solid_faces.hpp"
 #include "surface_steering.hpp"
 
 namespace skitter::sim {
 
+using game::add_box_faces;
+using game::add_floor;
+using game::add_rect;
+using game::Rect2;
+
 namespace {
-
-struct Rect2 {
-  float x0, x1, z0, z1;
-};
-
-// A rectangle corner + u + v with its front face towards `normal`.
-void add_rect(physics::TriangleMesh& mesh, const glm::vec3& corner, const glm::vec3& u,
-              const glm::vec3& v, const glm::vec3& normal) {
-  const auto base = static_cast<std::uint32_t>(mesh.positions.size());
-  mesh.positions.insert(mesh.positions.end(), {corner, corner + u, corner + u + v, corner + v});
-  const bool ccw = glm::dot(glm::cross(u, v), normal) > 0.0f;
-  const std::array<std::uint32_t, 6> order = ccw ? std::array<std::uint32_t, 6>{0, 1, 2, 0, 2, 3}
-                                                 : std::array<std::uint32_t, 6>{0, 2, 1, 0, 3, 2};
-  for (const std::uint32_t i : order) mesh.indices.push_back(base + i);
-}
-
-// An axis-aligned box's faces; `skip_bottom` leaves out the face that stands on the floor.
-void add_box(physics::TriangleMesh& mesh, const glm::vec3& lo, const glm::vec3& hi,
-             bool skip_bottom) {
-  const glm::vec3 d = hi - lo;
-  const glm::vec3 ex(d.x, 0, 0), ey(0, d.y, 0), ez(0, 0, d.z);
-  if (!skip_bottom) add_rect(mesh, lo, ex, ez, {0, -1, 0});
-  add_rect(mesh, lo + ey, ex, ez, {0, 1, 0});
-  add_rect(mesh, lo, ex, ey, {0, 0, -1});
-  add_rect(mesh, lo + ez, ex, ey, {0, 0, 1});
-  add_rect(mesh, lo, ez, ey, {-1, 0, 0});
-  add_rect(mesh, lo + ex, ez, ey, {1, 0, 0});
-}
-
-// The floor y = 0 over [-half, half]^2 without the holes: a grid on every hole edge, keeping the
-// cells outside them.
-void add_floor(physics::TriangleMesh& mesh, float half, const std::vector<Rect2>& holes) {
-  std::vector<float> xs{-half, half}, zs{-half, half};
-  for (const Rect2& h : holes) {
-    xs.insert(xs.end(), {h.x0, h.x1});
-    zs.insert(zs.end(), {h.z0, h.z1});
-  }
-  std::sort(xs.begin(), xs.end());
-  std::sort(zs.begin(), zs.end());
-  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
-  zs.erase(std::unique(zs.begin(), zs.end()), zs.end());
-  for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
-    for (std::size_t j = 0; j + 1 < zs.size(); ++j) {
-      const float cx = 0.5f * (xs[i] + xs[i + 1]), cz = 0.5f * (zs[j] + zs[j + 1]);
-      const bool in_hole = std::any_of(holes.begin(), holes.end(), [&](const Rect2& h) {
-        return cx > h.x0 && cx < h.x1 && cz > h.z0 && cz < h.z1;
-      });
-      if (in_hole) continue;
-      add_rect(mesh, {xs[i], 0, zs[j]}, {xs[i + 1] - xs[i], 0, 0}, {0, 0, zs[j + 1] - zs[j]},
-               {0, 1, 0});
-    }
-  }
-}
 
 constexpr float kWallThickness = 0.4f;
 constexpr float kSlabThickness = 0.3f;
@@ -103,11 +56,11 @@ physics::TriangleMesh build_climb_room() {
 
   const glm::vec2 pc = kClimbPillarCentre;
   const float ph = kClimbPillarHalf;
-  add_box(mesh, {pc.x - ph, 0, pc.y - ph}, {pc.x + ph, kClimbPillarHeight, pc.y + ph}, true);
+  add_box_faces(mesh, {pc.x - ph, 0, pc.y - ph}, {pc.x + ph, kClimbPillarHeight, pc.y + ph}, true);
   const glm::vec3 box_lo(-7.1f, 0.0f, -0.6f), box_hi(-5.9f, 0.8f, 0.6f);
-  add_box(mesh, box_lo, box_hi, true);
+  add_box_faces(mesh, box_lo, box_hi, true);
 
-  add_floor(mesh, 12.0f,
+  add_floor(mesh, Rect2{-12.0f, 12.0f, -12.0f, 12.0f}, 0.0f,
             {{x0, x1, w0, w1},
              {x0, x1, -w1, -w0},
              {pc.x - ph, pc.x + ph, pc.y - ph, pc.y + ph},

@@ -191,11 +191,14 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
   std::optional<game::WorldGeometry> world;
   const bool climbing_demo = shape == PathShape::kDemo && config.climbing;
   if (terrain_name == "world") world.emplace(game::build_world_geometry(useed));
-  std::vector<glm::vec2> demo_points{climbing_demo ? game::climbing_demo_start()
+  if (climbing_demo && !world) {
+    throw cli::UsageError("--path demo with --climbing walks --terrain world");
+  }
+  const glm::vec3 climb_start = climbing_demo ? game::climbing_demo_start(*world) : glm::vec3(0.0f);
+  std::vector<glm::vec2> demo_points{climbing_demo ? glm::vec2(climb_start.x, climb_start.z)
                                                    : game::demo_start()};
   if (shape == PathShape::kDemo) {
     if (climbing_demo) {
-      if (!world) throw cli::UsageError("--path demo with --climbing walks --terrain world");
       autopilot.emplace(game::climbing_demo_course(*world));
     } else {
       autopilot.emplace(game::demo_course());
@@ -227,8 +230,9 @@ int run_walk(const std::vector<std::string>& args, std::ostream& out) {
                                 climb_course->start_yaw()}
       : shape == PathShape::kDemo ? PathSample{demo_points.front(), game::demo_start_yaw()}
                                   : path.sample(0.0f);
-  anim::Spider spider(creature, ground, glm::vec3(start.position.x, 0.0f, start.position.y),
-                      start.heading);
+  // The climbing demo starts on the yard's floor, which a climber's short cast must reach.
+  anim::Spider spider(creature, ground,
+                      glm::vec3(start.position.x, climb_start.y, start.position.y), start.heading);
   WalkMetricsRecorder recorder(spider, ground);
   // --model: the solved pose drives the rig's joints every step (rig/retarget.hpp); the skinned
   // foot tips are measured, and with --export-gltf every step becomes a key of the bake.

@@ -6,6 +6,7 @@ add_library(skitter_game_lib STATIC
   game_options.cpp
   input_script.cpp
   input_state.cpp
+  solid_faces.cpp
   surface_steering.cpp
   world_geometry.cpp)
 target_include_directories(skitter_game_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -82,8 +82,8 @@ std::vector<Waypoint> demo_course() {
   };
 }
 
-glm::vec2 climbing_demo_start() {
-  return glm::vec2(kWallFaceX - kOverhangDepth - 1.3f, kYardZ);
+glm::vec3 climbing_demo_start(const WorldGeometry& world) {
+  return glm::vec3(kWallFaceX - kOverhangDepth - 1.3f, world.yard.floor, kYardZ);
 }
 
 std::vector<CourseStep> climbing_demo_course(const WorldGeometry& world) {
@@ -128,7 +128,7 @@ std::vector<CourseStep> climbing_demo_course(const WorldGeometry& world) {
   }
   // The pillar: onto its west face, a spiral up to 1.8 m above its base and down to the floor.
   course.push_back(keep(until_up(x, -x, 0.87f), z, kYardZ));
-  const float b = world.yard.pillar_base;
+  const float b = world.yard.floor;
   SurfaceStage up_spiral = until_past(0.7071f * y, y, b + 1.8f);
   up_spiral.around = 0.7071f;
   SurfaceStage down_spiral = until_past(-0.7071f * y, -y, -(b + 0.5f));

@@ -68,6 +68,7 @@ float demo_start_yaw();
 // across under the lintel and down the north leg, a spiral up the pillar and down, then the
 // ground course from demo_start() on.
 std::vector<CourseStep> climbing_demo_course(const WorldGeometry& world);
-glm::vec2 climbing_demo_start();
+// Where it starts, on the yard's floor (a climber stands on the first surface under its start).
+glm::vec3 climbing_demo_start(const WorldGeometry& world);
 
 }  // namespace skitter::game

@@ -56,7 +56,6 @@ GameOptions parse_game_options(const std::vector<std::string>& args) {
   o.crowd = static_cast<int>(a.integer("crowd", 0, 0, 4096));
   o.threads = static_cast<int>(a.integer("threads", 0, 0, core::WorkerPool::kMaxThreads));
   o.shadows = a.choice("shadows", {"off", "on"}, 1) == 1;
-  if (o.demo && o.script) throw cli::UsageError("--demo and --script exclude each other");
   return o;
 }
 

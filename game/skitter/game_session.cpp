@@ -212,9 +212,9 @@ GameSession::Drawing GameSession::make_drawing(const anim::SpiderConfig& config)
   return drawing;
 }
 
-glm::vec3 GameSession::start_for(const anim::SpiderConfig& config) {
-  const glm::vec2 start = config.climbing ? climbing_demo_start() : demo_start();
-  return glm::vec3(start.x, 0.0f, start.y);
+glm::vec3 GameSession::start_for(const anim::SpiderConfig& config) const {
+  if (config.climbing) return climbing_demo_start(world_);
+  return glm::vec3(demo_start().x, 0.0f, demo_start().y);
 }
 
 bool GameSession::player_climbs() const {

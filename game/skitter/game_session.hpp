@@ -180,7 +180,7 @@ class GameSession {
   void redefine_player(const anim::CreatureHandle& definition);
   void load_model();
   // Where the player starts: a climber at the climbing yard, else where the ground course starts.
-  static glm::vec3 start_for(const anim::SpiderConfig& config);
+  glm::vec3 start_for(const anim::SpiderConfig& config) const;
   bool player_climbs() const;
   anim::SpiderInput demo_input();  // the autopilot's, for the player's way of walking
   void rebind_model();

@@ -1,5 +1,7 @@
 #include "world_geometry.hpp"
 
+#include "solid_faces.hpp"
+
 #include <algorithm>
 
 namespace skitter::game {
@@ -40,51 +42,60 @@ WorldGeometry build_world_geometry(std::uint64_t seed) {
   const std::size_t box_triangles = mesh.triangle_count() - terrain_triangles;
 
   // The climbing yard, far enough west of the ground demo course (x >= -9) that no ray of a
-  // creature walking it reaches a structure: its walks are unchanged by the yard. Each solid
-  // stands on the highest ground under it: a face below the ground would give feet footholds
-  // inside the hill (found by casts that start under it).
+  // creature walking it reaches a structure: its walks are unchanged by the yard. No ground may
+  // lie inside a solid, where a cast that starts inside one would find a foothold: the structures
+  // stand on a level plinth whose top has holes under them, and the plinth is a slab closed
+  // below, over all the ground, with a skirt from its top into the ground around it.
   ClimbingYard yard;
-  auto lowest_ground = [&](float x0, float x1, float z0, float z1) {
-    float ground = heightfield.height_at(x0, z0);
-    const int n = 8;  // samples per side: the cells are 0.25 m, the footprints up to 4.8 m
-    for (int i = 0; i <= n; ++i) {
-      for (int j = 0; j <= n; ++j) {
-        ground =
-            std::min(ground, heightfield.height_at(x0 + (x1 - x0) * i / n, z0 + (z1 - z0) * j / n));
-      }
-    }
-    return ground;
-  };
   const float z = kYardZ;
-  {
-    const float x0 = kWallFaceX - kOverhangDepth, x1 = kWallFaceX + kWallThickness;
-    const float b = lowest_ground(x0, x1, z - kWallHalfWidth, z + kWallHalfWidth);
-    yard.wall_base = b;
-    yard.blocks.push_back(
-        {{kWallFaceX, b, z - kWallHalfWidth}, {x1, b + kWallHeight, z + kWallHalfWidth}});
-    yard.blocks.push_back({{x0, b + kWallHeight, z - kWallHalfWidth},
-                           {x1, b + kWallHeight + kSlabThickness, z + kWallHalfWidth}});
+  const Rect2 area{kYardWestX, kYardEastX, z - kYardHalfWidth, z + kYardHalfWidth};
+  float lowest = heightfield.height_at(area.x0, area.z0), highest = lowest;
+  const int n = 64;  // samples per side: finer than the 0.25 m cells over the 7 m width
+  for (int i = 0; i <= n; ++i) {
+    for (int j = 0; j <= n; ++j) {
+      const float h = heightfield.height_at(area.x0 + (area.x1 - area.x0) * i / n,
+                                            area.z0 + (area.z1 - area.z0) * j / n);
+      lowest = std::min(lowest, h);
+      highest = std::max(highest, h);
+    }
   }
-  {
-    const float x0 = kArchX - kArchHalfDepth, x1 = kArchX + kArchHalfDepth;
-    const float outer = kArchInnerHalfWidth + kArchLegThickness;
-    const float b = lowest_ground(x0, x1, z - outer, z + outer);
-    yard.arch_base = b;
-    yard.blocks.push_back({{x0, b, z - outer}, {x1, b + kArchHeight, z - kArchInnerHalfWidth}});
-    yard.blocks.push_back({{x0, b, z + kArchInnerHalfWidth}, {x1, b + kArchHeight, z + outer}});
-    yard.blocks.push_back(
-        {{x0, b + kArchHeight, z - outer}, {x1, b + kArchHeight + kSlabThickness, z + outer}});
-  }
-  {
-    const float x0 = kPillarX - kPillarHalf, x1 = kPillarX + kPillarHalf;
-    const float b = lowest_ground(x0, x1, z - kPillarHalf, z + kPillarHalf);
-    yard.pillar_base = b;
-    yard.blocks.push_back({{x0, b, z - kPillarHalf}, {x1, b + kPillarHeight, z + kPillarHalf}});
-  }
-  for (const WorldBlock& block : yard.blocks) {
-    const glm::vec3 centre = 0.5f * (block.lo + block.hi), half = 0.5f * (block.hi - block.lo);
-    physics::append_box(mesh, centre, half, 0.0f);
-    physics::append_box(props, centre, half, 0.0f);
+  const float bottom = highest + kPlinthClearance, f = bottom + kPlinthThickness;
+  yard.floor = f;
+  yard.blocks.push_back({{area.x0, bottom, area.z0}, {area.x1, f, area.z1}});
+  const float wall_x0 = kWallFaceX, wall_x1 = kWallFaceX + kWallThickness;
+  const float outer = kArchInnerHalfWidth + kArchLegThickness;
+  const float arch_x0 = kArchX - kArchHalfDepth, arch_x1 = kArchX + kArchHalfDepth;
+  const WorldBlock wall{{wall_x0, f, z - kWallHalfWidth},
+                        {wall_x1, f + kWallHeight, z + kWallHalfWidth}};
+  const WorldBlock slab{{wall_x0 - kOverhangDepth, f + kWallHeight, z - kWallHalfWidth},
+                        {wall_x1, f + kWallHeight + kSlabThickness, z + kWallHalfWidth}};
+  const WorldBlock south{{arch_x0, f, z - outer},
+                         {arch_x1, f + kArchHeight, z - kArchInnerHalfWidth}};
+  const WorldBlock north{{arch_x0, f, z + kArchInnerHalfWidth},
+                         {arch_x1, f + kArchHeight, z + outer}};
+  const WorldBlock lintel{{arch_x0, f + kArchHeight, z - outer},
+                          {arch_x1, f + kArchHeight + kSlabThickness, z + outer}};
+  const WorldBlock pillar{{kPillarX - kPillarHalf, f, z - kPillarHalf},
+                          {kPillarX + kPillarHalf, f + kPillarHeight, z + kPillarHalf}};
+  yard.blocks.insert(yard.blocks.end(), {wall, slab, south, north, lintel, pillar});
+  for (physics::TriangleMesh* m : {&mesh, &props}) {
+    // The plinth: its top around the footings, and its sides down into the ground.
+    std::vector<Rect2> footings;
+    for (const WorldBlock* b : {&wall, &south, &north, &pillar}) {
+      footings.push_back(Rect2{b->lo.x, b->hi.x, b->lo.z, b->hi.z});
+    }
+    add_floor(*m, area, f, footings);
+    add_box_faces(*m, {area.x0, lowest - kPlinthClearance, area.z0}, {area.x1, f, area.z1}, true,
+                  true);
+    add_rect(*m, {area.x0, bottom, area.z0}, {area.x1 - area.x0, 0, 0}, {0, 0, area.z1 - area.z0},
+             {0, -1, 0});
+    // The wall and the legs end under their slabs; the slabs are whole.
+    add_box_faces(*m, wall.lo, wall.hi, true, true);
+    add_box_faces(*m, slab.lo, slab.hi, false);
+    add_box_faces(*m, south.lo, south.hi, true, true);
+    add_box_faces(*m, north.lo, north.hi, true, true);
+    add_box_faces(*m, lintel.lo, lintel.hi, false);
+    add_box_faces(*m, pillar.lo, pillar.hi, true);
   }
   return WorldGeometry{std::move(terrain), std::move(heightfield), std::move(boxes),
                        std::move(yard),    std::move(mesh),        terrain_triangles,

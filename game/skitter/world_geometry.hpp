@@ -5,9 +5,10 @@
 // wall with an overhang, an arch and a pillar. Renderer-free: the game adds colours.
 //
 // The climbing yard lies along the line z = kYardZ, walked in +X by the climbing demo course
-// (autopilot.hpp); heights are above each structure's `base`, the highest ground under its
-// footprint, where it stands (the yard's ground varies by less than 0.1 m, so the gap on the low
-// side is a few centimetres):
+// (autopilot.hpp), on a level stone plinth (x from kYardWestX to kYardEastX, z within
+// kYardHalfWidth of kYardZ) kPlinthThickness thick, its underside kPlinthClearance above the
+// highest ground under it; its sides go as far into the lowest. Heights are above its top, the
+// yard's `floor`:
 //   overhang wall  face x = kWallFaceX towards -X, kWallThickness thick, z within kWallHalfWidth
 //                  of kYardZ, kWallHeight high; on it a slab kSlabThickness thick whose underside
 //                  juts kOverhangDepth out over the face, towards -X
@@ -34,6 +35,11 @@ struct WorldBox {
 };
 
 inline constexpr float kYardZ = -14.0f;
+inline constexpr float kYardWestX = -29.0f;
+inline constexpr float kYardEastX = -13.5f;
+inline constexpr float kYardHalfWidth = 3.5f;
+inline constexpr float kPlinthClearance = 0.02f;
+inline constexpr float kPlinthThickness = 0.3f;
 inline constexpr float kSlabThickness = 0.3f;
 inline constexpr float kWallFaceX = -25.0f;
 inline constexpr float kWallThickness = 0.4f;
@@ -54,10 +60,11 @@ struct WorldBlock {
   glm::vec3 lo{0.0f}, hi{0.0f};
 };
 
-// The climbing yard's ground heights (the `base` of each structure) and its solids.
+// The climbing yard's floor (the plinth's top) and its solids.
 struct ClimbingYard {
-  float wall_base = 0.0f, arch_base = 0.0f, pillar_base = 0.0f;
-  std::vector<WorldBlock> blocks;  // the wall, its slab, the arch's legs and lintel, the pillar
+  float floor = 0.0f;
+  // The plinth, the wall and its slab, the arch's south and north legs and lintel, the pillar.
+  std::vector<WorldBlock> blocks;
 };
 
 struct WorldGeometry {
@@ -65,7 +72,7 @@ struct WorldGeometry {
   physics::Heightfield heightfield;
   std::vector<WorldBox> boxes;
   ClimbingYard yard;
-  physics::TriangleMesh mesh;  // terrain triangles first, then each box's 12, then each block's
+  physics::TriangleMesh mesh;  // terrain triangles first, then each box's 12, then the yard's
   std::size_t terrain_triangle_count = 0;
   std::size_t box_triangle_count = 0;  // of the boxes, after the terrain's
   physics::TriangleMesh props;         // the boxes and blocks alone, in the order mesh has them

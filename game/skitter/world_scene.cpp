@@ -145,6 +145,12 @@ WorldScene::WorldScene(render::Renderer& renderer, const WorldGeometry& world) {
         glm::vec3(points[i].x, h.height_at(points[i].x, points[i].y) + 1.6f, points[i].y);
   }
   spot_position_ = glm::vec3(2.5f, h.height_at(2.5f, 13.0f) + 4.0f, 13.0f);
+  // The climbing yard's faces that the camera sees during a climb look west or down, away from the
+  // sun: a lamp before the wall lights its face and the overhang's underside, one inside the arch
+  // its legs' inner faces and the lintel's underside.
+  const ClimbingYard& yard = world.yard;
+  yard_lamps_[0] = glm::vec3(kWallFaceX - 2.5f, yard.floor + 1.2f, kYardZ);
+  yard_lamps_[1] = glm::vec3(kArchX, yard.floor + 0.8f, kYardZ);
 }
 
 void WorldScene::add_to_scene(render::Scene& scene) const {
@@ -161,6 +167,10 @@ void WorldScene::add_to_scene(render::Scene& scene) const {
   for (int i = 0; i < 3; ++i) {
     scene.add_light(render::PointLight{point_positions_[i], colours[i],
                                        render::Attenuation{1.0f, 0.35f, 0.25f}});
+  }
+  for (const glm::vec3& lamp : yard_lamps_) {
+    scene.add_light(render::PointLight{lamp, glm::vec3(1.0f, 0.93f, 0.82f),
+                                       render::Attenuation{1.0f, 0.1f, 0.05f}});
   }
   scene.add_light(render::SpotLight{spot_position_, glm::vec3(0.0f, -1.0f, 0.0f),
                                     glm::vec3(1.0f, 0.95f, 0.7f), 10.0f,

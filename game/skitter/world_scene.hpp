@@ -1,7 +1,8 @@
 #pragma once
 // The game's world as the renderer sees it: the terrain and boxes of WorldGeometry with vertex
-// colours (grass by height, bare rock where steep, a faint 1 m checker so motion reads), and the
-// thesis's four light types: ambient, a sun, three point lights and a spot light, plus fog.
+// colours (grass by height, bare rock where steep, a faint 1 m checker so motion reads, the
+// climbing yard in pale stone), and the thesis's four light types: ambient, a sun, three point
+// lights and a spot light, plus two lamps in the climbing yard and fog.
 
 #include <cstdint>
 #include <vector>
@@ -54,6 +55,7 @@ class WorldScene {
   render::MaterialHandle prop_material_;
   glm::vec3 spot_position_{0.0f};
   glm::vec3 point_positions_[3]{};
+  glm::vec3 yard_lamps_[2]{};
 };
 
 }  // namespace skitter::game

@@ -1,6 +1,7 @@
 skitter_add_test(skitter_game_tests
   SOURCES
     autopilot_test.cpp
+    climbing_demo_test.cpp
     follow_camera_test.cpp
     game_options_test.cpp
     input_script_test.cpp

@@ -94,11 +94,19 @@ TEST(GameOptions, ParsesAModelButNotWithLegs) {
   EXPECT_THROW(parse_game_options({"--model"}), cli::UsageError);
 }
 
+// With --demo the autopilot walks and a script's camera drags and zooms still apply (the
+// climbing demo watched from the side, game/skitter/scripts/climb_view.script).
+TEST(GameOptions, DemoTakesAScriptForTheCamera) {
+  const GameOptions o = parse_game_options({"--demo", "--script", "s"});
+  EXPECT_TRUE(o.demo);
+  ASSERT_TRUE(o.script);
+  EXPECT_EQ(*o.script, "s");
+}
+
 TEST(GameOptions, RejectsBadArgumentsNamingThem) {
   const std::vector<std::vector<std::string>> bad = {
-      {"--frames", "0"}, {"--frames", "x"},          {"--size", "10x10"}, {"--size", "640"},
-      {"--legs", "5"},   {"--legs", "10"},           {"--seed", "-1"},    {"--frames"},
-      {"--bogus"},       {"--demo", "--script", "s"}};
+      {"--frames", "0"}, {"--frames", "x"}, {"--size", "10x10"}, {"--size", "640"}, {"--legs", "5"},
+      {"--legs", "10"},  {"--seed", "-1"},  {"--frames"},        {"--bogus"}};
   for (const auto& args : bad) {
     EXPECT_THROW(parse_game_options(args), cli::UsageError) << args[0];
   }
