@@ -75,9 +75,11 @@ std::vector<WorldChunk> world_chunks(const WorldGeometry& world, int chunk_cells
   // crisp.
   const physics::TriangleMesh& src = world.mesh;
   const glm::vec3 crate(0.78f, 0.46f, 0.20f);
-  // The climbing yard's solids in pale stone, apart from the crates and from the bare rock.
-  const glm::vec3 stone(0.74f, 0.70f, 0.62f);
+  // The climbing yard's structures in pale stone, apart from the crates and from the bare rock,
+  // on a plinth of darker stone (its faces lie all at or below its top, the yard's floor).
+  const glm::vec3 stone(0.74f, 0.70f, 0.62f), plinth(0.50f, 0.48f, 0.45f);
   const std::size_t first_block = world.terrain_triangle_count + world.box_triangle_count;
+  const float plinth_top = world.yard.floor + 1e-4f;
   for (std::size_t t = world.terrain_triangle_count; t < src.triangle_count(); ++t) {
     const glm::vec3 a = src.positions[src.indices[3 * t]],
                     b = src.positions[src.indices[3 * t + 1]],
@@ -90,7 +92,9 @@ std::vector<WorldChunk> world_chunks(const WorldGeometry& world, int chunk_cells
       chunk.props.indices.push_back(static_cast<std::uint32_t>(chunk.props.positions.size()));
       chunk.props.positions.push_back(p);
       chunk.props.normals.push_back(n);
-      chunk.props.colors.push_back(glm::vec4((t < first_block ? crate : stone) * shade, 1.0f));
+      const bool on_plinth = std::max({a.y, b.y, c.y}) <= plinth_top;
+      const glm::vec3 colour = t < first_block ? crate : on_plinth ? plinth : stone;
+      chunk.props.colors.push_back(glm::vec4(colour * shade, 1.0f));
       chunk.bounds_min = glm::min(chunk.bounds_min, p);
       chunk.bounds_max = glm::max(chunk.bounds_max, p);
     }

@@ -1,17 +1,21 @@
 // GameSession on a real renderer: changing the leg count from the overlay rebuilds the spider
-// where it stands, uploads each leg count's mesh once, and a failed switch keeps the old spider.
+// where it stands, uploads each leg count's mesh once, and a failed switch keeps the old spider;
+// the demo's climb of the climbing yard keeps the camera's view of the spider clear.
 
 #include "game_session.hpp"
 #include "session_config.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <iostream>
 #include <memory>
 #include <string>
 
 #include "process_runner.hpp"
 #include "render_fixture.hpp"
+#include "world_geometry.hpp"
 
 namespace skitter::game {
 namespace {
@@ -74,6 +78,60 @@ TEST_F(GameSessionTest, AFailedSwitchKeepsTheSpiderThatWasThere) {
   expect_draws();
   session.reset();
   std::filesystem::remove_all(dir);
+}
+
+// Whether the segment a-b passes through the block (slab test; touching its faces does not count).
+bool segment_crosses(const glm::vec3& a, const glm::vec3& b, const WorldBlock& block) {
+  float t0 = 0.0f, t1 = 1.0f;
+  const glm::vec3 d = b - a;
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(d[i]) < 1e-9f) {
+      if (a[i] <= block.lo[i] || a[i] >= block.hi[i]) return false;
+      continue;
+    }
+    float lo = (block.lo[i] - a[i]) / d[i], hi = (block.hi[i] - a[i]) / d[i];
+    if (lo > hi) std::swap(lo, hi);
+    t0 = std::max(t0, lo);
+    t1 = std::min(t1, hi);
+  }
+  return t1 - t0 > 1e-4f;
+}
+
+// The demo's built-in spider climbs the yard (the wall's face, under the overhang, the arch, the
+// pillar), and in every frame the line from the camera to the spider crosses no solid of the
+// yard: the follow camera never shows a wall instead of the spider.
+TEST_F(GameSessionTest, DemoClimbsTheYardInViewOfTheCamera) {
+  session = std::make_unique<GameSession>(*renderer, spider_config(4, 1, SKITTER_ASSETS_DIR, true));
+  ASSERT_TRUE(session->config().climbing) << "the game's built-in spider climbs";
+  const WorldGeometry world = build_world_geometry(1);
+  const std::vector<WorldBlock>& blocks = world.yard.blocks;
+  InputState input;
+  render::Scene scene;
+  double on_wall = 0.0, upside_down = 0.0;
+  float highest_on_pillar = -1e9f;
+  const double dt = 1.0 / 30.0;
+  for (int frame = 0; frame < 30 * 60; ++frame) {
+    session->update(dt, input);
+    scene.clear();
+    session->fill_scene(scene, 16.0f / 9.0f, false);
+    const glm::vec3 eye = scene.camera.position, body = session->pose().body_position;
+    for (std::size_t k = 0; k < blocks.size(); ++k) {
+      ASSERT_FALSE(segment_crosses(eye, body, blocks[k]))
+          << "frame " << frame << ": block " << k << " between the camera and the spider";
+    }
+    const glm::vec3 up = session->body().up();
+    if (std::abs(up.y) < 0.5f) on_wall += dt;
+    if (up.y < -0.7071f) upside_down += dt;
+    if (std::abs(body.x - kPillarX) < 1.0f && std::abs(body.z - kYardZ) < 1.0f)
+      highest_on_pillar = std::max(highest_on_pillar, body.y - world.yard.floor);
+  }
+  // Within its first minute: up the 2.5 m wall and its slab's back, the arch's 2.5 m legs, under
+  // the overhang and the lintel, and up the pillar.
+  EXPECT_GT(on_wall, 10.0);
+  EXPECT_GT(upside_down, 4.0);
+  EXPECT_GT(highest_on_pillar, 1.5f);
+  std::cout << "on the wall " << on_wall << " s, upside down " << upside_down
+            << " s, up the pillar " << highest_on_pillar << " m\n";
 }
 
 }  // namespace

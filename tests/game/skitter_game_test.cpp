@@ -1,6 +1,6 @@
 // The game run as a user would: headless demo frames (visible spider that moves, identical across
-// runs, validation clean, a few frames against goldens), the contact sheet, a scripted windowed run
-// under Xvfb, and bad input.
+// runs, validation clean, a few frames against goldens, the climb seen from the side), the contact
+// sheet, a scripted windowed run under Xvfb, and bad input.
 
 #include <gtest/gtest.h>
 
@@ -115,17 +115,21 @@ TEST_F(HeadlessDemo, FramesMatchTheirGoldens) {
   }
 }
 
-TEST_F(HeadlessDemo, SunShadowDarkensTheGroundUnderTheSpider) {
-  ASSERT_EQ(run_a_->exit_code, 0) << run_a_->err;
-  const std::string dir = temp_path("demo_no_shadows");
-  const ProcessResult off = run_tool("skitter",
-                                     " --headless --frames 13 --size 192x108 --validate "
-                                     "--shadows off --out-dir '" +
-                                         dir + "'");
+// On the ground course, where the spider is the only caster in view (the built-in spider starts
+// in the climbing yard, whose wall shades the ground before it): the creature file of the same
+// spider, which does not climb.
+TEST(SkitterGame, SunShadowDarkensTheGroundUnderTheSpider) {
+  const std::string dir = temp_path("demo_no_shadows"), dir_on = temp_path("demo_shadows");
+  const std::string args = " --headless --frames 13 --size 192x108 --validate --creature '" +
+                           std::string(SKITTER_SOURCE_DIR) + "/assets/creatures/spider4.json'";
+  const ProcessResult on = run_tool("skitter", args + " --out-dir '" + dir_on + "'");
+  ASSERT_EQ(on.exit_code, 0) << on.err;
+  const ProcessResult off = run_tool("skitter", args + " --shadows off --out-dir '" + dir + "'");
   ASSERT_EQ(off.exit_code, 0) << off.err;
-  const RgbaImage with = read_png(frame(*dir_a_, 12));
+  const RgbaImage with = read_png(frame(dir_on, 12));
   const RgbaImage without = read_png(frame(dir, 12));
   std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(dir_on);
   // A shadow only takes light away: no pixel is brighter with it. The pixels it darkens lie under
   // the spider, which the follow camera keeps in the middle of the frame, and there are many.
   int darker = 0, darker_below_middle = 0, brighter = 0;
@@ -153,6 +157,26 @@ TEST_F(HeadlessDemo, WritesAContactSheetOfEveryKthFrame) {
   // 24 frames, every 2nd: 12 thumbnails of 192x108, four to a row, 2 px gaps.
   EXPECT_EQ(sheet.width, 4 * 192 + 5 * 2u);
   EXPECT_EQ(sheet.height, 3 * 108 + 4 * 2u);
+}
+
+// The headless demo climbing, watched from the side with climb_view.script (the autopilot walks,
+// the script only turns the camera): frames on the wall's face and under the overhang (where the
+// climbing demo course is at 4.5 s and 7.7 s) against their goldens, validation clean. Small
+// frames, as they are many.
+TEST(SkitterGame, HeadlessDemoFramesShowTheClimb) {
+  const std::string dir = temp_path("demo_climb");
+  const ProcessResult r =
+      run_tool("skitter", " --headless --demo --frames 232 --size 128x72 --validate --script '" +
+                              std::string(SKITTER_SCRIPT_DIR) + "/climb_view.script' --out-dir '" +
+                              dir + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("validation: 0 errors, 0 warnings\n"), std::string::npos) << r.out;
+  const std::string driver = skitter::render::Device().info().driver_slug;
+  for (const int i : {135, 231}) {
+    EXPECT_TRUE(skitter::render::testing::matches_golden(read_png(frame(dir, i)), driver,
+                                                         "demo_climb_frame_" + std::to_string(i)));
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(SkitterGame, ScriptedWindowRunUnderXvfbIsValidationClean) {
