@@ -21,8 +21,9 @@ inline constexpr const char* kUsage =
     "OUT.glb]\n"
     "                        ... (the rigged model's procedural legs; the course scales with its\n"
     "                        leg length; --export-gltf bakes the walk as the clip skitter_walk)\n"
-    "       (world is the game's ground, demo the game's course steered by its autopilot;\n"
-    "       --climbing walks on any surface; climb and pillar are the courses of the climb room)\n"
+    "       (world is the game's ground, demo the game's course steered by its autopilot, for a\n"
+    "       climber the climbing yard first; --climbing walks on any surface; climb and pillar\n"
+    "       are the courses of the climb room)\n"
     "       skitter-sim crowd --count N [--legs 4|6|8 | --creature FILE] --seconds S --hz H\n"
     "                         [--threads T] [--terrain hills|world] [--seed K] --json\n";
 
