@@ -87,6 +87,26 @@ TEST(ClimbRoom, CoursesBelongToTheRoom) {
   EXPECT_NE(b.err.find("--terrain climb walks --path climb or pillar"), std::string::npos) << b.err;
 }
 
+// `--path demo` for a climber is the game's climbing demo course (the climbing yard, then the
+// ground course; tests/game/climbing_demo_test.cpp checks it against the yard's geometry): it
+// finishes, with time on walls and upside down and no detachment. It needs the game's world.
+TEST(ClimbingDemo, WalksTheGamesClimbingYardThenTheGroundCourse) {
+  const RunResult r =
+      run_sim("walk --legs 4 --climbing --terrain world --path demo --seconds 240 --hz 50 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json_field(r.out, "course_finished"), "true") << r.out;
+  EXPECT_EQ(json_number(r.out, "detachments"), 0.0) << r.out;
+  // Up the yard's 2.5 m wall and its slab's back, the arch's legs and the pillar at 0.8 m/s.
+  EXPECT_GT(json_number(r.out, "seconds_on_wall"), 10.0) << r.out;
+  // Under the overhang and across under the 6 m lintel.
+  EXPECT_GT(json_number(r.out, "seconds_on_ceiling"), 4.0) << r.out;
+  EXPECT_EQ(json_number(r.out, "body_penetration_max"), 0.0) << r.out;
+  const RunResult flat = run_sim("walk --legs 4 --climbing --terrain flat --path demo --json");
+  EXPECT_EQ(flat.exit_code, skitter::cli::kExitUsage);
+  EXPECT_NE(flat.err.find("--path demo with --climbing walks --terrain world"), std::string::npos)
+      << flat.err;
+}
+
 // Depth inside the mesh along the hit normal: inside the room's pillar (0.6 m square, x in
 // [6.7, 7.3], z in [-0.3, 0.3], 2.4 m high) 0.05 m from its face x = 7.3, the nearest face is that
 // one; 0.1 m under the floor it is 0.1; outside anything it is 0.
