@@ -1,8 +1,8 @@
 // A warmed-up GameSession with a crowd allocates nothing on the C++ heap per frame: the fixed steps
 // (the locomotion systems on the worker pool, the demo's climbing player steered by the autopilot,
 // the crowd's wandering and pose history) and filling the scene (every crowd member's joints into
-// a reused Scene). This executable replaces the global
-// operator new to count allocations, so it is its own test binary.
+// a reused Scene). This executable replaces the global operator new to count allocations, so it is
+// its own test binary.
 
 #include <gtest/gtest.h>
 
