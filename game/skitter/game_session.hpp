@@ -4,6 +4,9 @@
 // at the fixed-step clock), their meshes driven by the rig, the follow camera, and what a frame
 // shows. The window and headless front ends both drive this.
 //
+// The built-in spider climbs (SpiderConfig::climbing) and starts in the world's climbing yard; a
+// creature that does not climb starts where the ground course does.
+//
 // The player's creature is the built-in spider or a creature file (--creature), which is watched
 // while the game runs: an edit is re-applied where the creature stands; a broken one keeps the old
 // creature and its error is kept for the overlay until a good edit arrives.
@@ -54,7 +57,7 @@ struct GameConfig {
   int legs = 4;                     // 4, 6 or 8: the built-in spider (player and crowd)
   std::uint64_t seed = 1;           // the terrain's hills and the crowd's layout and wandering
   std::filesystem::path asset_dir;  // where spider_{4,6,8}legs.glb are
-  bool demo = false;                // the autopilot drives the built-in course
+  bool demo = false;  // the autopilot drives the demo course (a climber's climbs the yard first)
   std::optional<std::filesystem::path> creature_file;  // the player's creature, watched
   int crowd = 0;    // built-in spiders wandering around the player, 0..kMaxCrowd
   int threads = 0;  // worker threads of the locomotion systems; 0: the hardware's
