@@ -6,6 +6,8 @@ skitter_add_test(skitter_game_tests
     game_options_test.cpp
     input_script_test.cpp
     input_state_test.cpp
+    solid_faces_test.cpp
+    surface_steering_test.cpp
   DEPENDS skitter_game_lib)
 
 if(NOT SKITTER_HAVE_GRAPHICS)

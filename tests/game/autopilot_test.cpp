@@ -37,5 +37,34 @@ TEST(Autopilot, DemoCourseIsFinishedInFixedStepsAndRunsOnlyWhenAimed) {
   EXPECT_TRUE(pilot.finished()) << "stuck before waypoint " << pilot.next_index();
 }
 
+// A climbing course: a stage is done by the body's up, then a waypoint by the horizontal distance;
+// a ground creature stops at a stage, which it cannot walk.
+TEST(Autopilot, ClimbingCourseStepsThroughStagesAndWaypoints) {
+  SurfaceStage up_the_wall;
+  up_the_wall.heading = glm::vec3(0, 1, 0);
+  up_the_wall.up_along = glm::vec3(0, 1, 0);
+  up_the_wall.up_min = 0.9f;  // done once back on a floor
+  Autopilot pilot(std::vector<CourseStep>{CourseStep{true, {}, up_the_wall},
+                                          CourseStep{false, Waypoint{{0.0f, 5.0f}, false}, {}}});
+  const glm::vec3 wall_up(-1, 0, 0), forward_up(0, 1, 0);
+  const anim::SpiderInput climbing = pilot.steer_climber(glm::vec3(0), forward_up, wall_up);
+  EXPECT_EQ(pilot.next_index(), 0u) << "on the wall: the stage goes on";
+  EXPECT_EQ(climbing.forward, 1.0f);
+  EXPECT_EQ(climbing.turn, 0.0f) << "already heading up";
+  // On the floor facing +X, the waypoint at +5 Z is a quarter turn to the right (E, turn > 0).
+  const anim::SpiderInput turning =
+      pilot.steer_climber(glm::vec3(0), glm::vec3(1, 0, 0), glm::vec3(0, 1, 0));
+  EXPECT_EQ(pilot.next_index(), 1u);
+  EXPECT_GT(turning.turn, 0.0f);
+  pilot.steer_climber(glm::vec3(0.0f, 0.0f, 4.5f), glm::vec3(0, 0, 1), glm::vec3(0, 1, 0));
+  EXPECT_TRUE(pilot.finished());
+
+  Autopilot ground(std::vector<CourseStep>{CourseStep{true, {}, up_the_wall}});
+  const anim::SpiderController controller(anim::default_spider_config(4), glm::vec3(0), 0.0f);
+  const anim::SpiderInput none = ground.steer(controller);
+  EXPECT_EQ(none.forward, 0.0f);
+  EXPECT_FALSE(ground.finished());
+}
+
 }  // namespace
 }  // namespace skitter::game
