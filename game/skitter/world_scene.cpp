@@ -71,9 +71,15 @@ std::vector<WorldChunk> world_chunks(const WorldGeometry& world, int chunk_cells
       }
     }
   }
-  // Boxes: three vertices per triangle with the face normal, so edges stay crisp.
+  // Boxes and the yard's blocks: three vertices per triangle with the face normal, so edges stay
+  // crisp.
   const physics::TriangleMesh& src = world.mesh;
   const glm::vec3 crate(0.78f, 0.46f, 0.20f);
+  // The climbing yard's structures in pale stone, apart from the crates and from the bare rock,
+  // on a plinth of darker stone (its faces lie all at or below its top, the yard's floor).
+  const glm::vec3 stone(0.74f, 0.70f, 0.62f), plinth(0.50f, 0.48f, 0.45f);
+  const std::size_t first_block = world.terrain_triangle_count + world.box_triangle_count;
+  const float plinth_top = world.yard.floor + 1e-4f;
   for (std::size_t t = world.terrain_triangle_count; t < src.triangle_count(); ++t) {
     const glm::vec3 a = src.positions[src.indices[3 * t]],
                     b = src.positions[src.indices[3 * t + 1]],
@@ -86,7 +92,9 @@ std::vector<WorldChunk> world_chunks(const WorldGeometry& world, int chunk_cells
       chunk.props.indices.push_back(static_cast<std::uint32_t>(chunk.props.positions.size()));
       chunk.props.positions.push_back(p);
       chunk.props.normals.push_back(n);
-      chunk.props.colors.push_back(glm::vec4(crate * shade, 1.0f));
+      const bool on_plinth = std::max({a.y, b.y, c.y}) <= plinth_top;
+      const glm::vec3 colour = t < first_block ? crate : on_plinth ? plinth : stone;
+      chunk.props.colors.push_back(glm::vec4(colour * shade, 1.0f));
       chunk.bounds_min = glm::min(chunk.bounds_min, p);
       chunk.bounds_max = glm::max(chunk.bounds_max, p);
     }
@@ -141,6 +149,12 @@ WorldScene::WorldScene(render::Renderer& renderer, const WorldGeometry& world) {
         glm::vec3(points[i].x, h.height_at(points[i].x, points[i].y) + 1.6f, points[i].y);
   }
   spot_position_ = glm::vec3(2.5f, h.height_at(2.5f, 13.0f) + 4.0f, 13.0f);
+  // The climbing yard's faces that the camera sees during a climb look west or down, away from the
+  // sun: a lamp before the wall lights its face and the overhang's underside, one inside the arch
+  // its legs' inner faces and the lintel's underside.
+  const ClimbingYard& yard = world.yard;
+  yard_lamps_[0] = glm::vec3(kWallFaceX - 2.5f, yard.floor + 1.2f, kYardZ);
+  yard_lamps_[1] = glm::vec3(kArchX, yard.floor + 0.8f, kYardZ);
 }
 
 void WorldScene::add_to_scene(render::Scene& scene) const {
@@ -157,6 +171,10 @@ void WorldScene::add_to_scene(render::Scene& scene) const {
   for (int i = 0; i < 3; ++i) {
     scene.add_light(render::PointLight{point_positions_[i], colours[i],
                                        render::Attenuation{1.0f, 0.35f, 0.25f}});
+  }
+  for (const glm::vec3& lamp : yard_lamps_) {
+    scene.add_light(render::PointLight{lamp, glm::vec3(1.0f, 0.93f, 0.82f),
+                                       render::Attenuation{1.0f, 0.1f, 0.05f}});
   }
   scene.add_light(render::SpotLight{spot_position_, glm::vec3(0.0f, -1.0f, 0.0f),
                                     glm::vec3(1.0f, 0.95f, 0.7f), 10.0f,

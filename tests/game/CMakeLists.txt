@@ -1,10 +1,13 @@
 skitter_add_test(skitter_game_tests
   SOURCES
     autopilot_test.cpp
+    climbing_demo_test.cpp
     follow_camera_test.cpp
     game_options_test.cpp
     input_script_test.cpp
     input_state_test.cpp
+    solid_faces_test.cpp
+    surface_steering_test.cpp
   DEPENDS skitter_game_lib)
 
 if(NOT SKITTER_HAVE_GRAPHICS)
