@@ -30,8 +30,10 @@ void add_box_faces(physics::TriangleMesh& mesh, const glm::vec3& lo, const glm::
   add_rect(mesh, lo + ex, ez, ey, {1, 0, 0});
 }
 
-void add_floor(physics::TriangleMesh& mesh, const Rect2& area, float y,
-               const std::vector<Rect2>& holes) {
+namespace {
+
+void add_level_face(physics::TriangleMesh& mesh, const Rect2& area, float y,
+                    const std::vector<Rect2>& holes, float facing) {
   std::vector<float> xs{area.x0, area.x1}, zs{area.z0, area.z1};
   for (const Rect2& h : holes) {
     xs.insert(xs.end(), {h.x0, h.x1});
@@ -49,9 +51,21 @@ void add_floor(physics::TriangleMesh& mesh, const Rect2& area, float y,
       });
       if (in_hole) continue;
       add_rect(mesh, {xs[i], y, zs[j]}, {xs[i + 1] - xs[i], 0, 0}, {0, 0, zs[j + 1] - zs[j]},
-               {0, 1, 0});
+               {0, facing, 0});
     }
   }
+}
+
+}  // namespace
+
+void add_floor(physics::TriangleMesh& mesh, const Rect2& area, float y,
+               const std::vector<Rect2>& holes) {
+  add_level_face(mesh, area, y, holes, 1.0f);
+}
+
+void add_ceiling(physics::TriangleMesh& mesh, const Rect2& area, float y,
+                 const std::vector<Rect2>& holes) {
+  add_level_face(mesh, area, y, holes, -1.0f);
 }
 
 }  // namespace skitter::game

@@ -29,5 +29,8 @@ void add_box_faces(physics::TriangleMesh& mesh, const glm::vec3& lo, const glm::
 // edge, keeping the cells outside them.
 void add_floor(physics::TriangleMesh& mesh, const Rect2& area, float y,
                const std::vector<Rect2>& holes);
+// The same facing down: a slab's underside without the parts over the solids it rests on.
+void add_ceiling(physics::TriangleMesh& mesh, const Rect2& area, float y,
+                 const std::vector<Rect2>& holes);
 
 }  // namespace skitter::game

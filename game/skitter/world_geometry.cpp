@@ -89,12 +89,16 @@ WorldGeometry build_world_geometry(std::uint64_t seed) {
                   true);
     add_rect(*m, {area.x0, bottom, area.z0}, {area.x1 - area.x0, 0, 0}, {0, 0, area.z1 - area.z0},
              {0, -1, 0});
-    // The wall and the legs end under their slabs; the slabs are whole.
+    // The wall and the legs end under their slabs, and a slab's underside leaves out what lies on
+    // them: no face inside a solid, where a cast that starts in one would find a foothold.
+    const auto top_of = [](const WorldBlock& b) { return Rect2{b.lo.x, b.hi.x, b.lo.z, b.hi.z}; };
     add_box_faces(*m, wall.lo, wall.hi, true, true);
-    add_box_faces(*m, slab.lo, slab.hi, false);
+    add_box_faces(*m, slab.lo, slab.hi, true);
+    add_ceiling(*m, top_of(slab), slab.lo.y, {top_of(wall)});
     add_box_faces(*m, south.lo, south.hi, true, true);
     add_box_faces(*m, north.lo, north.hi, true, true);
-    add_box_faces(*m, lintel.lo, lintel.hi, false);
+    add_box_faces(*m, lintel.lo, lintel.hi, true);
+    add_ceiling(*m, top_of(lintel), lintel.lo.y, {top_of(south), top_of(north)});
     add_box_faces(*m, pillar.lo, pillar.hi, true);
   }
   return WorldGeometry{std::move(terrain), std::move(heightfield), std::move(boxes),

@@ -64,6 +64,36 @@ TEST(ClimbingYard, StandsWhereTheConstantsSayAndTheCastsFindIt) {
   }
 }
 
+// No face of the yard lies inside one of its solids (a slab's underside over the wall or a leg
+// it rests on, say): just in front of every point of every face is outside every block, so a
+// cast that starts inside a solid meets a back face first and finds no foothold there.
+TEST(ClimbingYard, NoFaceLiesInsideASolid) {
+  const WorldGeometry world = build_world_geometry(1);
+  const physics::TriangleMesh& props = world.props;
+  int checked = 0;
+  for (std::size_t t = 0; t < props.triangle_count(); ++t) {
+    const glm::vec3 a = props.positions[props.indices[3 * t]];
+    const glm::vec3 b = props.positions[props.indices[3 * t + 1]];
+    const glm::vec3 c = props.positions[props.indices[3 * t + 2]];
+    const glm::vec3 normal = glm::normalize(glm::cross(b - a, c - a));
+    // A grid of points inside the triangle, off its edges, in barycentric steps of an eighth.
+    for (int i = 0; i < 8; ++i) {
+      for (int j = 0; i + j < 8; ++j) {
+        const float u = (static_cast<float>(i) + 0.3f) / 8.0f;
+        const float v = (static_cast<float>(j) + 0.3f) / 8.0f;
+        const glm::vec3 front = a + u * (b - a) + v * (c - a) + 0.002f * normal;
+        for (const WorldBlock& block : world.yard.blocks) {
+          EXPECT_LT(depth_inside(block, front), 0.001f)
+              << "triangle " << t << " at (" << front.x << ", " << front.y << ", " << front.z
+              << ") faces into a block";
+        }
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 0);
+}
+
 // The ground course stays far from the yard, so creatures that do not climb walk it as before.
 TEST(ClimbingYard, LiesBeyondTheReachOfTheGroundCourse) {
   const WorldGeometry world = build_world_geometry(1);
@@ -86,6 +116,7 @@ struct ClimbRecord {
   float pillar_height = -1e9f;   // the highest body centre next to the pillar, above its base
   float body_inside = -1e9f;     // the deepest the body centre came into a block
   float planted_inside = -1e9f;  // the same for planted feet
+  float tip_inside = -1e9f;      // and for every solved foot tip, swinging ones too
   glm::vec3 final_body{0.0f};
 };
 
@@ -137,6 +168,10 @@ ClimbRecord walk_climbing_demo(int legs) {
         if (!leg.airborne())
           r.planted_inside = std::max(r.planted_inside, depth_inside(block, leg.planted_at));
       }
+      for (int k = 0; k < legs; ++k) {
+        const glm::vec3 tip = spider.pose().legs[static_cast<std::size_t>(k)].foot();
+        r.tip_inside = std::max(r.tip_inside, depth_inside(block, tip));
+      }
     }
   }
   r.finished = pilot.finished();
@@ -174,9 +209,11 @@ TEST_P(ClimbingDemo, ClimbsTheWallTheOverhangTheArchAndThePillarAndFinishes) {
   // Up the pillar to the course's 1.8 m, not over its 2.4 m top.
   EXPECT_GE(r.pillar_height, 1.8f) << what;
   EXPECT_LT(r.pillar_height, kPillarHeight) << what;
-  // Never through a solid: the body centre stays out of every block, planted feet within 1 cm.
+  // Never through a solid: the body centre stays out of every block, planted feet and every foot
+  // tip, swinging or not, within 1 cm (the climbing courses' penetration bar).
   EXPECT_LT(r.body_inside, 0.0f) << what;
   EXPECT_LT(r.planted_inside, 0.01f) << what;
+  EXPECT_LT(r.tip_inside, 0.01f) << what;
 }
 
 INSTANTIATE_TEST_SUITE_P(LegCounts, ClimbingDemo, ::testing::Values(4, 6, 8));
