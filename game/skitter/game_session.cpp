@@ -153,7 +153,10 @@ GameSession::GameSession(render::Renderer& renderer, const GameConfig& config)
       autopilot_.emplace(demo_course());
     }
   }
-  spawn_crowd(config.crowd, pose().body_position);
+  // The crowd walks the ground (it does not climb): round the ground course's start, away from
+  // the climbing yard where a climbing player starts.
+  const glm::vec2 ground_start = demo_start();
+  spawn_crowd(config.crowd, glm::vec3(ground_start.x, 0.0f, ground_start.y));
   camera_ = FollowCamera(scaled_for_size(FollowCameraSettings{}, camera_scale_),
                          pose().body_position, demo_start_yaw());
 }
