@@ -4,8 +4,6 @@
 #include <chrono>
 #include <cstdio>
 
-#include "skitter/core/atomic_file.hpp"
-
 namespace skitter::frames {
 
 namespace {
@@ -29,6 +27,11 @@ FrameOutput::FrameOutput(const FrameOutputDesc& desc) : desc_(desc) {
     // The tools report every failure in one line of their own.
     video::silence_ffmpeg_log();
     video_.emplace(video::VideoDesc{*desc_.video, desc_.width, desc_.height, desc_.fps});
+  }
+  if (desc_.png_dir) {
+    // Room for the longest name (frame numbers of up to 10 digits), so no frame grows it.
+    png_path_ = (*desc_.png_dir / "").string();
+    png_path_.reserve(png_path_.size() + 32);
   }
   if (!discards()) writer_ = std::thread([this] { run_writer(); });
 }
@@ -124,7 +127,9 @@ void FrameOutput::write(int frame, const render::RgbaImage& image) {
     const auto start = std::chrono::steady_clock::now();
     char name[32];
     std::snprintf(name, sizeof name, "frame_%04d.png", frame);
-    core::write_file_atomically(*desc_.png_dir / name, png_.encode(image));
+    const std::size_t dir = png_path_.rfind('/') + 1;
+    png_path_.replace(dir, std::string::npos, name);
+    png_file_.write(png_path_, png_.encode(image));
     png_ms_ += ms_since(start);
   }
   if (video_) {

@@ -6,6 +6,7 @@
 // buffer is still queued. The frames go out in the order submitted; the PNG and the video of a
 // frame are made from the same buffer.
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
@@ -17,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "skitter/core/atomic_file.hpp"
 #include "skitter/render/image.hpp"
 #include "skitter/render/png_encoder.hpp"
 #include "skitter/video/video_writer.hpp"
@@ -54,7 +56,8 @@ class FrameOutput {
   // After finish(): the writer thread's time, in milliseconds summed over the frames written.
   double png_ms() const { return png_ms_; }
   double video_ms() const { return video_ms_; }
-  int frames_written() const { return written_; }
+  // How many frames the writer has written so far (all of them after finish()).
+  int frames_written() const { return written_.load(); }
   // The FFmpeg encoder of the video ("libx264", ...); empty without one.
   std::string video_encoder() const { return video_ ? video_->encoder() : std::string(); }
 
@@ -66,7 +69,9 @@ class FrameOutput {
   FrameOutputDesc desc_;
   std::vector<render::RgbaImage> buffers_;
   std::optional<video::VideoWriter> video_;
-  render::PngEncoder png_;  // used by the writer thread only
+  render::PngEncoder png_;           // used by the writer thread only
+  core::AtomicFileWriter png_file_;  // likewise
+  std::string png_path_;             // PNG_DIR/frame_NNNN.png, rewritten in place per frame
 
   std::mutex mutex_;
   std::condition_variable queued_changed_;
@@ -81,7 +86,7 @@ class FrameOutput {
   std::thread writer_;
 
   double png_ms_ = 0, video_ms_ = 0;  // written by the writer, read after finish()
-  int written_ = 0;
+  std::atomic<int> written_{0};       // read by frames_written() while the writer runs
   bool finished_ = false;
 };
 

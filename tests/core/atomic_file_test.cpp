@@ -97,5 +97,28 @@ TEST(AtomicFile, WriteFailureLeavesTheOldFileUntouched) {
   fs::remove_all(dir);
 }
 
+TEST(AtomicFileWriter, WritesFileAfterFileKeepingModesAndFollowingLinks) {
+  const fs::path dir = empty_folder("atomic_writer");
+  const fs::path file = dir / "a.bin", real = dir / "real.bin", link = dir / "link.bin";
+  AtomicFileWriter writer;
+  writer.write(file.string(), std::string("one"));
+  fs::permissions(file, fs::perms::owner_read | fs::perms::owner_write);
+  writer.write(file.string(), std::string("two"));
+  EXPECT_EQ(read_all(file), "two");
+  EXPECT_EQ(fs::status(file).permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write)
+      << "a replaced file keeps its permissions";
+  writer.write(real.string(), std::string("target"));
+  fs::create_symlink(real, link);
+  writer.write(link.string(), std::string("through the link"));
+  EXPECT_TRUE(fs::is_symlink(link)) << "the link stays a link";
+  EXPECT_EQ(read_all(real), "through the link");
+  EXPECT_EQ(entries(dir), 3u) << "no temporary file left behind";
+  EXPECT_THROW(writer.write((dir / "no" / "such.bin").string(), std::string("x")), WriteError);
+  writer.write(file.string(), std::string("still usable"));
+  EXPECT_EQ(read_all(file), "still usable");
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace skitter::core

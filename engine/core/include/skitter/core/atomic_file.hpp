@@ -54,7 +54,22 @@ class AtomicFile {
   bool done_ = false;
 };
 
-/// Writes the whole file through AtomicFile. Throws WriteError.
+/// Writes whole files the same way, one after another (frames of a sequence): it keeps its name
+/// buffers from file to file, and writes the bytes straight to the file, so once a path no longer
+/// than any before has been written, a write allocates nothing (a target reached through a
+/// symlink aside). One per thread.
+class AtomicFileWriter {
+ public:
+  /// Throws WriteError ("cannot write PATH: reason"), having removed the temporary file.
+  void write(const std::string& path, std::string_view bytes);
+  void write(const std::string& path, std::span<const std::uint8_t> bytes);
+
+ private:
+  std::string target_;     // the path, or the file a symlink points at
+  std::string temporary_;  // empty when written in place
+};
+
+/// Writes the whole file through an AtomicFileWriter. Throws WriteError.
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes);
 void write_file_atomically(const std::filesystem::path& path, std::span<const std::uint8_t> bytes);
 
