@@ -25,6 +25,8 @@ ProcessResult run_game_in(const fs::path& dir, const std::string& args) {
 }
 
 TEST(SkitterGameVideo, SixtyFrameMp4IsSixtyH264FramesAtTheRequestedSize) {
+  if (const std::string why = skitter::testing::ffprobe_missing(); !why.empty())
+    GTEST_SKIP() << why;
   const fs::path dir = temp_path("game_video");
   const ProcessResult r = run_game_in(dir, " --frames 60 --size 320x180 --video demo.mp4");
   ASSERT_EQ(r.exit_code, 0) << r.err;

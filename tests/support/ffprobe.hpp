@@ -1,7 +1,12 @@
 #pragma once
 // A video file as ffprobe (FFmpeg's command-line tool, not the library code that wrote it) reads
 // it: the first video stream's codec and size, and its frame count from decoding every frame.
-// SKITTER_FFPROBE is the ffprobe program found at configure time (Debian package ffmpeg).
+// SKITTER_FFPROBE is the ffprobe program found at configure time (Debian package ffmpeg). Tests
+// that read a video back skip, saying why, where it is missing:
+//   if (const std::string why = skitter::testing::ffprobe_missing(); !why.empty()) GTEST_SKIP() <<
+//   why;
+
+#include <unistd.h>
 
 #include <sstream>
 #include <string>
@@ -16,11 +21,26 @@ struct ProbedVideo {
   std::string error;  // why nothing was read
 };
 
+// Why ffprobe cannot be run here, or "" when it can.
+inline std::string ffprobe_missing() {
+  const std::string program = SKITTER_FFPROBE;
+  if (program.empty() || program.find("NOTFOUND") != std::string::npos) {
+    return "ffprobe was not found at configure time (install the Debian package ffmpeg and "
+           "re-run cmake); skipping the check that reads the video back";
+  }
+  if (::access(program.c_str(), X_OK) != 0) {
+    return "ffprobe (" + program +
+           ") is no longer there; skipping the check that reads the "
+           "video back";
+  }
+  return "";
+}
+
 inline ProbedVideo ffprobe(const std::string& file) {
   ProbedVideo v;
   const std::string program = SKITTER_FFPROBE;
-  if (program.empty() || program.find("NOTFOUND") != std::string::npos) {
-    v.error = "ffprobe was not found at configure time: install the Debian package ffmpeg";
+  if (const std::string why = ffprobe_missing(); !why.empty()) {
+    v.error = why;
     return v;
   }
   const ProcessResult r =

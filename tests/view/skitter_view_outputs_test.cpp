@@ -9,17 +9,15 @@
 #include <string>
 
 #include "process_runner.hpp"
+#include "view_test_models.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using skitter::testing::model_argument;
 using skitter::testing::ProcessResult;
 using skitter::testing::run_tool;
 using skitter::testing::temp_path;
-
-std::string model(const char* name) {
-  return "'" + std::string(SKITTER_SHARED_DIR) + "/testdata/models/" + name + "'";
-}
 
 std::string view_path() {
   return "'" + std::string(SKITTER_BIN_DIR) + "/skitter-view'";
@@ -34,7 +32,7 @@ std::string read_all(const fs::path& path) {
 
 TEST(SkitterViewOutputs, FullDiskIsExitOneNamingTheFile) {
   const ProcessResult r =
-      run_tool("skitter-view", model("Fox.glb") + " --size 64x64 --out /dev/full");
+      run_tool("skitter-view", model_argument("Fox.glb") + " --size 64x64 --out /dev/full");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("skitter-view: cannot write /dev/full: No space left on device"),
             std::string::npos)
@@ -47,7 +45,8 @@ TEST(SkitterViewOutputs, FileSizeLimitLeavesTheOldFileAndNoPartialOne) {
   const fs::path out = dir / "fox.png";
   std::ofstream(out) << "old";
   const ProcessResult r = skitter::testing::run_with_file_size_limit(
-      2, view_path() + " " + model("Fox.glb") + " --size 256x256 --out '" + out.string() + "'");
+      2, view_path() + " " + model_argument("Fox.glb") + " --size 256x256 --out '" + out.string() +
+             "'");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("cannot write " + out.string() + ": File too large"), std::string::npos)
       << r.err;
@@ -79,7 +78,7 @@ TEST(SkitterViewConventions, BadValuesAreNamedAndNothingIsWritten) {
   };
   for (const Case& c : cases) {
     const ProcessResult r = skitter::testing::run_command(
-        "cd '" + dir.string() + "' && " + view_path() + " " + model("Fox.glb") + c.args);
+        "cd '" + dir.string() + "' && " + view_path() + " " + model_argument("Fox.glb") + c.args);
     EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.err;
     EXPECT_NE(r.err.find(c.says), std::string::npos) << c.args << ": " << r.err;
   }

@@ -10,16 +10,14 @@
 
 #include "process_runner.hpp"
 #include "skitter/render/image.hpp"
+#include "view_test_models.hpp"
 
 namespace {
 
+using skitter::testing::model_argument;
 using skitter::testing::ProcessResult;
 using skitter::testing::run_tool;
 using skitter::testing::temp_path;
-
-std::string model(const char* name) {
-  return "'" + std::string(SKITTER_SHARED_DIR) + "/testdata/models/" + name + "'";
-}
 
 int count_lines(const std::string& s) {
   return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
@@ -28,8 +26,8 @@ int count_lines(const std::string& s) {
 TEST(SkitterView, RendersAFramedModelAndReportsCleanValidation) {
   const std::string out = temp_path("cesium.png");
   const ProcessResult r =
-      run_tool("skitter-view",
-               model("CesiumMan.gltf") + " --time 0.5 --size 96x64 --out '" + out + "' --validate");
+      run_tool("skitter-view", model_argument("CesiumMan.gltf") +
+                                   " --time 0.5 --size 96x64 --out '" + out + "' --validate");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "validation: 0 errors, 0 warnings\n");
   const skitter::render::RgbaImage image = skitter::render::read_png(out);
@@ -55,8 +53,8 @@ TEST(SkitterView, RendersAFramedModelAndReportsCleanValidation) {
 TEST(SkitterView, WritesNumberedFramesOfTheAnimation) {
   const std::string dir = temp_path("frames");
   const ProcessResult r =
-      run_tool("skitter-view",
-               model("Fox.glb") + " --frames 3 --fps 4 --size 64x64 --out-dir '" + dir + "'");
+      run_tool("skitter-view", model_argument("Fox.glb") +
+                                   " --frames 3 --fps 4 --size 64x64 --out-dir '" + dir + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* f : {"frame_0000.png", "frame_0001.png", "frame_0002.png"}) {
     EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(dir) / f)) << f;
@@ -87,12 +85,12 @@ TEST(SkitterView, BadInputGivesOneLineAndAnExitCodeBelow128) {
   };
   const Case cases[] = {
       {"", 2, "no MODEL"},
-      {model("Fox.glb") + " --size 0x10", 2, "--size"},
-      {model("Fox.glb") + " --time nan", 2, "--time"},
-      {model("Fox.glb") + " --frames 2", 2, "--out-dir"},
-      {model("Fox.glb") + " --bogus", 2, "--bogus"},
-      {model("Fox.glb") + " --shadows 1", 2, "--shadows"},
-      {model("Fox.glb") + " --shading flat", 2, "--shading"},
+      {model_argument("Fox.glb") + " --size 0x10", 2, "--size"},
+      {model_argument("Fox.glb") + " --time nan", 2, "--time"},
+      {model_argument("Fox.glb") + " --frames 2", 2, "--out-dir"},
+      {model_argument("Fox.glb") + " --bogus", 2, "--bogus"},
+      {model_argument("Fox.glb") + " --shadows 1", 2, "--shadows"},
+      {model_argument("Fox.glb") + " --shading flat", 2, "--shading"},
       // With --out in the temp folder, so a wrongly accepted file leaves nothing in the cwd.
       {"/nonexistent/model.glb --out '" + temp_path("none.png") + "'", 3, "model.glb"},
       {"'" + bad_file + "' --out '" + temp_path("broken.png") + "'", 3, "/accessors/0"},
@@ -113,7 +111,7 @@ TEST(SkitterView, BadInputGivesOneLineAndAnExitCodeBelow128) {
 TEST(SkitterView, NoVulkanDriverIsOneClearError) {
   const ProcessResult r = skitter::testing::run_command(
       "VK_DRIVER_FILES=/nonexistent/icd.json VK_ICD_FILENAMES=/nonexistent/icd.json '" +
-      std::string(SKITTER_BIN_DIR) + "/skitter-view' " + model("Fox.glb") + " --out '" +
+      std::string(SKITTER_BIN_DIR) + "/skitter-view' " + model_argument("Fox.glb") + " --out '" +
       temp_path("none.png") + "'");
   EXPECT_EQ(r.exit_code, 4) << r.err;
   EXPECT_EQ(count_lines(r.err), 1) << r.err;

@@ -8,25 +8,25 @@
 
 #include "ffprobe.hpp"
 #include "process_runner.hpp"
+#include "view_test_models.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using skitter::testing::model_argument;
 using skitter::testing::ProcessResult;
 using skitter::testing::run_tool;
 using skitter::testing::temp_path;
 
-std::string model(const char* name) {
-  return "'" + std::string(SKITTER_SHARED_DIR) + "/testdata/models/" + name + "'";
-}
-
 TEST(SkitterViewVideo, SixtyFrameMp4IsSixtyH264FramesAtTheRequestedSize) {
+  if (const std::string why = skitter::testing::ffprobe_missing(); !why.empty())
+    GTEST_SKIP() << why;
   const fs::path dir = temp_path("view_video");
   fs::create_directories(dir);
   const fs::path file = dir / "fox.mp4";
   const ProcessResult r =
-      run_tool("skitter-view",
-               model("Fox.glb") + " --frames 60 --size 160x120 --video '" + file.string() + "'");
+      run_tool("skitter-view", model_argument("Fox.glb") + " --frames 60 --size 160x120 --video '" +
+                                   file.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "");
   const skitter::testing::ProbedVideo v = skitter::testing::ffprobe(file.string());
@@ -40,10 +40,12 @@ TEST(SkitterViewVideo, SixtyFrameMp4IsSixtyH264FramesAtTheRequestedSize) {
 }
 
 TEST(SkitterViewVideo, WebmIsVp9AndPngsComeAlongWithOutDir) {
+  if (const std::string why = skitter::testing::ffprobe_missing(); !why.empty())
+    GTEST_SKIP() << why;
   const fs::path dir = temp_path("view_webm");
   const fs::path file = temp_path("fox.webm");
   const ProcessResult r =
-      run_tool("skitter-view", model("Fox.glb") + " --frames 5 --size 64x64 --video '" +
+      run_tool("skitter-view", model_argument("Fox.glb") + " --frames 5 --size 64x64 --video '" +
                                    file.string() + "' --out-dir '" + dir.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const skitter::testing::ProbedVideo v = skitter::testing::ffprobe(file.string());
@@ -60,7 +62,7 @@ TEST(SkitterViewVideo, DiscardRendersAndWritesNothing) {
   fs::create_directories(dir);
   const ProcessResult r = skitter::testing::run_command(
       "cd '" + dir.string() + "' && '" + std::string(SKITTER_BIN_DIR) + "/skitter-view' " +
-      model("Fox.glb") + " --frames 3 --size 64x64 --discard");
+      model_argument("Fox.glb") + " --frames 3 --size 64x64 --discard");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::is_empty(dir));
   fs::remove_all(dir);
@@ -82,7 +84,7 @@ TEST(SkitterViewVideo, BadVideoArgumentsAreNamed) {
        "skitter-view: cannot write /nonexistent-dir/x.mp4: No such file or directory"},
   };
   for (const Case& c : cases) {
-    const ProcessResult r = run_tool("skitter-view", model("Fox.glb") + c.args);
+    const ProcessResult r = run_tool("skitter-view", model_argument("Fox.glb") + c.args);
     EXPECT_EQ(r.exit_code, c.code) << c.args << ": " << r.err;
     EXPECT_NE(r.err.find(c.says), std::string::npos) << c.args << ": " << r.err;
   }
