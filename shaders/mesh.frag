@@ -2,6 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "include/frame.glsl"
 #include "include/lighting.glsl"
+#include "include/shadow_coord.glsl"
 #include "include/shadow.glsl"
 
 layout(set = 1, binding = 0) uniform sampler2D base_color_texture;
@@ -14,6 +15,7 @@ layout(location = 4) in vec3 in_rest_diffuse;  // Gouraud only: the vertex shade
 layout(location = 5) in vec3 in_rest_specular;
 layout(location = 6) in vec3 in_sun_diffuse;
 layout(location = 7) in vec3 in_sun_specular;
+layout(location = 8) in vec3 in_shadow_coord;
 
 layout(location = 0) out vec4 out_color;
 
@@ -38,7 +40,7 @@ void main() {
   // The shadow darkens the sun's term per pixel in both modes; unlit by the sun, no lookup.
   float lit = 1.0;
   if (kShadowSlot >= 0 && frame.shadow_params.x > 0.0 && sun.diffuse != vec3(0.0)) {
-    lit = shadow_factor(in_world_position, N);
+    lit = shadow_factor(in_shadow_coord);
   }
   vec3 color = D * frame.ambient.rgb + D * (rest.diffuse + lit * sun.diffuse);
   // Without specular the Gouraud specular sums are not even interpolated.

@@ -2,6 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "include/frame.glsl"
 #include "include/lighting.glsl"
+#include "include/shadow_coord.glsl"
 #include "include/mesh_vertex.glsl"
 
 layout(std430, set = 0, binding = 2) readonly buffer JointRows {

@@ -2,6 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "include/frame.glsl"
 #include "include/lighting.glsl"
+#include "include/shadow_coord.glsl"
 #include "include/mesh_vertex.glsl"
 
 layout(location = 0) in vec3 in_position;

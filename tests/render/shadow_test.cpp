@@ -170,6 +170,54 @@ TEST_F(ShadowTest, EdgesStayPutAsTheCameraMoves) {
   EXPECT_LE(worst, 2);
 }
 
+TEST_F(ShadowTest, AGroundThatCastsNothingIsShadowedUnderTheBoxesOnly) {
+  // The map then fits the boxes, and the plane takes the lookup only within the screen rectangle
+  // their shadows can reach (drawn in scissored parts): the outline must be the same.
+  MaterialDesc ground;
+  ground.base_color_factor = glm::vec4(kDiffuse, 1.0f);
+  ground.specular_color = glm::vec3(0.0f);
+  ground.casts_shadows = false;
+  plane_material = renderer->create_material(ground);
+  Scene scene;
+  fill(scene, {0, 5, 0});
+  const RgbaImage image = render(scene);
+  const FrameStats& stats = renderer->last_frame_stats();
+  EXPECT_EQ(stats.shadow_casters, 2u);
+  EXPECT_EQ(stats.shadow_receivers, 3u);  // the plane and each box, shadowed by itself or the other
+  EXPECT_GT(stats.draw_calls, 2u) << "the plane is drawn in parts";
+  check_outline(image);
+}
+
+TEST_F(ShadowTest, WhatLiesOutsideEveryShadowSkipsTheLookup) {
+  // Non-casting tiles: one under the boxes' shadows, one in the corner the shadows do not reach
+  // (but the map, a power of two metres wide over the boxes, covers); the corner tile is lit.
+  MaterialDesc ground;
+  ground.base_color_factor = glm::vec4(kDiffuse, 1.0f);
+  ground.specular_color = glm::vec3(0.0f);
+  ground.casts_shadows = false;
+  const MaterialHandle receiver = renderer->create_material(ground);
+  const MeshHandle tile = renderer->create_mesh(testing::make_quad(0.6f));
+  Scene scene;
+  scene.camera = Camera::orthographic({0, 5, 0}, {0, 0, 0}, {0, 0, -1}, 1.0f, 1.0f, 0.1f, 20.0f);
+  scene.ambient = kAmbient;
+  scene.add_light(DirectionalLight{sun, kSunColor});
+  scene.add_instance(tile, receiver, glm::translate(glm::mat4(1.0f), {-0.3f, 0.0f, 0.0f}));
+  scene.add_instance(tile, receiver, glm::translate(glm::mat4(1.0f), {0.65f, 0.0f, 0.65f}));
+  for (int b = 0; b < 2; ++b) {
+    scene.add_instance(box_meshes[b], material, glm::translate(glm::mat4(1.0f), boxes[b].center));
+  }
+  const RgbaImage image = render(scene);
+  EXPECT_EQ(renderer->last_frame_stats().shadow_receivers, 3u);  // the first tile and the boxes
+  // The corner tile, x and z in [0.35, 0.95], is clear of both shadows and fully lit.
+  const glm::vec3 lit = kDiffuse * kAmbient + kDiffuse * kSunColor * -sun.y;
+  for (float x = 0.4f; x < 0.95f; x += 0.1f) {
+    for (float z = 0.4f; z < 0.95f; z += 0.1f) {
+      ASSERT_FALSE(shadowed(x, z));
+      EXPECT_TRUE(pixel_near(image, int((x + 1.0f) / kPixel), int((z + 1.0f) / kPixel), lit));
+    }
+  }
+}
+
 TEST_F(ShadowTest, OffLightsEverythingAndSkipsThePass) {
   Scene scene;
   fill(scene, {0, 5, 0});

@@ -165,6 +165,9 @@ struct Renderer::Impl {
   std::vector<std::uint32_t> order;
   std::vector<int> variants;              // per scene instance: kVariant* bits
   std::vector<detail::Box3> light_boxes;  // per scene instance: its bounds in the sun's space
+  std::vector<detail::Box3> footprints;   // the casters' shadow footprints (mark_receivers)
+  std::vector<detail::Box3> world_boxes;  // per scene instance: its world bounds
+  std::vector<glm::vec4> receiver_rects;  // per shadowed instance: where shadow can fall on it
 
   explicit Impl(Device::Impl& device) : d(device) {}
 
@@ -576,6 +579,7 @@ struct Renderer::Impl {
     // Every instance (all receive) in world space, and each in light space.
     detail::Box3 world;
     light_boxes.assign(scene.instances().size(), detail::Box3{});
+    world_boxes.assign(scene.instances().size(), detail::Box3{});
     auto add_instance = [&](detail::Box3& box, const Scene::Instance& instance,
                             const glm::mat4& to_box) {
       const GpuMesh& mesh = meshes[instance.mesh.index];
@@ -590,7 +594,9 @@ struct Renderer::Impl {
     };
     for (std::size_t i = 0; i < scene.instances().size(); ++i) {
       const Scene::Instance& instance = scene.instances()[i];
-      add_instance(world, instance, glm::mat4(1.0f));
+      add_instance(world_boxes[i], instance, glm::mat4(1.0f));
+      world.add(world_boxes[i].lo);
+      world.add(world_boxes[i].hi);
       add_instance(light_boxes[i], instance, rotation);
     }
     // What receives: the instances' world box cut to the view's (the view volume alone reaches
@@ -617,19 +623,101 @@ struct Renderer::Impl {
     const detail::ShadowFit fit =
         detail::fit_shadow_map(rotation, casters, receivers, detail::kShadowMapSize);
     if (!fit.valid) return false;
-    // What overlaps the map and reaches behind the nearest caster can be in shadow.
-    for (std::size_t i = 0; i < light_boxes.size(); ++i) {
-      const detail::Box3& b = light_boxes[i];
-      const detail::Box3& m = fit.region;
-      if (b.lo.x <= m.hi.x && b.hi.x >= m.lo.x && b.lo.y <= m.hi.y && b.hi.y >= m.lo.y &&
-          b.hi.z >= m.lo.z) {
-        variants[i] |= kVariantShadowed;
-      }
-    }
+    mark_receivers(fit, rotation, scene.camera.projection * scene.camera.view);
     uniforms->shadow_view_projection = fit.view_projection;
     uniforms->shadow_params =
         glm::vec4(1.0f, fit.texel_metres, 1.0f / float(detail::kShadowMapSize), 0.0f);
     return true;
+  }
+
+  // Marks the instances that can be in shadow (kVariantShadowed): those that overlap a caster's
+  // footprint across the light (a caster darkens only what lies behind it at its own light-space
+  // xy) within the map. The footprints are padded by the reach of the lookup (the normal offset and
+  // the 2 x 2 filter, under 3 texels), so every other instance samples only the map's far depth or
+  // its border: fully lit, and drawn the same without the lookup. Past kMaxFootprints casters
+  // (crowds) each instance is tested against the casters' union instead, keeping the test linear.
+  void mark_receivers(const detail::ShadowFit& fit, const glm::mat4& rotation,
+                      const glm::mat4& view_projection) {
+    static constexpr std::size_t kMaxFootprints = 32;
+    const float pad = 4.0f * fit.texel_metres;
+    footprints.clear();
+    detail::Box3 all;
+    for (std::size_t i = 0; i < light_boxes.size(); ++i) {
+      if (!(variants[i] & kVariantCasts)) continue;
+      detail::Box3 f = detail::intersect(light_boxes[i], fit.region);
+      f.lo -= glm::vec3(pad);
+      f.hi.x += pad;
+      f.hi.y += pad;
+      all.add(f.lo);
+      all.add(f.hi);
+      if (footprints.size() < kMaxFootprints) footprints.push_back(f);
+    }
+    const std::span<const detail::Box3> tested = footprints.size() == kMaxFootprints
+                                                     ? std::span<const detail::Box3>(&all, 1)
+                                                     : std::span<const detail::Box3>(footprints);
+    const glm::mat4 light_to_clip = view_projection * glm::transpose(rotation);
+    receiver_rects.resize(light_boxes.size());
+    for (std::size_t i = 0; i < light_boxes.size(); ++i) {
+      const detail::Box3& b = light_boxes[i];
+      glm::vec4 rect(1.0f, 1.0f, -1.0f, -1.0f);
+      bool shadowed = false;
+      for (const detail::Box3& f : tested) {
+        // Where the footprint's column behind the caster meets this instance.
+        detail::Box3 column = detail::intersect(f, b);
+        column.lo.z = std::max(f.lo.z, b.lo.z);
+        column.hi.z = b.hi.z;
+        cut_to_heights(column, rotation, world_boxes[i].lo.y, world_boxes[i].hi.y);
+        if (column.empty()) continue;
+        shadowed = true;
+        rect = unite(rect, screen_rect(column, light_to_clip));
+      }
+      if (!shadowed) continue;
+      variants[i] |= kVariantShadowed;
+      receiver_rects[i] = rect;
+    }
+  }
+
+  // Cuts a light-space box to the points whose world height lies in [low, high]: along the light
+  // a column crosses the height range in a short stretch of z (unless the sun is near the
+  // horizon, where the box stays as it is).
+  static void cut_to_heights(detail::Box3& box, const glm::mat4& rotation, float low, float high) {
+    // World height y = x * ex.y + y * ey.y + z * d.y for light-space (x, y, z).
+    const float ex = rotation[1][0], ey = rotation[1][1], d = rotation[1][2];
+    if (std::abs(d) < 0.05f || box.empty()) return;
+    float z_lo = 3.4e38f, z_hi = -3.4e38f;
+    for (int corner = 0; corner < 8; ++corner) {
+      const float x = (corner & 1) ? box.hi.x : box.lo.x, y = (corner & 2) ? box.hi.y : box.lo.y;
+      const float h = (corner & 4) ? high : low;
+      const float z = (h - x * ex - y * ey) / d;
+      z_lo = std::min(z_lo, z);
+      z_hi = std::max(z_hi, z);
+    }
+    box.lo.z = std::max(box.lo.z, z_lo);
+    box.hi.z = std::min(box.hi.z, z_hi);
+  }
+
+  static glm::vec4 unite(const glm::vec4& a, const glm::vec4& b) {
+    return glm::vec4(glm::min(glm::vec2(a), glm::vec2(b)),
+                     glm::max(glm::vec2(a.z, a.w), glm::vec2(b.z, b.w)));
+  }
+
+  // The normalised-device rectangle (x0, y0, x1, y1) covering a box on screen (`to_clip` takes
+  // the box's space to clip space); the whole screen where part of the box lies behind the eye
+  // (its projection is then unbounded).
+  static glm::vec4 screen_rect(const detail::Box3& box, const glm::mat4& to_clip) {
+    glm::vec2 lo(1.0f), hi(-1.0f);
+    for (int corner = 0; corner < 8; ++corner) {
+      const glm::vec3 p((corner & 1) ? box.hi.x : box.lo.x, (corner & 2) ? box.hi.y : box.lo.y,
+                        (corner & 4) ? box.hi.z : box.lo.z);
+      const glm::vec4 clip = to_clip * glm::vec4(p, 1.0f);
+      if (!(clip.w > 1e-6f)) return glm::vec4(-1.0f, -1.0f, 1.0f, 1.0f);
+      const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+      lo = glm::min(lo, ndc);
+      hi = glm::max(hi, ndc);
+    }
+    lo = glm::max(lo, glm::vec2(-1.0f));
+    hi = glm::min(hi, glm::vec2(1.0f));
+    return glm::vec4(lo, hi);
   }
 
   // Each instance's pipeline variant into `variants` (the shadow bit comes with fit_shadows).
@@ -813,27 +901,85 @@ struct Renderer::Impl {
         VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT);
   }
 
-  // One instanced draw per run of equal (variant, mesh, material).
+  // One instanced draw per run of equal (variant, mesh, material). A shadowed run is drawn with
+  // the shadow lookup only inside the screen rectangle where shadows can fall, and without it
+  // around that (scissored draws of the same instances): on a CPU device every pixel of a draw
+  // pays for the lookup, and a ground chunk reaches far beyond a creature's shadow.
   void draw_geometry(VkCommandBuffer cmd, std::span<const Scene::Instance> instances,
-                     const detail::TargetImpl& target, LightConfig lights, FrameStats& stats) {
+                     const detail::TargetImpl& target, VkExtent2D extent,
+                     const glm::mat4& view_projection, LightConfig lights, FrameStats& stats) {
     const VkFormat color_format = target.color_format(), depth_format = target.depth_format();
     int bound_variant = -1;
+    const VkRect2D full{{0, 0}, extent};
     for_each_run(instances, [&](const Scene::Instance& first, std::uint32_t start,
                                 std::uint32_t count, int variant) {
-      if (variant != bound_variant) {
-        vkCmdBindPipeline(
-            cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
-            pipeline_for(color_format, depth_format, variant & ~kVariantCasts, lights));
-        bound_variant = variant;
-      }
       const GpuMesh& mesh = meshes[first.mesh.index];
       bind_material(cmd, materials[first.material.index]);
       bind_mesh(cmd, mesh, (variant & kVariantSkinned) != 0);
-      vkCmdDrawIndexed(cmd, mesh.index_count, count, 0, 0, start);
-      ++stats.draw_calls;
+      auto draw = [&](int v, const VkRect2D& scissor) {
+        if (v != bound_variant) {
+          vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                            pipeline_for(color_format, depth_format, v & ~kVariantCasts, lights));
+          bound_variant = v;
+        }
+        vkCmdSetScissor(cmd, 0, 1, &scissor);
+        vkCmdDrawIndexed(cmd, mesh.index_count, count, 0, 0, start);
+        ++stats.draw_calls;
+      };
       stats.instances += count;
       stats.triangles += std::uint64_t(mesh.index_count / 3) * count;
+      if (!(variant & kVariantShadowed)) {
+        draw(variant, full);
+        return;
+      }
+      glm::vec4 shaded(1.0f, 1.0f, -1.0f, -1.0f), whole = shaded;
+      for (std::uint32_t k = start; k < start + count; ++k) {
+        shaded = unite(shaded, receiver_rects[order[k]]);
+        whole = unite(whole, screen_rect(world_boxes[order[k]], view_projection));
+      }
+      const VkRect2D outer = pixel_rect(whole, extent);
+      const VkRect2D inner = intersect(pixel_rect(shaded, extent), outer);
+      const int plain = variant & ~kVariantShadowed;
+      if (inner.extent.width == 0 || inner.extent.height == 0) {
+        draw(plain, full);
+        return;
+      }
+      draw(variant, inner);
+      stats.shadow_receivers += count;
+      // The rest of `outer` in up to four bands: above, below, left and right of `inner`.
+      const std::int32_t ox1 = outer.offset.x + std::int32_t(outer.extent.width);
+      const std::int32_t oy1 = outer.offset.y + std::int32_t(outer.extent.height);
+      const std::int32_t ix1 = inner.offset.x + std::int32_t(inner.extent.width);
+      const std::int32_t iy1 = inner.offset.y + std::int32_t(inner.extent.height);
+      const VkRect2D bands[4] = {band(outer.offset.x, outer.offset.y, ox1, inner.offset.y),
+                                 band(outer.offset.x, iy1, ox1, oy1),
+                                 band(outer.offset.x, inner.offset.y, inner.offset.x, iy1),
+                                 band(ix1, inner.offset.y, ox1, iy1)};
+      for (const VkRect2D& b : bands) {
+        if (b.extent.width > 0 && b.extent.height > 0) draw(plain, b);
+      }
     });
+    vkCmdSetScissor(cmd, 0, 1, &full);
+  }
+
+  static VkRect2D band(std::int32_t x0, std::int32_t y0, std::int32_t x1, std::int32_t y1) {
+    return {{x0, y0}, {std::uint32_t(std::max(0, x1 - x0)), std::uint32_t(std::max(0, y1 - y0))}};
+  }
+  static VkRect2D intersect(const VkRect2D& a, const VkRect2D& b) {
+    return band(std::max(a.offset.x, b.offset.x), std::max(a.offset.y, b.offset.y),
+                std::min(a.offset.x + std::int32_t(a.extent.width),
+                         b.offset.x + std::int32_t(b.extent.width)),
+                std::min(a.offset.y + std::int32_t(a.extent.height),
+                         b.offset.y + std::int32_t(b.extent.height)));
+  }
+  // The pixels an NDC rectangle touches, one pixel wider on each side for rounding, on screen.
+  static VkRect2D pixel_rect(const glm::vec4& ndc, VkExtent2D extent) {
+    const float w = float(extent.width), h = float(extent.height);
+    auto clamp = [](float v, float hi) { return std::int32_t(std::clamp(v, 0.0f, hi)); };
+    return band(clamp(std::floor((ndc.x * 0.5f + 0.5f) * w) - 1.0f, w),
+                clamp(std::floor((ndc.y * 0.5f + 0.5f) * h) - 1.0f, h),
+                clamp(std::ceil((ndc.z * 0.5f + 0.5f) * w) + 1.0f, w),
+                clamp(std::ceil((ndc.w * 0.5f + 0.5f) * h) + 1.0f, h));
   }
 
   void draw_lines(VkCommandBuffer cmd, const FrameResources& frame, std::size_t vertex_count,
@@ -1014,7 +1160,8 @@ bool Renderer::draw(FrameTarget& target, const Scene& scene, ImGuiLayer* overlay
   VkCommandBuffer cmd = r.begin_commands(frame);
   if (shadow_pass) r.draw_shadow_pass(cmd, frame, scene.instances(), stats_);
   r.begin_main_pass(cmd, frame, image, scene.clear_color);
-  r.draw_geometry(cmd, scene.instances(), t, lights, stats_);
+  r.draw_geometry(cmd, scene.instances(), t, image.extent,
+                  scene.camera.projection * scene.camera.view, lights, stats_);
   r.draw_lines(cmd, frame, scene.line_vertices().size(), t, stats_);
   r.d.cmd_end_rendering(cmd);
   if (overlay) detail::impl(*overlay).record(cmd, image, t);

@@ -24,12 +24,18 @@ struct Access;  // src/impl_access.hpp
 
 struct FrameStats {
   bool drawn = false;  // false: the target had nothing to draw into (minimised), frame skipped
-  std::uint32_t draw_calls = 0;  // mesh draws plus the line draw
+  // Mesh draws plus the line draw; a mesh run that receives the sun's shadow over part of the
+  // screen only is drawn in scissored parts (with the shadow lookup where the shadow can fall,
+  // without it around), each counted.
+  std::uint32_t draw_calls = 0;
   std::uint32_t instances = 0;
   std::uint64_t triangles = 0;
   std::uint32_t lines = 0;
   std::uint32_t shadow_draw_calls = 0;  // into the sun's shadow map; 0 when nothing cast
   std::uint32_t shadow_casters = 0;     // instances drawn into it
+  // Instances drawn with the shadow lookup: those under a caster's shadow, not every one the map
+  // covers.
+  std::uint32_t shadow_receivers = 0;
 };
 
 // What a renderer holds on the device: everything it created lives until the renderer does.
