@@ -31,6 +31,9 @@ TEST(RenderNoAllocation, WarmedUpFramesAllocateNothing) {
     const MeshHandle beam = renderer.create_mesh(testing::make_two_bone_beam());
     const MeshHandle sphere = renderer.create_mesh(testing::make_sphere(0.5f, 8, 16));
     const MaterialHandle material = renderer.create_material({});
+    // A ground that only receives: drawn in parts, with the shadow lookup under the casters only.
+    const MeshHandle ground = renderer.create_mesh(testing::make_quad(30.0f));
+    const MaterialHandle ground_material = renderer.create_material({.casts_shadows = false});
     const std::vector<glm::mat4> joints = {glm::mat4(1.0f), glm::mat4(1.0f)};
     Scene scene;
     RgbaImage pixels;
@@ -39,7 +42,11 @@ TEST(RenderNoAllocation, WarmedUpFramesAllocateNothing) {
       scene.camera = Camera::perspective({0, 2, 6}, {0, 0, 0}, {0, 1, 0}, 0.8f, 1.0f, 0.1f, 50.0f);
       scene.add_light(DirectionalLight{{-1, -1, -1}, glm::vec3(1.0f)});
       scene.add_light(PointLight{{0, 2, 0}, glm::vec3(1.0f), {1, 0.1f, 0.1f}});
-      for (int k = 0; k < 20; ++k) {
+      scene.add_instance(ground, ground_material,
+                         glm::translate(glm::mat4(1.0f), {0.0f, -0.5f, 0.0f}));
+      // 40 casters on even frames, 16 on odd ones: each caster's footprint, and their union past
+      // 32 casters.
+      for (int k = 0; k < (n % 2 == 0 ? 20 : 8); ++k) {
         const glm::mat4 model = glm::translate(
             glm::mat4(1.0f), {float(k % 5) - 2.0f, 0.0f, float(k / 5) - 2.0f + 0.01f * n});
         scene.add_skinned_instance(beam, material, model, joints);
@@ -53,7 +60,9 @@ TEST(RenderNoAllocation, WarmedUpFramesAllocateNothing) {
     const long before = skitter::testing::allocation_count();
     for (int n = 0; n < 20; ++n) frame(n);
     EXPECT_EQ(skitter::testing::allocation_count() - before, 0);
-    EXPECT_EQ(renderer.last_frame_stats().shadow_casters, 40u);  // the shadow pass ran too
+    EXPECT_EQ(renderer.last_frame_stats().shadow_casters, 16u);  // the shadow pass ran too
+    EXPECT_EQ(renderer.last_frame_stats().shadow_receivers, 17u);
+    EXPECT_GT(renderer.last_frame_stats().draw_calls, 4u) << "the ground drawn in parts";
   }
   EXPECT_EQ(counter.errors(), 0u);
   EXPECT_EQ(counter.warnings(), 0u);
