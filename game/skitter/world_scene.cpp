@@ -25,6 +25,59 @@ glm::vec3 ground_colour(const glm::vec3& p, const glm::vec3& normal) {
   return c * checker;
 }
 
+// The heightfield's grid vertices x0..x1, z0..z1 at every step-th one (the last row and column
+// always, so neighbouring chunks share their edges' ends), triangulated as Heightfield::to_mesh
+// splits a cell, then the skirt: each edge's segments repeated kSkirtDepth lower, a quad per
+// segment facing out of the chunk. Returns the skirt's triangle count.
+std::size_t add_terrain_grid(render::MeshData& mesh, const physics::Heightfield& h, int x0, int z0,
+                             int x1, int z1, int step) {
+  std::vector<int> xs, zs;
+  for (int x = x0; x < x1; x += step) xs.push_back(x);
+  xs.push_back(x1);
+  for (int z = z0; z < z1; z += step) zs.push_back(z);
+  zs.push_back(z1);
+  const auto row = static_cast<std::uint32_t>(xs.size());
+  for (const int iz : zs) {
+    for (const int ix : xs) {
+      const glm::vec3 p = h.vertex_position(ix, iz);
+      const glm::vec3 n = h.normal_at(p.x, p.z);
+      mesh.positions.push_back(p);
+      mesh.normals.push_back(n);
+      mesh.colors.push_back(glm::vec4(ground_colour(p, n), 1.0f));
+    }
+  }
+  // Both halves of a cell counter-clockwise seen from above.
+  for (std::uint32_t iz = 0; iz + 1 < zs.size(); ++iz) {
+    for (std::uint32_t ix = 0; ix + 1 < row; ++ix) {
+      const std::uint32_t a = iz * row + ix, b = a + 1, c = (iz + 1) * row + ix, d = c + 1;
+      mesh.indices.insert(mesh.indices.end(), {a, c, d, a, d, b});
+    }
+  }
+  const auto rows = static_cast<std::uint32_t>(zs.size());
+  const auto at = [row](std::uint32_t ix, std::uint32_t iz) { return iz * row + ix; };
+  const std::size_t before = mesh.indices.size();
+  // Each edge walked with the chunk on its left seen from above, so that (top p, top q, p lowered)
+  // is counter-clockwise seen from outside.
+  const auto skirt = [&](std::uint32_t p, std::uint32_t q) {
+    const auto low = static_cast<std::uint32_t>(mesh.positions.size());
+    for (const std::uint32_t v : {p, q}) {
+      mesh.positions.push_back(mesh.positions[v] - glm::vec3(0.0f, kSkirtDepth, 0.0f));
+      mesh.normals.push_back(mesh.normals[v]);
+      mesh.colors.push_back(mesh.colors[v]);
+    }
+    mesh.indices.insert(mesh.indices.end(), {p, low, q, q, low, low + 1});
+  };
+  for (std::uint32_t ix = 0; ix + 1 < row; ++ix) {
+    skirt(at(ix + 1, 0), at(ix, 0));                // the z0 edge, facing -z
+    skirt(at(ix, rows - 1), at(ix + 1, rows - 1));  // the z1 edge, facing +z
+  }
+  for (std::uint32_t iz = 0; iz + 1 < rows; ++iz) {
+    skirt(at(0, iz), at(0, iz + 1));              // the x0 edge, facing -x
+    skirt(at(row - 1, iz + 1), at(row - 1, iz));  // the x1 edge, facing +x
+  }
+  return (mesh.indices.size() - before) / 3;
+}
+
 }  // namespace
 
 std::vector<WorldChunk> world_chunks(const WorldGeometry& world, int chunk_cells) {
@@ -46,28 +99,13 @@ std::vector<WorldChunk> world_chunks(const WorldGeometry& world, int chunk_cells
       WorldChunk& chunk = chunks[static_cast<std::size_t>(cz) * per_side + cx];
       const int x0 = cx * chunk_cells, z0 = cz * chunk_cells;
       const int x1 = std::min(cells, x0 + chunk_cells), z1 = std::min(cells, z0 + chunk_cells);
-      const int row = x1 - x0 + 1;
       chunk.bounds_min = glm::vec3(std::numeric_limits<float>::max());
       chunk.bounds_max = glm::vec3(-std::numeric_limits<float>::max());
-      for (int iz = z0; iz <= z1; ++iz) {
-        for (int ix = x0; ix <= x1; ++ix) {
-          const glm::vec3 p = h.vertex_position(ix, iz);
-          const glm::vec3 n = h.normal_at(p.x, p.z);
-          chunk.mesh.positions.push_back(p);
-          chunk.mesh.normals.push_back(n);
-          chunk.mesh.colors.push_back(glm::vec4(ground_colour(p, n), 1.0f));
-          chunk.bounds_min = glm::min(chunk.bounds_min, p);
-          chunk.bounds_max = glm::max(chunk.bounds_max, p);
-        }
-      }
-      // The same split as Heightfield::to_mesh, along the (x0, z0)-(x1, z1) diagonal, both halves
-      // counter-clockwise seen from above.
-      for (int iz = 0; iz < z1 - z0; ++iz) {
-        for (int ix = 0; ix < x1 - x0; ++ix) {
-          const auto a = static_cast<std::uint32_t>(iz * row + ix), b = a + 1,
-                     c = static_cast<std::uint32_t>((iz + 1) * row + ix), d = c + 1;
-          chunk.mesh.indices.insert(chunk.mesh.indices.end(), {a, c, d, a, d, b});
-        }
+      chunk.skirt_triangles = add_terrain_grid(chunk.mesh, h, x0, z0, x1, z1, 1);
+      add_terrain_grid(chunk.distant, h, x0, z0, x1, z1, kDistantStep);
+      for (const glm::vec3& p : chunk.mesh.positions) {
+        chunk.bounds_min = glm::min(chunk.bounds_min, p);
+        chunk.bounds_max = glm::max(chunk.bounds_max, p);
       }
     }
   }
@@ -124,7 +162,7 @@ WorldScene::WorldScene(render::Renderer& renderer, const WorldGeometry& world) {
   for (const WorldChunk& chunk : world_chunks(world, 32)) {
     if (chunk.mesh.positions.empty()) continue;
     chunks_.push_back(Chunk{
-        renderer.create_mesh(chunk.mesh),
+        renderer.create_mesh(chunk.mesh), renderer.create_mesh(chunk.distant),
         chunk.props.positions.empty() ? render::MeshHandle{} : renderer.create_mesh(chunk.props),
         chunk.bounds_min, chunk.bounds_max});
   }
@@ -180,10 +218,13 @@ void WorldScene::add_to_scene(render::Scene& scene) const {
                                     glm::vec3(1.0f, 0.95f, 0.7f), 10.0f,
                                     render::Attenuation{1.0f, 0.05f, 0.02f}});
   const glm::mat4 view_projection = scene.camera.projection * scene.camera.view;
+  const glm::vec3 eye = scene.camera.position;
   chunks_drawn_ = 0;
   for (const Chunk& chunk : chunks_) {
     if (!box_in_frustum(view_projection, chunk.bounds_min, chunk.bounds_max)) continue;
-    scene.add_instance(chunk.mesh, ground_material_, glm::mat4(1.0f));
+    const glm::vec3 nearest = glm::clamp(eye, chunk.bounds_min, chunk.bounds_max);
+    const bool distant = glm::length(nearest - eye) > kDistantLodDistance;
+    scene.add_instance(distant ? chunk.distant : chunk.mesh, ground_material_, glm::mat4(1.0f));
     if (chunk.props.valid()) scene.add_instance(chunk.props, prop_material_, glm::mat4(1.0f));
     ++chunks_drawn_;
   }

@@ -20,10 +20,19 @@ namespace skitter::game {
 // flat-shaded; each box goes with the chunk under its centre). The boxes are a mesh apart: they
 // cast the sun's shadow, the ground only receives it.
 struct WorldChunk {
-  render::MeshData mesh;   // terrain
+  // The terrain at every grid vertex, then a skirt: a strip hanging kSkirtDepth down from each
+  // edge, facing out, which closes the cracks where this chunk meets a distant (coarser) one.
+  render::MeshData mesh;
+  std::size_t skirt_triangles = 0;  // the last ones of mesh
+  // The same terrain at every kDistantStep-th grid vertex, with its skirt, drawn past
+  // kDistantLodDistance: sub-pixel triangles far off cost lavapipe more than their pixels.
+  render::MeshData distant;
   render::MeshData props;  // the boxes whose centre lies over this chunk; may be empty
   glm::vec3 bounds_min{0.0f}, bounds_max{0.0f};
 };
+inline constexpr int kDistantStep = 4;
+inline constexpr float kDistantLodDistance = 20.0f;  // m from the eye to the chunk's box
+inline constexpr float kSkirtDepth = 0.5f;
 std::vector<WorldChunk> world_chunks(const WorldGeometry& world, int chunk_cells);
 
 // Whether an axis-aligned box is at least partly inside the view frustum of view_projection
@@ -46,6 +55,7 @@ class WorldScene {
  private:
   struct Chunk {
     render::MeshHandle mesh;
+    render::MeshHandle distant;
     render::MeshHandle props;  // invalid: no boxes here
     glm::vec3 bounds_min, bounds_max;
   };
