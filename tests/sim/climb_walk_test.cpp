@@ -91,27 +91,21 @@ TEST(ClimbRoom, CoursesBelongToTheRoom) {
 // ground course; tests/game/climbing_demo_test.cpp checks it against the yard's geometry): it
 // finishes, with time on walls and upside down and no detachment. It needs the game's world.
 TEST(ClimbingDemo, WalksTheGamesClimbingYardThenTheGroundCourse) {
-  for (const int legs : {6, 8}) {
-    // Every foot outside every surface, within the climbing courses' bars, for the other counts.
+  for (const int legs : {4, 6, 8}) {
     const RunResult r = run_sim("walk --legs " + std::to_string(legs) +
                                 " --climbing --terrain world --path demo --seconds 240 --json");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(json_field(r.out, "course_finished"), "true") << r.out;
+    // Every foot outside every surface and no planted foot sliding: the climbing courses' bars.
     EXPECT_LE(json_number(r.out, "foot_penetration_max"), 0.01) << r.out;
     EXPECT_LE(json_number(r.out, "max_planted_slide"), 0.002) << r.out;
+    EXPECT_EQ(json_number(r.out, "detachments"), 0.0) << r.out;
+    // Up the yard's 2.5 m wall and its slab's back, the arch's legs and the pillar at 0.8 m/s.
+    EXPECT_GT(json_number(r.out, "seconds_on_wall"), 10.0) << r.out;
+    // Under the overhang and across under the 6 m lintel.
+    EXPECT_GT(json_number(r.out, "seconds_on_ceiling"), 4.0) << r.out;
+    EXPECT_EQ(json_number(r.out, "body_penetration_max"), 0.0) << r.out;
   }
-  const RunResult r =
-      run_sim("walk --legs 4 --climbing --terrain world --path demo --seconds 240 --hz 50 --json");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(json_field(r.out, "course_finished"), "true") << r.out;
-  EXPECT_LE(json_number(r.out, "foot_penetration_max"), 0.01) << r.out;
-  EXPECT_LE(json_number(r.out, "max_planted_slide"), 0.002) << r.out;
-  EXPECT_EQ(json_number(r.out, "detachments"), 0.0) << r.out;
-  // Up the yard's 2.5 m wall and its slab's back, the arch's legs and the pillar at 0.8 m/s.
-  EXPECT_GT(json_number(r.out, "seconds_on_wall"), 10.0) << r.out;
-  // Under the overhang and across under the 6 m lintel.
-  EXPECT_GT(json_number(r.out, "seconds_on_ceiling"), 4.0) << r.out;
-  EXPECT_EQ(json_number(r.out, "body_penetration_max"), 0.0) << r.out;
   const RunResult flat = run_sim("walk --legs 4 --climbing --terrain flat --path demo --json");
   EXPECT_EQ(flat.exit_code, skitter::cli::kExitUsage);
   EXPECT_NE(flat.err.find("--path demo with --climbing walks --terrain world"), std::string::npos)
