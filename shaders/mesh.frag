@@ -47,7 +47,7 @@ void main() {
   if (kSpecular) color += material.specular.rgb * (rest.specular + lit * sun.specular);
 
   // Linear distance fog: f = 1 up to the start distance, 0 from the end distance on.
-  if (frame.fog_color.a > 0.0) {
+  if (kFog && frame.fog_color.a > 0.0) {
     float distance_to_eye = length(frame.camera_position.xyz - in_world_position);
     float f = clamp((frame.fog_range.y - distance_to_eye) / (frame.fog_range.y - frame.fog_range.x),
                     0.0, 1.0);

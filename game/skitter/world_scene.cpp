@@ -205,18 +205,21 @@ void WorldScene::add_to_scene(render::Scene& scene) const {
   scene.shadows.distance = 10.0f;
   scene.add_light(
       render::DirectionalLight{glm::vec3(-0.35f, -1.0f, -0.25f), glm::vec3(0.9f, 0.86f, 0.78f)});
+  // Each lamp's range ends where its light has faded to a few 1/255 steps, so the ground course's
+  // lamps leave the climbing yard out and the yard's leave most of the course out: the renderer
+  // then evaluates only the lamps that reach each chunk (README, "Lights").
   const glm::vec3 colours[3] = {{1.0f, 0.55f, 0.2f}, {0.25f, 0.8f, 1.0f}, {1.0f, 0.3f, 0.8f}};
   for (int i = 0; i < 3; ++i) {
     scene.add_light(render::PointLight{point_positions_[i], colours[i],
-                                       render::Attenuation{1.0f, 0.35f, 0.25f}});
+                                       render::Attenuation{1.0f, 0.35f, 0.25f}, 14.0f});
   }
   for (const glm::vec3& lamp : yard_lamps_) {
     scene.add_light(render::PointLight{lamp, glm::vec3(1.0f, 0.93f, 0.82f),
-                                       render::Attenuation{1.0f, 0.1f, 0.05f}});
+                                       render::Attenuation{1.0f, 0.1f, 0.05f}, 16.0f});
   }
   scene.add_light(render::SpotLight{spot_position_, glm::vec3(0.0f, -1.0f, 0.0f),
                                     glm::vec3(1.0f, 0.95f, 0.7f), 10.0f,
-                                    render::Attenuation{1.0f, 0.05f, 0.02f}});
+                                    render::Attenuation{1.0f, 0.05f, 0.02f}, 16.0f});
   const glm::mat4 view_projection = scene.camera.projection * scene.camera.view;
   const glm::vec3 eye = scene.camera.position;
   chunks_drawn_ = 0;

@@ -10,7 +10,7 @@ struct Light {
   vec4 position;            // xyz: position (point, spot); the type is in mesh.frag's kLightTypes
   vec4 direction_exponent;  // xyz: direction the light travels (directional, spot); w: spot exponent p
   vec4 color;               // rgb: C0
-  vec4 attenuation;         // x: kc, y: kl, z: kq
+  vec4 attenuation;         // x: kc, y: kl, z: kq; w: 1 / range (0: unlimited)
 };
 
 layout(std140, set = 0, binding = 0) uniform FrameUniforms {

@@ -24,6 +24,9 @@ layout(constant_id = 5) const bool kShadowPass = false;
 // A double-sided material: Gouraud lights the side facing the eye (as gl_FrontFacing does per
 // pixel for Phong).
 layout(constant_id = 6) const bool kDoubleSided = false;
+// Whether the draw can reach into the scene's fog: an instance wholly nearer than the fog's start
+// keeps its colour (f = 1), so its pixels need not compute the distance.
+layout(constant_id = 7) const bool kFog = true;
 
 layout(push_constant) uniform MaterialConstants {
   vec4 base_color_factor;
@@ -51,7 +54,11 @@ void add_light(int slot, vec3 P, vec3 N, vec3 V, inout LightSum rest, inout Ligh
     float d = length(to_light);
     L = to_light / max(d, 1e-12);
     vec3 k = light.attenuation.xyz;
-    C /= (k.x + k.y * d + k.z * d * d);
+    // The range window clamp(1 - (d/r)^4, 0, 1)^2; w = 1/r, 0 for an unlimited light (window 1).
+    float r2 = d * light.attenuation.w;
+    r2 *= r2;
+    float window = clamp(1.0 - r2 * r2, 0.0, 1.0);
+    C *= window * window / (k.x + k.y * d + k.z * d * d);
     if (type == kLightSpot) {
       // max(-R.L, 0)^p; nothing reaches past 90 degrees from the axis, also for p = 0.
       float cos_axis = dot(-light.direction_exponent.xyz, L);

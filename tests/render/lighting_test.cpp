@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -43,11 +44,19 @@ glm::vec3 light_at(const DirectionalLight& light, glm::vec3 /*q*/) {
   return light.color * std::max(-glm::normalize(light.direction).y, 0.0f);
 }
 
+// The range window clamp(1 - (d/r)^4, 0, 1)^2; 1 for an unlimited light.
+float range_window(float d, float range) {
+  if (std::isinf(range)) return 1.0f;
+  const float w = std::clamp(1.0f - std::pow(d / range, 4.0f), 0.0f, 1.0f);
+  return w * w;
+}
+
 glm::vec3 light_at(const PointLight& light, glm::vec3 q) {
   const float d = glm::length(light.position - q);
   const float n_dot_l = std::max(light.position.y - q.y, 0.0f) / d;  // L = (P - Q)/d
   const Attenuation& k = light.attenuation;
-  return light.color * n_dot_l / (k.constant + k.linear * d + k.quadratic * d * d);
+  return light.color * n_dot_l * range_window(d, light.range) /
+         (k.constant + k.linear * d + k.quadratic * d * d);
 }
 
 glm::vec3 light_at(const SpotLight& light, glm::vec3 q) {
@@ -120,6 +129,57 @@ TEST_F(LightingTest, PointLightAttenuatesWithDistance) {
   EXPECT_GT(image.at(83, 51).r, image.at(10, 100).r);
 }
 
+TEST_F(LightingTest, PointLightRangeFadesItsLightToNothing) {
+  // 0.5 m above (0.2, 0, 0.1) with a 1 m range: the light reaches the plane within
+  // sqrt(1 - 0.25) = 0.866 m of the point under it, fading by the window, and nothing beyond.
+  const PointLight light{{0.2f, 0.5f, 0.1f}, {1.0f, 0.9f, 0.8f}, {1.0f, 0.2f, 0.1f}, 1.0f};
+  scene.add_light(light);
+  const RgbaImage image = render(scene);
+  for (auto [i, j] : {std::pair{77, 70}, {60, 64}, {90, 40}, {40, 70}, {100, 100}}) {
+    const glm::vec3 q = world_at_pixel(i, j);
+    ASSERT_LT(glm::length(light.position - q), 1.0f) << i << ", " << j;
+    ASSERT_TRUE(pixel_near(image, i, j, kDiffuse * kAmbient + kDiffuse * light_at(light, q)));
+  }
+  // Past the range: ambient alone, though the unwindowed attenuation would add about 0.45.
+  for (auto [i, j] : {std::pair{0, 0}, {0, 127}, {127, 0}, {10, 64}}) {
+    ASSERT_GT(glm::length(light.position - world_at_pixel(i, j)), 1.0f) << i << ", " << j;
+    ASSERT_TRUE(pixel_near(image, i, j, kDiffuse * kAmbient));
+  }
+}
+
+TEST_F(LightingTest, LightsThatCannotReachAnInstanceAreLeftOutOfItsDraw) {
+  // A 2 m quad under the view; everything outside it is the clear colour.
+  scene.clear();
+  const MeshHandle small = renderer->create_mesh(testing::make_quad(2.0f));
+  scene.add_instance(small, matte, glm::mat4(1.0f));
+  const PointLight near_lamp{{0.3f, 0.8f, -0.2f}, {0.6f, 0.5f, 0.4f}, {1.0f, 0.5f, 0.25f}, 3.0f};
+  scene.add_light(near_lamp);
+  const RgbaImage lamp_only = render(scene);
+  EXPECT_EQ(renderer->last_frame_stats().lights_left_out, 0u);
+
+  // A lamp whose 5 m range ends 25 m short of the quad, and a spot aimed up, away from the
+  // quad below it: neither is evaluated for the quad, and the frame is the same to the bit.
+  scene.add_light(PointLight{{30.0f, 1.0f, 0.0f}, glm::vec3(1.0f), {1.0f, 0.0f, 0.0f}, 5.0f});
+  scene.add_light(SpotLight{{0.0f, 1.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, glm::vec3(1.0f), 2.0f, {}});
+  const RgbaImage all = render(scene);
+  EXPECT_EQ(renderer->last_frame_stats().lights_left_out, 2u);
+  ASSERT_EQ(all.pixels, lamp_only.pixels);
+  for (auto [i, j] : {std::pair{64, 64}, {83, 51}, {10, 100}}) {
+    const glm::vec3 q = world_at_pixel(i, j);
+    ASSERT_TRUE(pixel_near(all, i, j, kDiffuse * kAmbient + kDiffuse * light_at(near_lamp, q)));
+  }
+
+  // Brought within range, the far lamp is evaluated again and lights the quad.
+  scene.clear();
+  scene.add_instance(small, matte, glm::mat4(1.0f));
+  const PointLight far_lamp{{3.0f, 1.0f, 0.0f}, glm::vec3(1.0f), {1.0f, 0.0f, 0.0f}, 5.0f};
+  scene.add_light(far_lamp);
+  const RgbaImage lit = render(scene);
+  EXPECT_EQ(renderer->last_frame_stats().lights_left_out, 0u);
+  ASSERT_TRUE(pixel_near(
+      lit, 64, 64, kDiffuse * kAmbient + kDiffuse * light_at(far_lamp, world_at_pixel(64, 64))));
+}
+
 TEST_F(LightingTest, SpotLightUsesExponentAndCutsOffPast90Degrees) {
   // A spot at (0, 0.5, 0) aimed along +X (tilted slightly down): everything with x < 0 is more
   // than 90 degrees off the axis and gets ambient only.
@@ -177,6 +237,22 @@ TEST_F(LightingTest, LinearFogAtKnownDistance) {
     const float f = glm::clamp((5.3f - d) / (5.3f - 4.9f), 0.0f, 1.0f);
     ASSERT_TRUE(pixel_near(image, i, j, glm::mix(scene.fog.color, kDiffuse * kAmbient, f)));
   }
+}
+
+TEST_F(LightingTest, FogReachesAnInstanceThatStartsNearerThanTheFog) {
+  // A 2 m quad 5 m below the eye: its centre (5 m away) is nearer than the fog's start, its
+  // corners (5.196 m) are past it. Only the fogged parts may change.
+  scene.clear();
+  scene.add_instance(renderer->create_mesh(testing::make_quad(2.0f)), matte, glm::mat4(1.0f));
+  scene.fog = Fog{true, {0.9f, 0.9f, 1.0f}, 5.05f, 5.3f};
+  const RgbaImage image = render(scene);
+  for (auto [i, j] : {std::pair{64, 64}, {0, 0}, {127, 127}, {5, 120}, {100, 20}}) {
+    const glm::vec3 q = world_at_pixel(i, j);
+    const float d = glm::length(glm::vec3(0, 5, 0) - q);
+    const float f = glm::clamp((5.3f - d) / (5.3f - 5.05f), 0.0f, 1.0f);
+    ASSERT_TRUE(pixel_near(image, i, j, glm::mix(scene.fog.color, kDiffuse * kAmbient, f)));
+  }
+  EXPECT_NE(image.at(0, 0).r, image.at(64, 64).r);
 }
 
 TEST_F(LightingTest, SpecularAddsBlinnPhongHighlight) {

@@ -16,7 +16,7 @@ struct GpuLight {
   glm::vec4 position;
   glm::vec4 direction_exponent;
   glm::vec4 color;
-  glm::vec4 attenuation;
+  glm::vec4 attenuation;  // x: kc, y: kl, z: kq; w: 1 / range (0: unlimited)
 };
 static_assert(sizeof(GpuLight) == 64);
 

@@ -72,6 +72,8 @@ constexpr int kVariantShadowPass = 64;  // depth only into the shadow map, with 
 // cheaply per pixel.
 constexpr int kVariantShadowed = 128;
 constexpr int kVariantCasts = 256;  // drawn into the shadow map this frame
+// Reaches past the fog's start distance from the eye: only these pixels compute the fog.
+constexpr int kVariantFogged = 512;
 
 // The shader's light configuration: kLightTypes and kShadowSlot (shaders/include/lighting.glsl).
 struct LightConfig {
@@ -163,11 +165,12 @@ struct Renderer::Impl {
 
   // Per-frame scratch, kept between frames.
   std::vector<std::uint32_t> order;
-  std::vector<int> variants;              // per scene instance: kVariant* bits
-  std::vector<detail::Box3> light_boxes;  // per scene instance: its bounds in the sun's space
-  std::vector<detail::Box3> footprints;   // the casters' shadow footprints (mark_receivers)
-  std::vector<detail::Box3> world_boxes;  // per scene instance: its world bounds
-  std::vector<glm::vec4> receiver_rects;  // per shadowed instance: where shadow can fall on it
+  std::vector<int> variants;                 // per scene instance: kVariant* bits
+  std::vector<detail::Box3> light_boxes;     // per scene instance: its bounds in the sun's space
+  std::vector<detail::Box3> footprints;      // the casters' shadow footprints (mark_receivers)
+  std::vector<detail::Box3> world_boxes;     // per scene instance: its world bounds
+  std::vector<LightConfig> instance_lights;  // per scene instance: the lights that reach it
+  std::vector<glm::vec4> receiver_rects;     // per shadowed instance: where shadow can fall on it
 
   explicit Impl(Device::Impl& device) : d(device) {}
 
@@ -431,7 +434,8 @@ struct Renderer::Impl {
                            std::uint32_t((variant & kVariantShadowed) ? lights.shadow_slot : -1),
                            (variant & kVariantGouraud) ? 1u : 0u,
                            shadow_pass ? 1u : 0u,
-                           (variant & kVariantDoubleSided) ? 1u : 0u};
+                           (variant & kVariantDoubleSided) ? 1u : 0u,
+                           (variant & kVariantFogged) ? 1u : 0u};
       if (shadow_pass) {
         // Depth only. Both faces cast (open meshes too); the slope-scaled bias keeps surfaces lit
         // at grazing sun angles, the receiver's normal offset (shaders/include/shadow.glsl) does
@@ -560,7 +564,8 @@ struct Renderer::Impl {
       }
       uniforms->lights[i] = {
           glm::vec4(l.position, 0.0f), glm::vec4(l.direction, l.exponent), glm::vec4(l.color, 0.0f),
-          glm::vec4(l.attenuation.constant, l.attenuation.linear, l.attenuation.quadratic, 0.0f)};
+          glm::vec4(l.attenuation.constant, l.attenuation.linear, l.attenuation.quadratic,
+                    std::isinf(l.range) ? 0.0f : 1.0f / l.range)};
     }
     write_joint_rows(joints, frame.joints.mapped);
     if (!lines.empty()) std::memcpy(frame.lines.mapped, lines.data(), lines.size_bytes());
@@ -575,29 +580,13 @@ struct Renderer::Impl {
     if (lights.shadow_slot < 0) return false;
     const glm::vec3 direction = scene.lights()[std::size_t(lights.shadow_slot)].direction;
     const glm::mat4 rotation = detail::light_rotation(direction);
-    const auto joints = scene.joint_matrices();
-    // Every instance (all receive) in world space, and each in light space.
+    // Every instance (all receive) in world space (classify_instances), and each in light space.
     detail::Box3 world;
     light_boxes.assign(scene.instances().size(), detail::Box3{});
-    world_boxes.assign(scene.instances().size(), detail::Box3{});
-    auto add_instance = [&](detail::Box3& box, const Scene::Instance& instance,
-                            const glm::mat4& to_box) {
-      const GpuMesh& mesh = meshes[instance.mesh.index];
-      if (instance.joint_count == 0) {
-        box.add_transformed(mesh.bounds, to_box * instance.model);
-        return;
-      }
-      for (std::uint32_t j = 0; j < mesh.joint_count; ++j) {
-        box.add_transformed(mesh.joint_bounds[j],
-                            to_box * instance.model * joints[instance.joint_offset + j]);
-      }
-    };
     for (std::size_t i = 0; i < scene.instances().size(); ++i) {
-      const Scene::Instance& instance = scene.instances()[i];
-      add_instance(world_boxes[i], instance, glm::mat4(1.0f));
       world.add(world_boxes[i].lo);
       world.add(world_boxes[i].hi);
-      add_instance(light_boxes[i], instance, rotation);
+      add_bounds(light_boxes[i], scene, scene.instances()[i], rotation);
     }
     // What receives: the instances' world box cut to the view's (the view volume alone reaches
     // far below the ground and would spread the map over nothing).
@@ -720,10 +709,61 @@ struct Renderer::Impl {
     return glm::vec4(lo, hi);
   }
 
-  // Each instance's pipeline variant into `variants` (the shadow bit comes with fit_shadows).
-  void classify_instances(std::span<const Scene::Instance> instances) {
+  // Grows `box` by an instance's bounds taken through `to_box` (from world space); a skinned
+  // instance's from its joints' bind-pose boxes in the current pose.
+  void add_bounds(detail::Box3& box, const Scene& scene, const Scene::Instance& instance,
+                  const glm::mat4& to_box) const {
+    const GpuMesh& mesh = meshes[instance.mesh.index];
+    if (instance.joint_count == 0) {
+      box.add_transformed(mesh.bounds, to_box * instance.model);
+      return;
+    }
+    const auto joints = scene.joint_matrices();
+    for (std::uint32_t j = 0; j < mesh.joint_count; ++j) {
+      box.add_transformed(mesh.joint_bounds[j],
+                          to_box * instance.model * joints[instance.joint_offset + j]);
+    }
+  }
+
+  // Each instance's world bounds into `world_boxes`, its pipeline variant into `variants` (the
+  // shadow bits come with fit_shadows) and into `instance_lights` the scene's lights that can
+  // reach it.
+  void classify_instances(const Scene& scene, LightConfig lights, FrameStats& stats) {
+    const auto instances = scene.instances();
     variants.resize(instances.size());
-    for (std::size_t i = 0; i < instances.size(); ++i) variants[i] = variant_of(instances[i]);
+    world_boxes.assign(instances.size(), detail::Box3{});
+    instance_lights.assign(instances.size(), lights);
+    for (std::size_t i = 0; i < instances.size(); ++i) {
+      variants[i] = variant_of(instances[i]);
+      add_bounds(world_boxes[i], scene, instances[i], glm::mat4(1.0f));
+      if (scene.fog.enabled &&
+          farthest_distance(scene.camera.position, world_boxes[i]) >= scene.fog.start) {
+        variants[i] |= kVariantFogged;
+      }
+      const auto scene_lights = scene.lights();
+      for (std::size_t slot = 0; slot < scene_lights.size(); ++slot) {
+        if (reaches(scene_lights[slot], world_boxes[i])) continue;
+        instance_lights[i].types &= ~(3u << (2 * slot));
+        ++stats.lights_left_out;
+      }
+    }
+  }
+
+  static float farthest_distance(const glm::vec3& eye, const detail::Box3& box) {
+    return glm::length(glm::max(glm::abs(box.lo - eye), glm::abs(box.hi - eye)));
+  }
+
+  // Whether any of a light can fall inside a box: not past a point or spot light's range, nor
+  // behind a spot light (its factor is 0 from 90 degrees off its axis on).
+  static bool reaches(const Scene::Light& light, const detail::Box3& box) {
+    if (light.type == Scene::LightType::kDirectional) return true;
+    const glm::vec3 nearest = glm::clamp(light.position, box.lo, box.hi);
+    if (glm::length(nearest - light.position) >= light.range) return false;
+    if (light.type != Scene::LightType::kSpot) return true;
+    const glm::vec3 ahead = light.direction;  // the box corner farthest along the spot's axis
+    const glm::vec3 corner(ahead.x >= 0 ? box.hi.x : box.lo.x, ahead.y >= 0 ? box.hi.y : box.lo.y,
+                           ahead.z >= 0 ? box.hi.z : box.lo.z);
+    return glm::dot(corner - light.position, ahead) > 0.0f;
   }
 
   int variant_of(const Scene::Instance& instance) const {
@@ -734,8 +774,8 @@ struct Renderer::Impl {
            (material.gouraud ? kVariantGouraud : 0);
   }
 
-  // Instances sorted by (pipeline variant, mesh, material) into `order`, and written in that order
-  // into the frame's instance buffer: each run of equal (mesh, material) is one instanced draw.
+  // Instances sorted by (pipeline variant, lights, mesh, material) into `order`, and written in
+  // that order into the frame's instance buffer: each run of equal keys is one instanced draw.
   // std::sort works in place, and `order` keeps its capacity.
   void sort_instances(FrameResources& frame, std::span<const Scene::Instance> instances) {
     order.resize(instances.size());
@@ -745,6 +785,9 @@ struct Renderer::Impl {
       const Scene::Instance& y = instances[b];
       const int vx = variants[a], vy = variants[b];
       if (vx != vy) return vx < vy;
+      if (instance_lights[a].types != instance_lights[b].types) {
+        return instance_lights[a].types < instance_lights[b].types;
+      }
       if (x.mesh.index != y.mesh.index) return x.mesh.index < y.mesh.index;
       if (x.material.index != y.material.index) return x.material.index < y.material.index;
       return a < b;
@@ -827,19 +870,21 @@ struct Renderer::Impl {
     vkCmdBindIndexBuffer(cmd, b, mesh.indices, VK_INDEX_TYPE_UINT32);
   }
 
-  // Calls draw(first, count, variant) for each run of equal (variant, mesh, material) in `order`:
-  // instances [first, first + count) of the frame's instance buffer.
+  // Calls draw(first, start, count, variant, lights) for each run of equal (variant, lights,
+  // mesh, material) in `order`: instances [start, start + count) of the frame's instance buffer.
   template <class Draw>
   void for_each_run(std::span<const Scene::Instance> instances, Draw&& draw) const {
     for (std::size_t k = 0; k < order.size();) {
       const Scene::Instance& first = instances[order[k]];
       const int variant = variants[order[k]];
+      const LightConfig lights = instance_lights[order[k]];
       std::size_t end = k + 1;
       while (end < order.size() && instances[order[end]].mesh == first.mesh &&
-             instances[order[end]].material == first.material && variants[order[end]] == variant) {
+             instances[order[end]].material == first.material && variants[order[end]] == variant &&
+             instance_lights[order[end]] == lights) {
         ++end;
       }
-      draw(first, std::uint32_t(k), std::uint32_t(end - k), variant);
+      draw(first, std::uint32_t(k), std::uint32_t(end - k), variant, lights);
       k = end;
     }
   }
@@ -877,7 +922,7 @@ struct Renderer::Impl {
                             0, nullptr);
     int bound = -1;
     for_each_run(instances, [&](const Scene::Instance& first, std::uint32_t start,
-                                std::uint32_t count, int variant) {
+                                std::uint32_t count, int variant, LightConfig) {
       const GpuMaterial& material = materials[first.material.index];
       if (!(variant & kVariantCasts)) return;
       const int shadow_variant = kVariantShadowPass | (variant & kVariantSkinned);
@@ -907,20 +952,22 @@ struct Renderer::Impl {
   // pays for the lookup, and a ground chunk reaches far beyond a creature's shadow.
   void draw_geometry(VkCommandBuffer cmd, std::span<const Scene::Instance> instances,
                      const detail::TargetImpl& target, VkExtent2D extent,
-                     const glm::mat4& view_projection, LightConfig lights, FrameStats& stats) {
+                     const glm::mat4& view_projection, FrameStats& stats) {
     const VkFormat color_format = target.color_format(), depth_format = target.depth_format();
     int bound_variant = -1;
+    LightConfig bound_lights;
     const VkRect2D full{{0, 0}, extent};
     for_each_run(instances, [&](const Scene::Instance& first, std::uint32_t start,
-                                std::uint32_t count, int variant) {
+                                std::uint32_t count, int variant, LightConfig lights) {
       const GpuMesh& mesh = meshes[first.mesh.index];
       bind_material(cmd, materials[first.material.index]);
       bind_mesh(cmd, mesh, (variant & kVariantSkinned) != 0);
       auto draw = [&](int v, const VkRect2D& scissor) {
-        if (v != bound_variant) {
+        if (v != bound_variant || !(lights == bound_lights)) {
           vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
                             pipeline_for(color_format, depth_format, v & ~kVariantCasts, lights));
           bound_variant = v;
+          bound_lights = lights;
         }
         vkCmdSetScissor(cmd, 0, 1, &scissor);
         vkCmdDrawIndexed(cmd, mesh.index_count, count, 0, 0, start);
@@ -1154,14 +1201,14 @@ bool Renderer::draw(FrameTarget& target, const Scene& scene, ImGuiLayer* overlay
   SKITTER_VK_CHECK(vkResetFences(r.d.device, 1, &frame.fence));
 
   const LightConfig lights = r.upload_frame_data(frame, scene);
-  r.classify_instances(scene.instances());
+  r.classify_instances(scene, lights, stats_);
   const bool shadow_pass = r.fit_shadows(frame, scene, lights);
   r.sort_instances(frame, scene.instances());
   VkCommandBuffer cmd = r.begin_commands(frame);
   if (shadow_pass) r.draw_shadow_pass(cmd, frame, scene.instances(), stats_);
   r.begin_main_pass(cmd, frame, image, scene.clear_color);
   r.draw_geometry(cmd, scene.instances(), t, image.extent,
-                  scene.camera.projection * scene.camera.view, lights, stats_);
+                  scene.camera.projection * scene.camera.view, stats_);
   r.draw_lines(cmd, frame, scene.line_vertices().size(), t, stats_);
   r.d.cmd_end_rendering(cmd);
   if (overlay) detail::impl(*overlay).record(cmd, image, t);

@@ -48,6 +48,10 @@ void check_attenuation(const Attenuation& a, const char* what) {
   }
 }
 
+void check_range(float range, const char* what) {
+  if (!(range > 0.0f)) throw Error(std::string(what) + ": range must be > 0 (infinite: unlimited)");
+}
+
 void check_handles(MeshHandle mesh, MaterialHandle material) {
   if (!mesh.valid()) throw Error("Scene: invalid mesh handle");
   if (!material.valid()) throw Error("Scene: invalid material handle");
@@ -82,26 +86,29 @@ void Scene::add_light(const DirectionalLight& light) {
               unit_direction(light.direction, "DirectionalLight"),
               light.color,
               0.0f,
-              {}});
+              {},
+              kUnlimitedRange});
 }
 
 void Scene::add_light(const PointLight& light) {
   check_color(light.color, "PointLight");
   check_attenuation(light.attenuation, "PointLight");
+  check_range(light.range, "PointLight");
   if (!finite(light.position)) throw Error("PointLight: position must be finite");
   push_light({LightType::kPoint, light.position, glm::vec3(0.0f, -1.0f, 0.0f), light.color, 0.0f,
-              light.attenuation});
+              light.attenuation, light.range});
 }
 
 void Scene::add_light(const SpotLight& light) {
   check_color(light.color, "SpotLight");
   check_attenuation(light.attenuation, "SpotLight");
+  check_range(light.range, "SpotLight");
   if (!finite(light.position)) throw Error("SpotLight: position must be finite");
   if (!std::isfinite(light.exponent) || light.exponent < 0.0f) {
     throw Error("SpotLight: exponent must be finite and >= 0");
   }
   push_light({LightType::kSpot, light.position, unit_direction(light.direction, "SpotLight"),
-              light.color, light.exponent, light.attenuation});
+              light.color, light.exponent, light.attenuation, light.range});
 }
 
 void Scene::add_instance(MeshHandle mesh, MaterialHandle material, const glm::mat4& model) {

@@ -33,6 +33,7 @@ class Scene {
     glm::vec3 color;
     float exponent;
     Attenuation attenuation;
+    float range;  // kUnlimitedRange for a directional light
   };
   struct Instance {
     MeshHandle mesh;
@@ -57,10 +58,11 @@ class Scene {
   void clear();
 
   // Each throws render::Error for non-finite values, a zero direction, a negative colour,
-  // an attenuation with a negative or all-zero coefficient, a negative exponent, or more than
-  // kMaxLights lights. The renderer specialises its shader to the sequence of light types (a
-  // pipeline per sequence, built the first time the sequence is drawn), so keep that sequence
-  // stable from frame to frame; positions, colours and the rest may change freely.
+  // an attenuation with a negative or all-zero coefficient, a negative exponent, a range that is
+  // not > 0, or more than kMaxLights lights. The renderer specialises its shader to the sequence
+  // of light types that reach an instance (a pipeline per sequence, built the first time the
+  // sequence is drawn), so keep the scene's sequence stable from frame to frame; positions,
+  // colours and the rest may change freely.
   void add_light(const DirectionalLight& light);
   void add_light(const PointLight& light);
   void add_light(const SpotLight& light);
