@@ -169,6 +169,18 @@ TEST_F(LightingTest, LightsThatCannotReachAnInstanceAreLeftOutOfItsDraw) {
     ASSERT_TRUE(pixel_near(all, i, j, kDiffuse * kAmbient + kDiffuse * light_at(near_lamp, q)));
   }
 
+  // A Gouraud instance keeps every light: they add nothing there either.
+  MaterialDesc gouraud;
+  gouraud.base_color_factor = glm::vec4(kDiffuse, 1.0f);
+  gouraud.specular_color = glm::vec3(0.0f);
+  gouraud.shading = Shading::kGouraud;
+  scene.clear();
+  scene.add_instance(small, renderer->create_material(gouraud), glm::mat4(1.0f));
+  scene.add_light(PointLight{{30.0f, 1.0f, 0.0f}, glm::vec3(1.0f), {1.0f, 0.0f, 0.0f}, 5.0f});
+  const RgbaImage per_vertex = render(scene);
+  EXPECT_EQ(renderer->last_frame_stats().lights_left_out, 0u);
+  ASSERT_TRUE(pixel_near(per_vertex, 64, 64, kDiffuse * kAmbient));
+
   // Brought within range, the far lamp is evaluated again and lights the quad.
   scene.clear();
   scene.add_instance(small, matte, glm::mat4(1.0f));

@@ -733,6 +733,7 @@ struct Renderer::Impl {
     variants.resize(instances.size());
     world_boxes.assign(instances.size(), detail::Box3{});
     instance_lights.assign(instances.size(), lights);
+    const auto scene_lights = scene.lights();
     for (std::size_t i = 0; i < instances.size(); ++i) {
       variants[i] = variant_of(instances[i]);
       add_bounds(world_boxes[i], scene, instances[i], glm::mat4(1.0f));
@@ -740,7 +741,9 @@ struct Renderer::Impl {
           farthest_distance(scene.camera.position, world_boxes[i]) >= scene.fog.start) {
         variants[i] |= kVariantFogged;
       }
-      const auto scene_lights = scene.lights();
+      // Per pixel only: per vertex a light that adds nothing costs little, and each subset of
+      // the scene's lights is a pipeline to build.
+      if (variants[i] & kVariantGouraud) continue;
       for (std::size_t slot = 0; slot < scene_lights.size(); ++slot) {
         if (reaches(scene_lights[slot], world_boxes[i])) continue;
         instance_lights[i].types &= ~(3u << (2 * slot));

@@ -36,8 +36,8 @@ struct FrameStats {
   // Instances drawn with the shadow lookup: those under a caster's shadow, not every one the map
   // covers.
   std::uint32_t shadow_receivers = 0;
-  // (instance, light) pairs left out: a point or spot light whose range cannot reach the
-  // instance's bounds, or a spot light it lies behind.
+  // (instance, light) pairs left out of per-pixel (Phong) draws: a point or spot light whose range
+  // cannot reach the instance's bounds, or a spot light it lies behind.
   std::uint32_t lights_left_out = 0;
 };
 
