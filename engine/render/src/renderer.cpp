@@ -830,28 +830,37 @@ struct Renderer::Impl {
         VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
         VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
         VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+    begin_rendering(cmd, frame, image.extent, image.depth_view, VK_ATTACHMENT_STORE_OP_DONT_CARE,
+                    image.color_view, clear_color);
+  }
 
+  // Begins rendering over `extent` into a depth attachment cleared to the far end and, when
+  // `color_view` is given, a colour one cleared to `clear_color`; then sets the viewport and binds
+  // the frame's descriptor set.
+  void begin_rendering(VkCommandBuffer cmd, const FrameResources& frame, VkExtent2D extent,
+                       VkImageView depth_view, VkAttachmentStoreOp depth_store,
+                       VkImageView color_view = VK_NULL_HANDLE,
+                       const glm::vec4& clear_color = glm::vec4(0.0f)) {
     VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    color.imageView = image.color_view;
+    color.imageView = color_view;
     color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     color.clearValue.color = {{clear_color.r, clear_color.g, clear_color.b, clear_color.a}};
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    depth.imageView = image.depth_view;
+    depth.imageView = depth_view;
     depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
     depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    depth.storeOp = depth_store;
     depth.clearValue.depthStencil = {1.0f, 0};
     VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    rendering.renderArea = {{0, 0}, image.extent};
+    rendering.renderArea = {{0, 0}, extent};
     rendering.layerCount = 1;
-    rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachments = &color;
+    rendering.colorAttachmentCount = color_view ? 1 : 0;
+    rendering.pColorAttachments = color_view ? &color : nullptr;
     rendering.pDepthAttachment = &depth;
     d.cmd_begin_rendering(cmd, &rendering);
-
-    set_viewport(cmd, image.extent);
+    set_viewport(cmd, extent);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout, 0, 1, &frame.set,
                             0, nullptr);
   }
@@ -909,20 +918,7 @@ struct Renderer::Impl {
         VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, 0,
         VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
         VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
-    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    depth.imageView = shadow_map.view;
-    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
-    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    depth.clearValue.depthStencil = {1.0f, 0};
-    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    rendering.renderArea = {{0, 0}, shadow_map.extent};
-    rendering.layerCount = 1;
-    rendering.pDepthAttachment = &depth;
-    d.cmd_begin_rendering(cmd, &rendering);
-    set_viewport(cmd, shadow_map.extent);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout, 0, 1, &frame.set,
-                            0, nullptr);
+    begin_rendering(cmd, frame, shadow_map.extent, shadow_map.view, VK_ATTACHMENT_STORE_OP_STORE);
     int bound = -1;
     for_each_run(instances, [&](const Scene::Instance& first, std::uint32_t start,
                                 std::uint32_t count, int variant, LightConfig) {
