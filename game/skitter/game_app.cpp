@@ -3,11 +3,13 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <optional>
+#include <vector>
 
 #include "contact_sheet.hpp"
 #include "frame_output.hpp"
@@ -79,6 +81,15 @@ void build_overlay(render::ImGuiLayer& layer, glm::uvec2 size, Overlay& overlay,
 struct Timings {
   double simulate_ms = 0, scene_ms = 0, render_ms = 0, write_ms = 0;
   int frames = 0;
+  std::vector<double> frame_render_ms;  // per frame: render and readback
+
+  // The first frame builds the renderer's pipelines; the median of the others is the steady rate.
+  double steady_render_ms() const {
+    if (frame_render_ms.size() < 2) return render_ms / std::max(frames, 1);
+    std::vector<double> rest(frame_render_ms.begin() + 1, frame_render_ms.end());
+    std::nth_element(rest.begin(), rest.begin() + rest.size() / 2, rest.end());
+    return rest[rest.size() / 2];
+  }
 };
 
 }  // namespace
@@ -131,6 +142,7 @@ int run_headless(const GameOptions& o, const std::filesystem::path& asset_dir) {
     ContactSheet sheet(320, 4);
     const int stride = contact_sheet_stride(frames);
     const double dt = 1.0 / kHeadlessFps;
+    timings.frame_render_ms.reserve(static_cast<std::size_t>(frames));
     const auto loop_start = Clock::now();
     for (int i = 0; i < frames && !input.quit_requested(); ++i) {
       auto t0 = Clock::now();
@@ -148,14 +160,16 @@ int run_headless(const GameOptions& o, const std::filesystem::path& asset_dir) {
       timings.scene_ms += ms_since(t0);
       t0 = Clock::now();
       renderer.draw(target, scene, input.overlay_visible() ? &layer : nullptr);
-      timings.render_ms += ms_since(t0);
+      double render_ms = ms_since(t0);
       // Waits only while the writer thread still holds every buffer.
       t0 = Clock::now();
       render::RgbaImage& image = output.next_buffer();
       timings.write_ms += ms_since(t0);
       t0 = Clock::now();
       target.read_pixels(image);
-      timings.render_ms += ms_since(t0);
+      render_ms += ms_since(t0);
+      timings.render_ms += render_ms;
+      timings.frame_render_ms.push_back(render_ms);
       t0 = Clock::now();
       if (o.write_pngs && i % stride == 0) sheet.add(image);
       output.submit();
@@ -192,6 +206,13 @@ int run_headless(const GameOptions& o, const std::filesystem::path& asset_dir) {
       timings.simulate_ms / n, timings.scene_ms / n, timings.render_ms / n,
       (timings.write_ms + flush_ms) / n,
       1000.0 / ((timings.simulate_ms + timings.scene_ms + timings.render_ms) / n));
+  if (timings.frames > 1) {
+    const double steady = timings.steady_render_ms();
+    std::printf(
+        "skitter: render+readback: first frame %.1f ms (it builds the pipelines), median of the "
+        "rest %.2f ms (%.1f fps)\n",
+        timings.frame_render_ms.front(), steady, 1000.0 / steady);
+  }
   std::printf("skitter: %d frames in %.2f s, everything included: %.1f fps\n", timings.frames,
               loop_ms / 1000.0, 1000.0 * timings.frames / std::max(loop_ms, 1e-3));
   if (!o.discard) {
