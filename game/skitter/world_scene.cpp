@@ -177,6 +177,10 @@ WorldScene::WorldScene(render::Renderer& renderer, const WorldGeometry& world) {
   // Per-vertex light on the ground: its 0.25 m cells are small beside the lamps' falloff, so it
   // looks the same as per pixel and costs less (README, "Shading").
   material.shading = render::Shading::kGouraud;
+  // After the props and creatures that stand on it, so that the ground they hide is rejected by
+  // the depth test instead of being shaded and then covered (about a seventh of the climbing
+  // yard's frame on lavapipe).
+  material.draw_order = 1;
   ground_material_ = renderer.create_material(material);
   const physics::Heightfield& h = world.heightfield;
   // A warm lamp at the top of the ramp, a cool one by the staircase, one among the boxes; a spot

@@ -57,6 +57,28 @@ TEST_F(RenderTest, InstancesOfOneMeshAndMaterialAreOneDraw) {
   EXPECT_EQ(image.at(int(3.5f * 32), int((-1.5f + 0.35f + 2.0f) * 32)), glm::u8vec4(0, 0, 0, 255));
 }
 
+TEST_F(RenderTest, MaterialsDrawInIncreasingDrawOrder) {
+  // Two copies of one quad at the same depth: the one drawn last shows (the depth test passes on
+  // equal depth). Without a draw order the renderer draws by material handle, red then green.
+  const MeshHandle quad = renderer->create_mesh(testing::make_quad(1.0f));
+  Scene scene;
+  scene.camera = top_down();
+  scene.ambient = glm::vec3(1.0f);
+  const glm::u8vec4 red(255, 0, 0, 255), green(0, 255, 0, 255);
+  for (const int red_order : {0, 1}) {
+    const MaterialHandle r = renderer->create_material({.base_color_factor = {1, 0, 0, 1},
+                                                        .specular_color = glm::vec3(0.0f),
+                                                        .draw_order = red_order});
+    const MaterialHandle g = renderer->create_material(
+        {.base_color_factor = {0, 1, 0, 1}, .specular_color = glm::vec3(0.0f)});
+    scene.clear();
+    scene.add_instance(quad, r, glm::mat4(1.0f));
+    scene.add_instance(quad, g, glm::mat4(1.0f));
+    const RgbaImage image = render(scene);
+    EXPECT_EQ(image.at(64, 64), red_order == 1 ? red : green) << "red draw order " << red_order;
+  }
+}
+
 TEST_F(RenderTest, EachInstanceUsesItsOwnJointMatrices) {
   // Two instances of one beam: one straight, one with joint 1 lifted 1 m along Y... seen from the
   // side (camera on +Z), the lifted beam's tip is 1 m higher.

@@ -57,6 +57,7 @@ struct GpuMaterial {
   bool specular = false;  // false: a zero specular colour, the shader leaves the term out
   bool gouraud = false;
   bool casts_shadows = true;
+  int draw_order = 0;
 };
 
 // Pipeline variants, a bit set: one mesh pipeline per combination, plus the line pipeline.
@@ -777,8 +778,9 @@ struct Renderer::Impl {
            (material.gouraud ? kVariantGouraud : 0);
   }
 
-  // Instances sorted by (pipeline variant, lights, mesh, material) into `order`, and written in
-  // that order into the frame's instance buffer: each run of equal keys is one instanced draw.
+  // Instances sorted by (material draw order, pipeline variant, lights, mesh, material) into
+  // `order`, and written in that order into the frame's instance buffer: each run of equal keys is
+  // one instanced draw.
   // std::sort works in place, and `order` keeps its capacity.
   void sort_instances(FrameResources& frame, std::span<const Scene::Instance> instances) {
     order.resize(instances.size());
@@ -786,6 +788,9 @@ struct Renderer::Impl {
     std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
       const Scene::Instance& x = instances[a];
       const Scene::Instance& y = instances[b];
+      const int ox = materials[x.material.index].draw_order;
+      const int oy = materials[y.material.index].draw_order;
+      if (ox != oy) return ox < oy;
       const int vx = variants[a], vy = variants[b];
       if (vx != vy) return vx < vy;
       if (instance_lights[a].types != instance_lights[b].types) {
@@ -1171,6 +1176,7 @@ MaterialHandle Renderer::create_material(const MaterialDesc& material) {
   gpu.specular = material.specular_color != glm::vec3(0.0f);
   gpu.gouraud = material.shading == Shading::kGouraud;
   gpu.casts_shadows = material.casts_shadows;
+  gpu.draw_order = material.draw_order;
   gpu.set = r.allocate_material_set();
   detail::DescriptorWriter()
       .image(0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, r.samplers[int(material.filter)],

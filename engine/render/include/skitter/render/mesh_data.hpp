@@ -64,6 +64,12 @@ struct MaterialDesc {
   // receives shadows; leave this off for ground that nothing lies under (cheaper, and a tighter
   // shadow map for what does cast).
   bool casts_shadows = true;
+  // Materials are drawn in increasing draw_order (within one order the renderer groups draws by
+  // pipeline). Give a large surface that the rest stands on, such as terrain, a later order: the
+  // depth test then rejects the parts of it that others hide before they are shaded, and on a CPU
+  // device a hidden pixel shaded costs as much as a visible one. Where two surfaces meet at equal
+  // depth, the one drawn last is the one seen.
+  int draw_order = 0;
 
   // Throws render::Error for non-finite or negative factors or shininess <= 0.
   void validate() const;
