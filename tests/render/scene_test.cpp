@@ -53,7 +53,7 @@ TEST(Scene, RejectsInvalidLights) {
   EXPECT_THROW(scene.add_light(PointLight{{0, 0, 0}, {1, 1, 1}, {0, 0, 0}}), render::Error);
   EXPECT_THROW(scene.add_light(PointLight{{0, 0, 0}, {1, 1, 1}, {1, -0.5f, 0}}), render::Error);
   EXPECT_THROW(scene.add_light(PointLight{{0, 0, 0}, {1, kNan, 1}, {}}), render::Error);
-  for (float range : {0.0f, -2.0f, kNan}) {
+  for (float range : {0.0f, -2.0f, kNan, std::numeric_limits<float>::denorm_min()}) {
     EXPECT_THROW(scene.add_light(PointLight{{0, 0, 0}, {1, 1, 1}, {}, range}), render::Error);
     EXPECT_THROW(scene.add_light(SpotLight{{0, 0, 0}, {0, -1, 0}, {1, 1, 1}, 2.0f, {}, range}),
                  render::Error);

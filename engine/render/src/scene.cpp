@@ -1,6 +1,7 @@
 #include "skitter/render/scene.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -49,7 +50,10 @@ void check_attenuation(const Attenuation& a, const char* what) {
 }
 
 void check_range(float range, const char* what) {
-  if (!(range > 0.0f)) throw Error(std::string(what) + ": range must be > 0 (infinite: unlimited)");
+  // At least the smallest normal float, so that the shader's 1 / range stays finite.
+  if (!(range >= std::numeric_limits<float>::min())) {
+    throw Error(std::string(what) + ": range must be > 0 (infinite: unlimited)");
+  }
 }
 
 void check_handles(MeshHandle mesh, MaterialHandle material) {
