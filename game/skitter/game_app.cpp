@@ -83,9 +83,9 @@ struct Timings {
   int frames = 0;
   std::vector<double> frame_render_ms;  // per frame: render and readback
 
-  // The first frame builds the renderer's pipelines; the median of the others is the steady rate.
+  // The first frame builds the renderer's pipelines; the median of the others (at least one) is
+  // the steady rate.
   double steady_render_ms() const {
-    if (frame_render_ms.size() < 2) return render_ms / std::max(frames, 1);
     std::vector<double> rest(frame_render_ms.begin() + 1, frame_render_ms.end());
     std::nth_element(rest.begin(), rest.begin() + rest.size() / 2, rest.end());
     return rest[rest.size() / 2];

@@ -211,7 +211,7 @@ void WorldScene::add_to_scene(render::Scene& scene) const {
       render::DirectionalLight{glm::vec3(-0.35f, -1.0f, -0.25f), glm::vec3(0.9f, 0.86f, 0.78f)});
   // Each lamp's range ends where its light has faded to a few 1/255 steps, so the ground course's
   // lamps leave the climbing yard out and the yard's leave most of the course out: the renderer
-  // then evaluates only the lamps that reach each chunk (README, "Lights").
+  // then evaluates only the lamps that reach each chunk (README, "Rendering").
   const glm::vec3 colours[3] = {{1.0f, 0.55f, 0.2f}, {0.25f, 0.8f, 1.0f}, {1.0f, 0.3f, 0.8f}};
   for (int i = 0; i < 3; ++i) {
     scene.add_light(render::PointLight{point_positions_[i], colours[i],

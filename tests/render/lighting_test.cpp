@@ -148,7 +148,7 @@ TEST_F(LightingTest, PointLightRangeFadesItsLightToNothing) {
 }
 
 TEST_F(LightingTest, LightsThatCannotReachAnInstanceAreLeftOutOfItsDraw) {
-  // A 2 m quad under the view; everything outside it is the clear colour.
+  // A 2 m quad, filling the view.
   scene.clear();
   const MeshHandle small = renderer->create_mesh(testing::make_quad(2.0f));
   scene.add_instance(small, matte, glm::mat4(1.0f));
@@ -157,7 +157,7 @@ TEST_F(LightingTest, LightsThatCannotReachAnInstanceAreLeftOutOfItsDraw) {
   const RgbaImage lamp_only = render(scene);
   EXPECT_EQ(renderer->last_frame_stats().lights_left_out, 0u);
 
-  // A lamp whose 5 m range ends 25 m short of the quad, and a spot aimed up, away from the
+  // A lamp whose 5 m range ends 24 m short of the quad, and a spot aimed up, away from the
   // quad below it: neither is evaluated for the quad, and the frame is the same to the bit.
   scene.add_light(PointLight{{30.0f, 1.0f, 0.0f}, glm::vec3(1.0f), {1.0f, 0.0f, 0.0f}, 5.0f});
   scene.add_light(SpotLight{{0.0f, 1.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, glm::vec3(1.0f), 2.0f, {}});

@@ -59,10 +59,10 @@ class Scene {
 
   // Each throws render::Error for non-finite values, a zero direction, a negative colour,
   // an attenuation with a negative or all-zero coefficient, a negative exponent, a range that is
-  // not > 0, or more than kMaxLights lights. The renderer specialises its shader to the sequence
-  // of light types that reach an instance (a pipeline per sequence, built the first time the
-  // sequence is drawn), so keep the scene's sequence stable from frame to frame; positions,
-  // colours and the rest may change freely.
+  // not a positive normal float, or more than kMaxLights lights. The renderer specialises its
+  // shader to the sequence of light types that reach an instance (a pipeline per sequence, built
+  // the first time the sequence is drawn), so keep the scene's sequence stable from frame to frame;
+  // positions, colours and the rest may change freely.
   void add_light(const DirectionalLight& light);
   void add_light(const PointLight& light);
   void add_light(const SpotLight& light);
