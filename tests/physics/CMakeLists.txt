@@ -2,6 +2,7 @@ skitter_add_test(skitter_physics_tests
   SOURCES
     bvh_batch_test.cpp
     bvh_test.cpp
+    closest_point_test.cpp
     heightfield_grid_test.cpp
     mesh_collider_test.cpp
     prepared_ray_test.cpp

@@ -94,4 +94,10 @@ void MeshCollider::closest_hits(std::span<const Ray> rays, std::span<std::option
   for (std::size_t i = 0; i < rays.size(); ++i) cast(rays[i], options, &out[i]);
 }
 
+std::optional<ClosestPoint> MeshCollider::closest_point(const glm::vec3& p,
+                                                        float max_distance) const {
+  // The whole-mesh BVH holds the field's triangles too, numbered as in mesh_.
+  return bvh_.closest_point(p, max_distance);
+}
+
 }  // namespace skitter::physics

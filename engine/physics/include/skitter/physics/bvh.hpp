@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// A bounding volume hierarchy over a triangle mesh, for closest-hit and any-hit ray casts.
+/// A bounding volume hierarchy over a triangle mesh, for closest-hit and any-hit ray casts and
+/// closest-point queries.
 ///
 /// Built with a binned surface area heuristic (16 bins on each axis; leaves of up to 4 triangles,
 /// more only where triangles cannot be told apart: equal centroids, or the depth cap) in
@@ -11,7 +12,8 @@
 /// Queries are const, thread-safe, allocate nothing (a fixed traversal stack: the build caps the
 /// depth) and use a watertight ray/triangle test (see ray.hpp for the hit rules). Degenerate
 /// (zero-area) triangles are left out of the tree. A batch of coherent rays (closest_hits) shares
-/// the top of the descent and gives the single casts' results bit for bit.
+/// the top of the descent and gives the single casts' results bit for bit. closest_point descends
+/// the same tree nearest box first (closest_point.hpp has its conventions).
 
 #include <cstddef>
 #include <cstdint>
@@ -21,6 +23,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "skitter/physics/closest_point.hpp"
 #include "skitter/physics/error.hpp"
 #include "skitter/physics/ray.hpp"
 #include "skitter/physics/triangle_mesh.hpp"
@@ -68,6 +71,14 @@ class Bvh {
   /// stretches are cast one by one, as closest_hit does. Order rays creature by creature.
   void closest_hits(std::span<const Ray> rays, std::span<std::optional<RayHit>> out,
                     const RayCastOptions& options = {}) const;
+
+  /// The nearest point of the surface to p within [0, max_distance] (both ends included), or
+  /// nullopt; nullopt for a non-finite p or a NaN or negative max_distance. Ties at the same
+  /// distance go to the lowest source triangle index, so the result is that of scanning every
+  /// triangle in index order with closest_point_on_triangle and keeping the first strictly
+  /// nearer one, bit for bit. Allocates nothing; const and thread-safe like the ray casts.
+  [[nodiscard]] std::optional<ClosestPoint> closest_point(const glm::vec3& p,
+                                                          float max_distance) const;
 
   /// 4-wide nodes in the tree (at least 1 unless empty).
   std::size_t node_count() const { return nodes_.size(); }

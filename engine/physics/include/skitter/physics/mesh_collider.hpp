@@ -1,11 +1,13 @@
 #pragma once
 /// @file
-/// A triangle mesh together with its BVH: the static world the legs ray-cast against.
+/// A triangle mesh together with its BVH: the static world the legs ray-cast against and the body
+/// keeps its distance from.
 
 #include <optional>
 #include <span>
 
 #include "skitter/physics/bvh.hpp"
+#include "skitter/physics/closest_point.hpp"
 #include "skitter/physics/error.hpp"
 #include "skitter/physics/heightfield_grid.hpp"
 #include "skitter/physics/ray.hpp"
@@ -41,6 +43,10 @@ class MeshCollider {
   /// Throws physics::Error when out.size() != rays.size().
   void closest_hits(std::span<const Ray> rays, std::span<std::optional<RayHit>> out,
                     const RayCastOptions& options = {}) const;
+  /// The nearest point of the whole mesh (props included) to p within [0, max_distance]: the
+  /// BVH's Bvh::closest_point, whose conventions and tie rule it keeps.
+  [[nodiscard]] std::optional<ClosestPoint> closest_point(const glm::vec3& p,
+                                                          float max_distance) const;
 
  private:
   /// closest_hit, written into *out.
