@@ -11,6 +11,10 @@
 // short rays) against Bvh::closest_hits, and reports bvh_batch_Mrays_per_s, grid_Mrays_per_s,
 // grid_per_batch and mismatches (distance or point bits differ: must be 0; which of two triangles
 // sharing the hit edge is named may differ, counted as edge_ties).
+// The closest-point benchmark asks Bvh::closest_point for the nearest ground within a radius from
+// 1000 points 0.1 to 0.6 m above the terrain (a creature's body), and reports ns_per_query,
+// found_fraction and mismatches (against a scan of every triangle with closest_point_on_triangle
+// on the first 50 points: must be 0).
 // Embree runs on a device created with "threads=1", so its build is single-threaded like ours;
 // rtcIntersect1 is single-threaded anyway.
 
@@ -18,10 +22,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -30,12 +36,14 @@
 #include <glm/geometric.hpp>
 
 #include "skitter/physics/bvh.hpp"
+#include "skitter/physics/closest_point.hpp"
 #include "skitter/physics/mesh_collider.hpp"
 #include "skitter/physics/terrain.hpp"
 
 namespace {
 
 using skitter::physics::Bvh;
+using skitter::physics::ClosestPoint;
 using skitter::physics::Heightfield;
 using skitter::physics::MeshCollider;
 using skitter::physics::Ray;
@@ -130,18 +138,23 @@ void add_creature_rays(const Heightfield& field, int min_legs, int max_legs, Ran
 }
 
 // Hilly terrain, 256 m square; 362 cells a side is 262k triangles, 724 is 1.05M.
-const Terrain& terrain(int cells_per_side) {
-  static std::map<int, std::unique_ptr<Terrain>> cache;
-  auto& slot = cache[cells_per_side];
-  if (slot) return *slot;
-  slot = std::make_unique<Terrain>();
-  Terrain& t = *slot;
+TerrainDesc hills_256m(int cells_per_side) {
   TerrainDesc desc = TerrainDesc::hills(1);
   desc.size = 256.0f;
   desc.cells_per_side = cells_per_side;
   desc.noise.amplitude = 6.0f;
   desc.noise.wavelength = 40.0f;
   desc.noise.octaves = 6;
+  return desc;
+}
+
+const Terrain& terrain(int cells_per_side) {
+  static std::map<int, std::unique_ptr<Terrain>> cache;
+  auto& slot = cache[cells_per_side];
+  if (slot) return *slot;
+  slot = std::make_unique<Terrain>();
+  Terrain& t = *slot;
+  const TerrainDesc desc = hills_256m(cells_per_side);
   const Heightfield field(desc);
   t.mesh = field.to_mesh();
   t.bvh = Bvh::build(t.mesh);
@@ -337,6 +350,82 @@ void BM_BvhBuild(benchmark::State& state, int cells_per_side) {
   state.counters["ours_per_embree"] = ours_s / embree_s;
 }
 
+// A terrain and 1000 points above it, for the closest-point queries.
+struct ClosestPointWorld {
+  TriangleMesh mesh;
+  Bvh bvh;
+  std::vector<glm::vec3> points;
+};
+
+const ClosestPointWorld& closest_point_world(const char* name, const TerrainDesc& desc) {
+  static std::map<std::string, std::unique_ptr<ClosestPointWorld>> cache;
+  auto& slot = cache[name];
+  if (slot) return *slot;
+  slot = std::make_unique<ClosestPointWorld>();
+  const Heightfield field(desc);
+  slot->mesh = field.to_mesh();
+  slot->bvh = Bvh::build(slot->mesh);
+  Random random{777};
+  const float half = 0.5f * desc.size - 0.5f;
+  for (int i = 0; i < 1000; ++i) {
+    const float x = random.uniform(-half, half);
+    const float z = random.uniform(-half, half);
+    slot->points.emplace_back(x, field.height_at(x, z) + random.uniform(0.1f, 0.6f), z);
+  }
+  return *slot;
+}
+
+// The game's world terrain (game/skitter/world_geometry.cpp, without its four boxes): the mixed
+// course, 64 m in 0.25 m cells, 131k triangles.
+TerrainDesc game_world() {
+  TerrainDesc desc = TerrainDesc::mixed(1);
+  desc.cells_per_side = 256;
+  return desc;
+}
+
+void BM_ClosestPoint(benchmark::State& state, const char* world, const TerrainDesc& desc,
+                     float radius) {
+  const ClosestPointWorld& w = closest_point_world(world, desc);
+  std::vector<std::optional<ClosestPoint>> out(w.points.size());
+  double seconds = 0.0, batches = 0.0;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    for (std::size_t i = 0; i < w.points.size(); ++i) {
+      out[i] = w.bvh.closest_point(w.points[i], radius);
+    }
+    benchmark::DoNotOptimize(out.data());
+    seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+    batches += 1.0;
+  }
+  int found = 0, mismatches = 0;
+  for (const auto& c : out) found += c.has_value();
+  for (std::size_t i = 0; i < 50; ++i) {
+    const glm::vec3& p = w.points[i];
+    float best_d2 = std::numeric_limits<float>::infinity();
+    std::uint32_t best = 0;
+    for (std::uint32_t t = 0; t < w.mesh.triangle_count(); ++t) {
+      const glm::vec3 q = skitter::physics::closest_point_on_triangle(
+          p, w.mesh.positions[w.mesh.indices[3 * t]], w.mesh.positions[w.mesh.indices[3 * t + 1]],
+          w.mesh.positions[w.mesh.indices[3 * t + 2]]);
+      const glm::vec3 d = p - q;
+      const float d2 = (d.x * d.x + d.y * d.y) + d.z * d.z;
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        best = t;
+      }
+    }
+    const bool in_reach = std::sqrt(best_d2) <= radius;
+    if (out[i].has_value() != in_reach ||
+        (in_reach && (out[i]->triangle != best || out[i]->distance != std::sqrt(best_d2)))) {
+      ++mismatches;
+    }
+  }
+  state.counters["triangles"] = static_cast<double>(w.mesh.triangle_count());
+  state.counters["ns_per_query"] = seconds / (batches * static_cast<double>(out.size())) * 1e9;
+  state.counters["found_fraction"] = static_cast<double>(found) / static_cast<double>(out.size());
+  state.counters["mismatches"] = mismatches;
+}
+
 BENCHMARK_CAPTURE(BM_RayCast, terrain256k_down, 362, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RayCast, terrain256k_random, 362, false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RayCast, terrain1M_down, 724, true)->Unit(benchmark::kMillisecond);
@@ -357,6 +446,13 @@ BENCHMARK_CAPTURE(BM_RayCastGrid, terrain256k_random_short, 362, RaySet::kRandom
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_RayCastGrid, terrain256k_random, 362, RaySet::kRandom)
     ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosestPoint, game_world_r0_5, "game", game_world(), 0.5f)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ClosestPoint, terrain256k_r0_5, "hills", hills_256m(362), 0.5f)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ClosestPoint, terrain256k_unlimited, "hills", hills_256m(362),
+                  std::numeric_limits<float>::infinity())
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_BvhBuild, terrain256k, 362)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_BvhBuild, terrain1M, 724)->Unit(benchmark::kMillisecond);
 

@@ -120,6 +120,13 @@ std::optional<ClosestPoint> Bvh::closest_point(const glm::vec3& p, float max_dis
     for (int lane = 0; lane < 4; ++lane) {
       if (!(mask & (1 << lane))) continue;
       const Entry e{node.child[lane], node.count[lane], d2[lane]};
+#if defined(__SSE2__)
+      // Bound by memory latency, as the ray casts are: start fetching every child to be visited.
+      const char* next = e.count > 0 ? reinterpret_cast<const char*>(&triangles_[e.child])
+                                     : reinterpret_cast<const char*>(&nodes_[e.child]);
+      _mm_prefetch(next, _MM_HINT_T0);
+      _mm_prefetch(next + 64, _MM_HINT_T0);
+#endif
       int j = near_count++;
       while (j > 0 && near[j - 1].d2 < e.d2) {
         near[j] = near[j - 1];
