@@ -75,8 +75,8 @@ class Bvh {
   /// The nearest point of the surface to p within [0, max_distance] (both ends included), or
   /// nullopt; nullopt for a non-finite p or a NaN or negative max_distance. Ties at the same
   /// distance go to the lowest source triangle index, so the result is that of scanning every
-  /// triangle in index order with closest_point_on_triangle and keeping the first strictly
-  /// nearer one, bit for bit. Allocates nothing; const and thread-safe like the ray casts.
+  /// non-degenerate triangle in index order with closest_point_on_triangle and keeping the first
+  /// strictly nearer one, bit for bit. Allocates nothing; const and thread-safe like the ray casts.
   [[nodiscard]] std::optional<ClosestPoint> closest_point(const glm::vec3& p,
                                                           float max_distance) const;
 

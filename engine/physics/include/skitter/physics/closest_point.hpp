@@ -9,7 +9,7 @@
 /// - Points count at distances in [0, max_distance], both ends included.
 /// - ClosestPoint::normal is the triangle's front-face normal (along cross(b - a, c - a)), not
 ///   flipped towards the query point: a point behind a face has dot(normal, p - point) < 0.
-/// - Degenerate (zero-area) triangles are not part of the surface, as for rays.
+/// - Degenerate (zero-area) triangles of a mesh are not part of its surface, as for rays.
 
 #include <cstdint>
 
