@@ -115,8 +115,8 @@ std::optional<ClosestPoint> Bvh::closest_point(const glm::vec3& p, float max_dis
     alignas(16) float d2[4];
     const int mask = box_distances(node, p, best_d2, d2);
     // Push the children in reach, farthest first, so the nearest is popped next.
-    Entry near[4];
-    int near_count = 0;
+    Entry children[4];
+    int child_count = 0;
     for (int lane = 0; lane < 4; ++lane) {
       if (!(mask & (1 << lane))) continue;
       const Entry e{node.child[lane], node.count[lane], d2[lane]};
@@ -127,14 +127,14 @@ std::optional<ClosestPoint> Bvh::closest_point(const glm::vec3& p, float max_dis
       _mm_prefetch(next, _MM_HINT_T0);
       _mm_prefetch(next + 64, _MM_HINT_T0);
 #endif
-      int j = near_count++;
-      while (j > 0 && near[j - 1].d2 < e.d2) {
-        near[j] = near[j - 1];
+      int j = child_count++;
+      while (j > 0 && children[j - 1].d2 < e.d2) {
+        children[j] = children[j - 1];
         --j;
       }
-      near[j] = e;
+      children[j] = e;
     }
-    for (int i = 0; i < near_count; ++i) stack[stack_size++] = near[i];
+    for (int i = 0; i < child_count; ++i) stack[stack_size++] = children[i];
   }
 
   if (!found) return std::nullopt;
