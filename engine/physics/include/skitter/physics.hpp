@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// Everything in skitter::physics: rays and ray/triangle tests, closest points, triangle meshes, the
-/// BVH, the MeshCollider the legs cast against, and heightfield terrain. Link `skitter::physics`.
+/// Everything in skitter::physics: rays and ray/triangle tests, closest points, triangle meshes,
+/// the BVH, the MeshCollider the legs cast against, and heightfield terrain. Link
+/// `skitter::physics`.
 
 #include "skitter/physics/bvh.hpp"
 #include "skitter/physics/closest_point.hpp"
