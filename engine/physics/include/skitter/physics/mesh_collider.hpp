@@ -1,7 +1,7 @@
 #pragma once
 /// @file
-/// A triangle mesh together with its BVH: the static world the legs ray-cast against and the body
-/// keeps its distance from.
+/// A triangle mesh together with its BVH: the static world the legs ray-cast against, with
+/// nearest-surface-point queries.
 
 #include <optional>
 #include <span>
