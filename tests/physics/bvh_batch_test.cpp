@@ -29,6 +29,7 @@
 namespace skitter::physics {
 namespace {
 
+using testing::random_soup;
 using testing::reference_closest_hit;
 using testing::TestRandom;
 
@@ -85,19 +86,6 @@ void expect_single_matches_reference(const Bvh& bvh, const TriangleMesh& mesh, c
   if (!hit) return;
   const double tolerance = 1e-5 * std::max(1.0, expected->distance);
   EXPECT_NEAR(hit->distance, expected->distance, tolerance) << describe(ray, 0);
-}
-
-TriangleMesh random_soup(std::uint64_t seed, int triangle_count, float extent, float tri_size) {
-  TestRandom random(seed);
-  TriangleMesh mesh;
-  for (int t = 0; t < triangle_count; ++t) {
-    const glm::vec3 center = random.in_box(glm::vec3(-extent), glm::vec3(extent));
-    for (int v = 0; v < 3; ++v) {
-      mesh.positions.push_back(center + random.in_box(glm::vec3(-tri_size), glm::vec3(tri_size)));
-      mesh.indices.push_back(static_cast<std::uint32_t>(mesh.positions.size() - 1));
-    }
-  }
-  return mesh;
 }
 
 // A ray from anywhere in [lo, hi], any way; one in three reaches a random distance, the others

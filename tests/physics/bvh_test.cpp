@@ -14,21 +14,9 @@
 namespace skitter::physics {
 namespace {
 
+using testing::random_soup;
 using testing::reference_closest_hit;
 using testing::TestRandom;
-
-TriangleMesh random_soup(std::uint64_t seed, int triangle_count, float extent, float tri_size) {
-  TestRandom random(seed);
-  TriangleMesh mesh;
-  for (int t = 0; t < triangle_count; ++t) {
-    const glm::vec3 center = random.in_box(glm::vec3(-extent), glm::vec3(extent));
-    for (int v = 0; v < 3; ++v) {
-      mesh.positions.push_back(center + random.in_box(glm::vec3(-tri_size), glm::vec3(tri_size)));
-      mesh.indices.push_back(static_cast<std::uint32_t>(mesh.positions.size() - 1));
-    }
-  }
-  return mesh;
-}
 
 struct Tally {
   int rays = 0;

@@ -24,6 +24,7 @@
 namespace skitter::physics {
 namespace {
 
+using testing::random_soup;
 using testing::TestRandom;
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
@@ -269,19 +270,6 @@ TEST(ClosestPointOnTriangle, RandomTrianglesMatchTheReference) {
 }
 
 // ---- Bvh::closest_point against the brute force. ----
-
-TriangleMesh random_soup(std::uint64_t seed, int triangle_count, float extent, float tri_size) {
-  TestRandom random(seed);
-  TriangleMesh mesh;
-  for (int t = 0; t < triangle_count; ++t) {
-    const glm::vec3 center = random.in_box(glm::vec3(-extent), glm::vec3(extent));
-    for (int v = 0; v < 3; ++v) {
-      mesh.positions.push_back(center + random.in_box(glm::vec3(-tri_size), glm::vec3(tri_size)));
-      mesh.indices.push_back(static_cast<std::uint32_t>(mesh.positions.size() - 1));
-    }
-  }
-  return mesh;
-}
 
 TEST(BvhClosestPoint, RandomSoupMatchesBruteForce) {
   TriangleMesh mesh = random_soup(5, 600, 5.0f, 0.8f);

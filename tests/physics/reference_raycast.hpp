@@ -91,4 +91,20 @@ class TestRandom {
   std::uint64_t state_;
 };
 
+// Triangles of up to tri_size around centres uniform in [-extent, extent]^3, each with its own
+// three vertices: a soup with no shared edges.
+inline TriangleMesh random_soup(std::uint64_t seed, int triangle_count, float extent,
+                                float tri_size) {
+  TestRandom random(seed);
+  TriangleMesh mesh;
+  for (int t = 0; t < triangle_count; ++t) {
+    const glm::vec3 center = random.in_box(glm::vec3(-extent), glm::vec3(extent));
+    for (int v = 0; v < 3; ++v) {
+      mesh.positions.push_back(center + random.in_box(glm::vec3(-tri_size), glm::vec3(tri_size)));
+      mesh.indices.push_back(static_cast<std::uint32_t>(mesh.positions.size() - 1));
+    }
+  }
+  return mesh;
+}
+
 }  // namespace skitter::physics::testing
