@@ -77,6 +77,30 @@ physics::MeshCollider floor_and_box() {
   return physics::MeshCollider(mesh);
 }
 
+// Open floor y = 0 for z < 2, then a corridor along +z: its floor |x| < half_width from z = 2 to
+// 12 between walls x = +-half_width 1.5 m high, whose solid tops and entrance faces (z = 2)
+// reach out to |x| = 3.
+physics::MeshCollider corridor(float half_width) {
+  const float w = half_width;
+  physics::TriangleMesh mesh;
+  add_rect(mesh, {-3, 0, -4}, {6, 0, 0}, {0, 0, 6}, {0, 1, 0});
+  add_rect(mesh, {-w, 0, 2}, {2 * w, 0, 0}, {0, 0, 10}, {0, 1, 0});
+  for (const float s : {1.0f, -1.0f}) {
+    add_rect(mesh, {s * w, 0, 2}, {0, 0, 10}, {0, 1.5f, 0}, {-s, 0, 0});           // inner wall
+    add_rect(mesh, {s * w, 0, 2}, {s * (3 - w), 0, 0}, {0, 1.5f, 0}, {0, 0, -1});  // entrance
+    add_rect(mesh, {s * w, 1.5f, 2}, {s * (3 - w), 0, 0}, {0, 0, 10}, {0, 1, 0});  // top
+  }
+  return physics::MeshCollider(mesh);
+}
+
+// Floor y = 0 for x < 0.25 and a wall x = 0.25 facing -x beside it.
+physics::MeshCollider floor_and_wall_beside() {
+  physics::TriangleMesh mesh;
+  add_rect(mesh, {-2, 0, -2}, {2.25f, 0, 0}, {0, 0, 4}, {0, 1, 0});
+  add_rect(mesh, {0.25f, 0, -2}, {0, 0, 4}, {0, 2, 0}, {-1, 0, 0});
+  return physics::MeshCollider(mesh);
+}
+
 TEST(SurfaceLocomotion, ClimbingKeyOfCreatureFilesReadsAndWritesBack) {
   SpiderConfig c = default_spider_config(6);
   const std::string ground_text = creature_to_json(*make_creature(c, "g"));
@@ -123,6 +147,42 @@ TEST(SurfaceLocomotion, FootholdCastsComeInTheirOrder) {
   EXPECT_NEAR(hip_gap, 0.1444f, 1e-3f);
   EXPECT_NEAR(near_wall->point.y, c.rest_height + hip_gap * std::tan(1.2f), 1e-4f);
   EXPECT_NEAR(near_wall->point.x, c.legs[0].hip_local.x, 1e-5f);
+}
+
+// A wall beside the hip nearer than the leg folds: only the stem cast finds it. Level body 0.26
+// m over the floor at the origin, wall x = 0.25. The front-left leg's hip is at (0.156, 0.26,
+// 0.156) (0.22 m out at 45 degrees) and its home point (0.354, 0, 0.354) is behind the wall,
+// where no floor is: the ray down from above it finds nothing, nor do the forward casts (no wall
+// ahead) or the inward one (under the floor). Outward at 45 degrees the wall is
+// (0.25 - 0.156) / cos 45 = 0.134 m from the hip, nearer than the leg folds (0.35 of 0.76 =
+// 0.266 m): the outward-down cast meets it 0.189 m away, too near. The stem cast rises along the
+// wall to meet it halfway between folded and 0.96 of the reach, 0.5 (0.266 + 0.730) = 0.498 m
+// from the hip: at sqrt(0.498^2 - 0.134^2) = 0.480 m above the hip, y = 0.740.
+TEST(SurfaceLocomotion, StemCastMeetsAWallBesideTheHip) {
+  const physics::MeshCollider ground = floor_and_wall_beside();
+  const SpiderConfig c = climber(4)->config;
+  const LegLayout& leg = c.legs[0];
+  ASSERT_GT(leg.home_local.x, 0.25f) << "the home point is behind the wall";
+  const glm::vec3 body(0.0f, c.rest_height, 0.0f);
+  const auto hold = find_foothold(ground, c, 0, body, glm::quat(1, 0, 0, 0));
+  ASSERT_TRUE(hold.has_value());
+  EXPECT_EQ(hold->cast, FootholdCast::kStem);
+  EXPECT_NEAR(hold->normal.x, -1.0f, 1e-5f);
+  const float gap = (0.25f - leg.hip_local.x) * std::sqrt(2.0f);
+  EXPECT_NEAR(gap, 0.1336f, 1e-3f);
+  const float preferred = 0.5f * (0.35f + c.step.overreach_fraction) * leg.reach();
+  EXPECT_NEAR(preferred, 0.4978f, 1e-3f);
+  const float rise = std::sqrt(preferred * preferred - gap * gap);
+  EXPECT_NEAR(hold->point.x, 0.25f, 1e-5f);
+  EXPECT_NEAR(hold->point.z, leg.hip_local.z + (0.25f - leg.hip_local.x), 1e-5f);
+  EXPECT_NEAR(hold->point.y, c.rest_height + rise, 1e-4f);
+  EXPECT_NEAR(hold->point.y, 0.740f, 1e-3f);
+  // The body 0.2 m towards -x: the home point (0.154, 0, 0.354) is on the floor in front of the
+  // wall, so the cast down from above it wins as usual.
+  const auto clear =
+      find_foothold(ground, c, 0, body - glm::vec3(0.2f, 0, 0), glm::quat(1, 0, 0, 0));
+  ASSERT_TRUE(clear.has_value());
+  EXPECT_EQ(clear->cast, FootholdCast::kDown);
 }
 
 TEST(SurfaceLocomotion, NoFootholdFromInsideGeometry) {
@@ -206,7 +266,8 @@ TEST(SurfaceLocomotion, PlantedFeetStayInReachRoundEveryTransition) {
   };
   const Course courses[] = {{"floor to wall", floor_and_wall(), glm::vec3(0.0f), 6.0f},
                             {"ledge edge", ledge(), glm::vec3(0.0f, 1.0f, -2.0f), 7.0f},
-                            {"box corner", floor_and_box(), glm::vec3(0.0f), 6.0f}};
+                            {"box corner", floor_and_box(), glm::vec3(0.0f), 6.0f},
+                            {"corridor", corridor(0.3f), glm::vec3(0.0f), 12.0f}};
   for (const Course& course : courses) {
     for (const int legs : {4, 6, 8}) {
       Spider spider(climber(legs), course.ground, course.start);
@@ -224,6 +285,46 @@ TEST(SurfaceLocomotion, PlantedFeetStayInReachRoundEveryTransition) {
         }
       }
       EXPECT_LE(worst, 0.002f) << course.name << ", " << legs << " legs";
+    }
+  }
+}
+
+// Into a corridor narrower than the legs' span (0.6 and 0.8 m wide; the 6- and 8-legged home
+// points are 1 m apart across, the 4-legged 0.71 m): the legs stem against the walls and the
+// body walks on along the floor, level, in the middle, without stalling, every planted foot on a
+// surface. Free walking covers 9.4 m in the 12 s.
+TEST(SurfaceLocomotion, DownACorridorNarrowerThanItsLegs) {
+  for (const float half_width : {0.3f, 0.4f}) {
+    const physics::MeshCollider ground = corridor(half_width);
+    for (const int legs : {4, 6, 8}) {
+      const std::string what =
+          std::to_string(legs) + " legs, " + std::to_string(2.0f * half_width) + " m wide";
+      Spider spider(climber(legs), ground, glm::vec3(0.0f));
+      float tilt = 0.0f, off_centre = 0.0f, off_surface = 0.0f, slowest = 1e9f;
+      float last_z = 0.0f;
+      for (int interval = 0; interval < 6; ++interval) {
+        for (int tenth = 0; tenth < 20; ++tenth) {
+          walk_forward(spider, 0.1f);
+          const SpiderBody& body = spider.body();
+          tilt = std::max(tilt, degrees_between(body.up(), {0, 1, 0}));
+          if (body.position().z > 2.0f)
+            off_centre = std::max(off_centre, std::abs(body.position().x));
+          for (const LegFix& leg : spider.legs()) {
+            if (leg.airborne()) continue;
+            const auto surface = ground.closest_point(leg.planted_at, 1.0f);
+            off_surface = std::max(off_surface, surface ? surface->distance : 1.0f);
+          }
+        }
+        const float z = spider.body().position().z;
+        if (interval > 0) slowest = std::min(slowest, z - last_z);  // the first 2 s are outside
+        last_z = z;
+      }
+      EXPECT_GT(last_z, half_width > 0.35f ? 8.0f : 3.0f) << what;
+      EXPECT_GT(slowest, 0.3f) << what << ": it keeps going (metres per 2 s)";
+      EXPECT_LT(tilt, 10.0f) << what;
+      EXPECT_LT(off_centre, 0.05f) << what;
+      EXPECT_LT(off_surface, 1e-4f) << what;
+      EXPECT_EQ(spider.climb().detachments, 0u) << what;
     }
   }
 }

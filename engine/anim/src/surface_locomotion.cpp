@@ -36,6 +36,10 @@ constexpr float kMinCornerSpeed = 0.1f;
 constexpr float kAheadReach = 1.5f;
 // A detached body looks this far (in rest heights) along its down for a surface.
 constexpr float kRecoveryReach = 12.0f;
+// Two feet stem across the body when their surfaces' normals are further apart than 120 degrees.
+constexpr float kOpposedCosine = -0.5f;
+// A foot is on the body's own surface when that surface's normal is within 60 degrees of up.
+constexpr float kOwnSurfaceCosine = 0.5f;
 
 float axis(float v) {
   return std::isfinite(v) ? std::clamp(v, -1.0f, 1.0f) : 0.0f;
@@ -164,6 +168,38 @@ glm::vec3 keep_planted_feet_in_reach(const SpiderConfig& config, std::span<const
   return p;
 }
 
+// The normal of the surface a leg bears on: where it is planted, or where it will land.
+const glm::vec3& bearing_normal(const LegFix& leg) {
+  return leg.airborne() ? leg.target_normal : leg.planted_normal;
+}
+
+// Whether two feet bear on surfaces that face each other across the body (opposed normals, each
+// foot in front of the other's surface): the walls of a corridor, not two sides of a pillar.
+bool feet_stem_across(const SpiderConfig& config, std::span<const LegFix> legs) {
+  const auto n = static_cast<std::size_t>(config.leg_count);
+  for (std::size_t a = 0; a < n; ++a) {
+    for (std::size_t b = a + 1; b < n; ++b) {
+      const glm::vec3& na = bearing_normal(legs[a]);
+      if (glm::dot(na, bearing_normal(legs[b])) < kOpposedCosine &&
+          glm::dot(legs[b].support_point() - legs[a].support_point(), na) > 0.0f) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+// The summed normals of the feet on the body's own surface: within kOwnSurfaceCosine of up.
+glm::vec3 own_surface_normal_sum(const SpiderConfig& config, std::span<const LegFix> legs,
+                                 const glm::vec3& up) {
+  glm::vec3 sum(0.0f);
+  for (int i = 0; i < config.leg_count; ++i) {
+    const glm::vec3& m = bearing_normal(legs[static_cast<std::size_t>(i)]);
+    if (glm::dot(m, up) > kOwnSurfaceCosine) sum += m;
+  }
+  return sum;
+}
+
 }  // namespace
 
 std::optional<Foothold> find_foothold(const physics::MeshCollider& ground,
@@ -186,7 +222,7 @@ std::optional<Foothold> find_foothold(const physics::MeshCollider& ground,
     Ray ray;
     FootholdCast kind;
   };
-  std::array<Cast, 7> casts{};
+  std::array<Cast, 8> casts{};
   std::size_t count = 0;
   if (predicted_home != nullptr) {
     casts[count++] = {make_ray(*predicted_home + up * st.cast_up, -up, down_length),
@@ -202,6 +238,16 @@ std::optional<Foothold> find_foothold(const physics::MeshCollider& ground,
   casts[count++] = {make_ray(hip, glm::normalize(outward - up), reach), FootholdCast::kOutwardDown};
   casts[count++] = {make_ray(home - up * config.rest_height, -outward, glm::length(outward_raw)),
                     FootholdCast::kInward};
+  // A surface beside the hip nearer than the leg folds (the wall of a corridor narrower than the
+  // legs' span): the leg stems against it, tilted up from the hip so that it meets the surface
+  // halfway between folded and full reach.
+  const float folded = kMinReachFraction * layout.reach();
+  if (const auto side = front_hit(ground, make_ray(hip, outward, folded))) {
+    const float preferred = 0.5f * (folded + reach);
+    const float rise = std::sqrt(preferred * preferred - side->distance * side->distance);
+    casts[count++] = {make_ray(hip, (outward * side->distance + up * rise) / preferred, reach),
+                      FootholdCast::kStem};
+  }
   for (std::size_t i = 0; i < count; ++i) {
     const auto hit = front_hit(ground, casts[i].ray);
     if (!hit) continue;
@@ -274,15 +320,24 @@ void climb_body(ClimbState& state, const SpiderConfig& config, const physics::Me
     // A swinging foot counts where it is: the plane turns as the foot travels to another surface,
     // not at lift-off, which the rotation dynamics could not follow round a corner.
     support[k] = legs[k].foot;
-    normal_sum += legs[k].airborne() ? legs[k].target_normal : legs[k].planted_normal;
+    normal_sum += bearing_normal(legs[k]);
   }
   const SurfacePlane plane = fit_surface_plane(
       std::span<const glm::vec3>(support.data(), static_cast<std::size_t>(config.leg_count)), up0);
   const float probe_reach = rest * (state.detached ? kRecoveryReach : 3.0f);
   const auto probe = front_hit(ground, make_ray(p0, -up0, probe_reach));
 
-  glm::vec3 n = plane.valid ? plane.normal : core::normalize_or(normal_sum, up0);
-  glm::vec3 base = plane.valid ? plane.point : p0 - up0 * rest;
+  glm::vec3 n = core::normalize_or(normal_sum, up0);
+  glm::vec3 base = p0 - up0 * rest;
+  if (feet_stem_across(config, legs)) {
+    // Feet on both walls of a corridor: their plane says nothing of the body's surface, the feet
+    // on that surface do, and the probe finds it.
+    n = core::normalize_or(own_surface_normal_sum(config, legs, up0), up0);
+    if (probe) base = probe->point;
+  } else if (plane.valid) {
+    n = plane.normal;
+    base = plane.point;
+  }
   if (state.detached && probe) {
     // Recovery: the surface along down is the one to reach for.
     n = probe->normal;

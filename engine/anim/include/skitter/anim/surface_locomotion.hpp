@@ -9,7 +9,9 @@
 ///            it through the position dynamics
 ///   body     up aims at the normal of the support plane of the feet (a total least squares fit;
 ///            swinging feet count where they are), helped by a probe along body down and by one
-///            along body forward that turns the body towards a wall ahead; no tilt limit. The
+///            along body forward that turns the body towards a wall ahead; no tilt limit. Feet
+///            that stem across the body (on a corridor's facing walls) have no such plane: up
+///            then aims at the mean normal of the feet on the body's own surface. The
 ///            centre sits rest_height over that plane, or over the surface found along its normal
 ///            where that is higher (a convex edge), never moves through geometry, and goes no
 ///            farther than its planted feet reach
@@ -56,7 +58,14 @@ struct ClimbState {
 };
 
 /// Which of the ordered casts found a foothold.
-enum class FootholdCast : std::uint8_t { kPredicted, kDown, kForward, kOutwardDown, kInward };
+enum class FootholdCast : std::uint8_t {
+  kPredicted,
+  kDown,
+  kForward,
+  kOutwardDown,
+  kInward,
+  kStem
+};
 
 struct Foothold {
   glm::vec3 point{0.0f};
@@ -73,7 +82,10 @@ struct Foothold {
 ///              (a wall ahead, and the same wall once the body is close to it);
 ///   outward    from the hip, outward and down at 45 degrees (over a convex edge);
 ///   inward     from rest_height below the home point back towards the body (the far side of a
-///              ledge).
+///              ledge);
+///   stem       when a surface lies beside the hip (outward, level) nearer than the leg folds, as
+///              a corridor's wall does: from the hip, outward and tilted up so that it meets that
+///              surface halfway between folded and overreach_fraction of the chain.
 /// A ray whose first hit is a back face started inside geometry and finds nothing.
 std::optional<Foothold> find_foothold(const physics::MeshCollider& ground,
                                       const SpiderConfig& config, int leg,
