@@ -5,12 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
 
 #include "skitter/anim/creature_file.hpp"
 #include "skitter/anim/spider.hpp"
+#include "skitter/core/math.hpp"
 #include "skitter/physics/mesh_collider.hpp"
 
 namespace skitter::anim {
@@ -327,6 +329,57 @@ TEST(SurfaceLocomotion, DownACorridorNarrowerThanItsLegs) {
       EXPECT_EQ(spider.climb().detachments, 0u) << what;
     }
   }
+}
+
+// A swing between facing surfaces: a creature hanging from the ceiling of a 0.9 m crawlspace
+// swings its front-left foot from the floor up to the ceiling. The two surface normals cancel, so
+// no mean of them says which way to lift; the foot lifts across the step towards the body, by
+// the step's own lift height (the bump for turning round an edge is for convex turns, and would
+// here be the chord's length). It stays between floor and ceiling all the way and passes nearer
+// the body than the straight line does.
+TEST(SurfaceLocomotion, SwingBetweenFacingSurfacesStaysBetweenThem) {
+  physics::TriangleMesh mesh;
+  add_rect(mesh, {-3, 0, -3}, {6, 0, 0}, {0, 0, 6}, {0, 1, 0});      // floor
+  add_rect(mesh, {-3, 0.9f, -3}, {6, 0, 0}, {0, 0, 6}, {0, -1, 0});  // ceiling
+  const physics::MeshCollider ground(mesh);
+  const CreatureHandle creature = climber(4);
+  const SpiderConfig& c = creature->config;
+  const glm::quat hanging = glm::angleAxis(core::kPi, glm::vec3(0, 0, 1));  // up is -y
+  const SpiderBody body(c, glm::vec3(0.0f, 0.9f - c.rest_height, 0.0f), hanging);
+  ClimbState state;
+  climb_reset(state, c, body.position(), 0.0f);
+  std::array<LegFix, kMaxLegs> legs{};
+  for (int i = 0; i < c.leg_count; ++i) {
+    LegFix& leg = legs[static_cast<std::size_t>(i)];
+    leg.foot = leg.planted_at = body.to_world(c.legs[static_cast<std::size_t>(i)].home_local);
+    leg.planted_normal = leg.target_normal = glm::vec3(0, -1, 0);
+  }
+  LegFix& swinging = legs[0];
+  const glm::vec3 start = glm::vec3(swinging.planted_at.x, 0.0f, swinging.planted_at.z + 0.2f);
+  swinging.phase = LegPhase::kSwinging;
+  swinging.foot = swinging.arc.start = start;
+  swinging.arc.end = swinging.planted_at;
+  swinging.arc.lift_height = c.step.height;
+  swinging.planted_normal = glm::vec3(0, 1, 0);
+  swinging.swing_duration = 0.3f;
+  GaitState gait;
+  float lowest = 1e9f, highest = -1e9f;
+  bool towards_body = false;
+  for (int i = 0; i < 15 && swinging.airborne(); ++i) {
+    climb_legs(state, *creature, ground, body, legs, gait, 0.02f);
+    if (!swinging.airborne()) break;
+    lowest = std::min(lowest, swinging.foot.y);
+    highest = std::max(highest, swinging.foot.y);
+    const float t = swinging.swing_phase();
+    const glm::vec3 chord = swinging.arc.start + (swinging.arc.end - swinging.arc.start) * t;
+    if (t > 0.3f && t < 0.7f) {
+      towards_body = towards_body || glm::length(swinging.foot - body.position()) <
+                                         glm::length(chord - body.position()) - 0.02f;
+    }
+  }
+  EXPECT_GE(lowest, 0.0f) << "above the floor";
+  EXPECT_LE(highest, 0.9f) << "under the ceiling";
+  EXPECT_TRUE(towards_body);
 }
 
 // The same climbing walk twice gives the same state.

@@ -40,6 +40,9 @@ constexpr float kRecoveryReach = 12.0f;
 constexpr float kOpposedCosine = -0.5f;
 // A foot is on the body's own surface when that surface's normal is within 60 degrees of up.
 constexpr float kOwnSurfaceCosine = 0.5f;
+// Two surfaces a swing goes between face each other when their normals are more than about 150
+// degrees apart (|n0 + n1|^2 = 2 + 2 cos 150 = 0.27) and the landing is in front of the take-off.
+constexpr float kFacingLiftSquared = 0.27f;
 
 float axis(float v) {
   return std::isfinite(v) ? std::clamp(v, -1.0f, 1.0f) : 0.0f;
@@ -105,17 +108,40 @@ glm::quat surface_orientation(const glm::vec3& n, const glm::vec3& heading,
   return core::normalize_or_identity(glm::quat_cast(glm::mat3(left, n, f)));
 }
 
+// Whether a swing goes between facing surfaces, a floor and the ceiling over it, say: normals
+// nearly opposed and the landing in front of the take-off surface. (Back to back, round a slab's
+// edge from its underside to its top, is a convex turn.)
+bool swings_between_facing_surfaces(const LegFix& leg) {
+  const glm::vec3 mean = leg.planted_normal + leg.target_normal;
+  return glm::dot(mean, mean) <= kFacingLiftSquared &&
+         glm::dot(leg.arc.end - leg.arc.start, leg.planted_normal) > 0.0f;
+}
+
+// Which way a swing lifts: along the mean of the take-off and landing normals, or between facing
+// surfaces, where that mean says nothing, towards the body parallel to both surfaces (so that the
+// foot leaves neither by going behind it), which is where the free space between them is.
+glm::vec3 swing_lift(const LegFix& leg, const glm::vec3& body_position) {
+  if (!swings_between_facing_surfaces(leg)) {
+    return core::normalize_or(leg.planted_normal + leg.target_normal, leg.target_normal);
+  }
+  const glm::vec3 across =
+      core::normalize_or(leg.planted_normal - leg.target_normal, leg.planted_normal);
+  const glm::vec3 to_body = body_position - 0.5f * (leg.arc.start + leg.arc.end);
+  return core::normalize_or(to_body - across * glm::dot(to_body, across), leg.planted_normal);
+}
+
 // Where a swinging foot is at phase: the straight line from take-off to landing (progress delayed
-// at both ends, as StepArc does), lifted along the mean of the two surface normals by a sine bump
-// that grows with the turn between the surfaces, so a swing around an edge clears it.
-glm::vec3 climb_arc_position(const LegFix& leg, float phase) {
+// at both ends, as StepArc does), lifted along swing_lift by a sine bump that grows with the turn
+// between the surfaces, so a swing around an edge clears it. Between facing surfaces the line
+// runs through the free space between them and the bump is the step's own lift height.
+glm::vec3 climb_arc_position(const LegFix& leg, const glm::vec3& lift, float phase) {
   const float t = std::isfinite(phase) ? std::clamp(phase, 0.0f, 1.0f) : 0.0f;
   if (t >= 1.0f) return leg.arc.end;
   const glm::vec3 chord = leg.arc.end - leg.arc.start;
-  const glm::vec3 lift =
-      core::normalize_or(leg.planted_normal + leg.target_normal, leg.target_normal);
   const float turn =
-      1.0f - std::clamp(glm::dot(leg.planted_normal, leg.target_normal), -1.0f, 1.0f);
+      swings_between_facing_surfaces(leg)
+          ? 0.0f
+          : 1.0f - std::clamp(glm::dot(leg.planted_normal, leg.target_normal), -1.0f, 1.0f);
   const float height = leg.arc.lift_height + std::abs(glm::dot(chord, lift)) * 0.5f +
                        turn * 0.5f * glm::length(chord);
   return leg.arc.start + chord * step_arc_horizontal_progress(t) +
@@ -488,9 +514,8 @@ void climb_legs(ClimbState& state, const CreatureDefinition& definition,
       ++leg.step_count;
       continue;
     }
-    leg.foot = climb_arc_position(leg, leg.swing_time / leg.swing_duration);
-    const glm::vec3 lift =
-        core::normalize_or(leg.planted_normal + leg.target_normal, leg.target_normal);
+    const glm::vec3 lift = swing_lift(leg, position);
+    leg.foot = climb_arc_position(leg, lift, leg.swing_time / leg.swing_duration);
     if (const auto hit =
             front_hit(ground, make_ray(leg.foot + lift * st.cast_up, -lift, st.cast_up))) {
       leg.foot = hit->point;
