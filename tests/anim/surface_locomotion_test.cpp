@@ -95,6 +95,19 @@ physics::MeshCollider corridor(float half_width) {
   return physics::MeshCollider(mesh);
 }
 
+// A thin wall across the floor: 0.1 m thick (z from 2 to 2.1), 1 m high, 6 m wide; the floor on
+// either side of it. No face lies inside it.
+constexpr glm::vec3 kFinLo{-3.0f, 0.0f, 2.0f}, kFinHi{3.0f, 1.0f, 2.1f};
+physics::MeshCollider floor_and_fin() {
+  physics::TriangleMesh mesh;
+  add_rect(mesh, {-3, 0, -4}, {6, 0, 0}, {0, 0, 6}, {0, 1, 0});
+  add_rect(mesh, {-3, 0, 2.1f}, {6, 0, 0}, {0, 0, 6}, {0, 1, 0});
+  add_rect(mesh, {-3, 0, 2}, {6, 0, 0}, {0, 1, 0}, {0, 0, -1});
+  add_rect(mesh, {-3, 0, 2.1f}, {6, 0, 0}, {0, 1, 0}, {0, 0, 1});
+  add_rect(mesh, {-3, 1, 2}, {6, 0, 0}, {0, 0, 0.1f}, {0, 1, 0});
+  return physics::MeshCollider(mesh);
+}
+
 // Floor y = 0 for x < 0.25 and a wall x = 0.25 facing -x beside it.
 physics::MeshCollider floor_and_wall_beside() {
   physics::TriangleMesh mesh;
@@ -185,6 +198,36 @@ TEST(SurfaceLocomotion, StemCastMeetsAWallBesideTheHip) {
       find_foothold(ground, c, 0, body - glm::vec3(0.2f, 0, 0), glm::quat(1, 0, 0, 0));
   ASSERT_TRUE(clear.has_value());
   EXPECT_EQ(clear->cast, FootholdCast::kDown);
+}
+
+// No foothold through a thin wall. Level body 0.26 m over the floor at z = 1.75, before the fin
+// (z from 2 to 2.1, 1 m high). The front-left home point (0.354, 0, 2.104) is just beyond the
+// fin, and the cast down from 0.6 m above it meets the floor there; but the hip (0.156, 0.26,
+// 1.906) sees that cast's start only through the fin, so it does not count. The casts from the
+// hip meet the fin's near face 0.094 / cos 45 = 0.133 m away along outward, nearer than the leg
+// folds: the stem cast meets it 0.498 m from the hip, sqrt(0.498^2 - 0.133^2) = 0.480 m above
+// it, at (0.25, 0.740, 2).
+TEST(SurfaceLocomotion, NoFootholdThroughAThinWall) {
+  const physics::MeshCollider ground = floor_and_fin();
+  const SpiderConfig c = climber(4)->config;
+  const LegLayout& leg = c.legs[0];
+  const glm::vec3 body(0.0f, c.rest_height, 1.75f);
+  ASSERT_GT(body.z + leg.home_local.z, kFinHi.z) << "the home point is beyond the fin";
+  const auto hold = find_foothold(ground, c, 0, body, glm::quat(1, 0, 0, 0));
+  ASSERT_TRUE(hold.has_value());
+  EXPECT_EQ(hold->cast, FootholdCast::kStem);
+  EXPECT_NEAR(hold->point.z, 2.0f, 1e-5f);
+  EXPECT_NEAR(hold->normal.z, -1.0f, 1e-5f);
+  EXPECT_NEAR(hold->point.x, 0.25f, 1e-3f);
+  EXPECT_NEAR(hold->point.y, 0.740f, 1e-3f);
+  // The same body over open floor: the cast down wins, under the home point.
+  physics::TriangleMesh open_floor;
+  add_rect(open_floor, {-3, 0, -4}, {6, 0, 0}, {0, 0, 12}, {0, 1, 0});
+  const auto down =
+      find_foothold(physics::MeshCollider(open_floor), c, 0, body, glm::quat(1, 0, 0, 0));
+  ASSERT_TRUE(down.has_value());
+  EXPECT_EQ(down->cast, FootholdCast::kDown);
+  EXPECT_NEAR(down->point.z, body.z + leg.home_local.z, 1e-5f);
 }
 
 TEST(SurfaceLocomotion, NoFootholdFromInsideGeometry) {
@@ -380,6 +423,39 @@ TEST(SurfaceLocomotion, SwingBetweenFacingSurfacesStaysBetweenThem) {
   EXPECT_GE(lowest, 0.0f) << "above the floor";
   EXPECT_LE(highest, 0.9f) << "under the ceiling";
   EXPECT_TRUE(towards_body);
+}
+
+// Over a thin wall: up its near face, over its 0.1 m top (two convex edges, 180 degrees in all)
+// and down its far face to the floor beyond. Past the top edge the probe along body down finds
+// nothing (the far face is behind the near one's plane); the body turns towards the edge and
+// rolls over it. Afterwards it stands on the floor beyond, level at rest height, and no foot tip
+// ever went into the wall.
+TEST(SurfaceLocomotion, OverAThinWall) {
+  const physics::MeshCollider ground = floor_and_fin();
+  for (const int legs : {4, 6, 8}) {
+    Spider spider(climber(legs), ground, glm::vec3(0.0f));
+    SpiderInput input;
+    input.forward = 1.0f;
+    spider.set_input(input);
+    float deepest = -1e9f, highest = 0.0f;
+    for (int i = 0; i < 14 * 50; ++i) {
+      spider.step(0.02f);
+      highest = std::max(highest, spider.body().position().y);
+      for (int k = 0; k < legs; ++k) {
+        const glm::vec3 tip = spider.pose().legs[static_cast<std::size_t>(k)].foot();
+        deepest =
+            std::max(deepest, std::min({tip.x - kFinLo.x, kFinHi.x - tip.x, tip.y - kFinLo.y,
+                                        kFinHi.y - tip.y, tip.z - kFinLo.z, kFinHi.z - tip.z}));
+      }
+    }
+    const SpiderBody& body = spider.body();
+    EXPECT_GT(highest, 1.0f) << legs << " legs: it went over the top";
+    EXPECT_GT(body.position().z, 4.0f) << legs << " legs: and on beyond";
+    EXPECT_NEAR(body.position().y, spider.config().rest_height, 0.05f) << legs;
+    EXPECT_LT(degrees_between(body.up(), {0, 1, 0}), 5.0f) << legs;
+    EXPECT_LT(deepest, 0.01f) << legs;
+    EXPECT_EQ(spider.climb().detachments, 0u) << legs;
+  }
 }
 
 // The same climbing walk twice gives the same state.

@@ -40,6 +40,11 @@ constexpr float kRecoveryReach = 12.0f;
 constexpr float kOpposedCosine = -0.5f;
 // A foot is on the body's own surface when that surface's normal is within 60 degrees of up.
 constexpr float kOwnSurfaceCosine = 0.5f;
+// Past an edge with nothing along down, the direction away from the nearest surface point weighs
+// this much against the feet's plane in the aim for up (a fin's top edge: 1 leaves the body
+// stalling above it for seconds, 3 rolls it over); nearer than kEdgeMinDistance it has none.
+constexpr float kEdgeTurnWeight = 3.0f;
+constexpr float kEdgeMinDistance = 1e-4f;
 // Two surfaces a swing goes between face each other when their normals are more than about 150
 // degrees apart (|n0 + n1|^2 = 2 + 2 cos 150 = 0.27) and the landing is in front of the take-off.
 constexpr float kFacingLiftSquared = 0.27f;
@@ -95,6 +100,13 @@ Ray make_ray(const glm::vec3& origin, const glm::vec3& direction, float length) 
   ray.direction = direction;
   ray.max_distance = length;
   return ray;
+}
+
+// Whether no face lies on the segment from a to b.
+bool in_sight(const physics::MeshCollider& ground, const glm::vec3& a, const glm::vec3& b) {
+  const glm::vec3 d = b - a;
+  const float length = glm::length(d);
+  return length <= 0.0f || !ground.closest_hit(make_ray(a, d / length, length));
 }
 
 // The body orientation with up along n and forward along the heading projected on the plane.
@@ -282,6 +294,11 @@ std::optional<Foothold> find_foothold(const physics::MeshCollider& ground,
         stretch.from_hip < kMinReachFraction * layout.reach()) {
       continue;
     }
+    // A cast down from above a home point beyond a thin wall the body stands at finds ground the
+    // leg could only reach through the wall: the hip must see where such a cast began.
+    const bool from_above =
+        casts[i].kind == FootholdCast::kPredicted || casts[i].kind == FootholdCast::kDown;
+    if (from_above && !in_sight(ground, hip, casts[i].ray.origin)) continue;
     return Foothold{hit->point, hit->normal, casts[i].kind};
   }
   return std::nullopt;
@@ -370,6 +387,16 @@ void climb_body(ClimbState& state, const SpiderConfig& config, const physics::Me
     base = probe->point;
   } else if (probe) {
     n = core::normalize_or(n + kProbeWeight * probe->normal, n);
+  } else if (!state.detached) {
+    // Nothing along down: the body is past an edge (over the top of a thin wall, whose far face
+    // is beyond the probe). It turns towards the nearest surface point, so that it rolls over
+    // the edge rather than climbing on past it with its feet left behind.
+    if (const auto nearest = ground.closest_point(p0, probe_reach)) {
+      const glm::vec3 away = p0 - nearest->point;
+      if (nearest->distance > kEdgeMinDistance && glm::dot(away, nearest->normal) > 0.0f) {
+        n = core::normalize_or(n + kEdgeTurnWeight * away / nearest->distance, n);
+      }
+    }
   }
   // A surface ahead (a wall, a pillar) turns the body towards itself before the body reaches it,
   // the nearer the more, so that the legs' casts along down begin to find it.

@@ -86,7 +86,8 @@ struct Foothold {
 ///   stem       when a surface lies beside the hip (outward, level) nearer than the leg folds, as
 ///              a corridor's wall does: from the hip, outward and tilted up so that it meets that
 ///              surface halfway between folded and overreach_fraction of the chain.
-/// A ray whose first hit is a back face started inside geometry and finds nothing.
+/// A ray whose first hit is a back face started inside geometry and finds nothing; a predicted or
+/// down cast whose start the hip cannot see (beyond a thin wall) finds nothing either.
 std::optional<Foothold> find_foothold(const physics::MeshCollider& ground,
                                       const SpiderConfig& config, int leg,
                                       const glm::vec3& body_position,
