@@ -312,7 +312,8 @@ TEST(SurfaceLocomotion, PlantedFeetStayInReachRoundEveryTransition) {
   const Course courses[] = {{"floor to wall", floor_and_wall(), glm::vec3(0.0f), 6.0f},
                             {"ledge edge", ledge(), glm::vec3(0.0f, 1.0f, -2.0f), 7.0f},
                             {"box corner", floor_and_box(), glm::vec3(0.0f), 6.0f},
-                            {"corridor", corridor(0.3f), glm::vec3(0.0f), 12.0f}};
+                            {"corridor", corridor(0.3f), glm::vec3(0.0f), 12.0f},
+                            {"thin wall", floor_and_fin(), glm::vec3(0.0f), 14.0f}};
   for (const Course& course : courses) {
     for (const int legs : {4, 6, 8}) {
       Spider spider(climber(legs), course.ground, course.start);
