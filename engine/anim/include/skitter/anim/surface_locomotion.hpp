@@ -11,7 +11,9 @@
 ///            swinging feet count where they are), helped by a probe along body down and by one
 ///            along body forward that turns the body towards a wall ahead; no tilt limit. Feet
 ///            that stem across the body (on a corridor's facing walls) have no such plane: up
-///            then aims at the mean normal of the feet on the body's own surface. The
+///            then aims at the mean normal of the feet on the body's own surface. Past an edge
+///            with nothing along down (over a thin wall's top) up also turns away from the
+///            nearest surface point, so that the body rolls over the edge. The
 ///            centre sits rest_height over that plane, or over the surface found along its normal
 ///            where that is higher (a convex edge), never moves through geometry, and goes no
 ///            farther than its planted feet reach
