@@ -106,7 +106,7 @@ Ray make_ray(const glm::vec3& origin, const glm::vec3& direction, float length) 
 bool in_sight(const physics::MeshCollider& ground, const glm::vec3& a, const glm::vec3& b) {
   const glm::vec3 d = b - a;
   const float length = glm::length(d);
-  return length <= 0.0f || !ground.closest_hit(make_ray(a, d / length, length));
+  return length <= 0.0f || !ground.any_hit(make_ray(a, d / length, length));
 }
 
 // The body orientation with up along n and forward along the heading projected on the plane.
@@ -260,7 +260,7 @@ std::optional<Foothold> find_foothold(const physics::MeshCollider& ground,
     Ray ray;
     FootholdCast kind;
   };
-  std::array<Cast, 8> casts{};
+  std::array<Cast, 7> casts{};
   std::size_t count = 0;
   if (predicted_home != nullptr) {
     casts[count++] = {make_ray(*predicted_home + up * st.cast_up, -up, down_length),
@@ -276,30 +276,30 @@ std::optional<Foothold> find_foothold(const physics::MeshCollider& ground,
   casts[count++] = {make_ray(hip, glm::normalize(outward - up), reach), FootholdCast::kOutwardDown};
   casts[count++] = {make_ray(home - up * config.rest_height, -outward, glm::length(outward_raw)),
                     FootholdCast::kInward};
-  // A surface beside the hip nearer than the leg folds (the wall of a corridor narrower than the
-  // legs' span): the leg stems against it, tilted up from the hip so that it meets the surface
-  // halfway between folded and full reach.
+  // The first front-face hit the leg can reach, not folded nearer the hip than it can bend.
   const float folded = kMinReachFraction * layout.reach();
+  const auto foothold_from = [&](const Ray& ray, FootholdCast kind) -> std::optional<Foothold> {
+    const auto hit = front_hit(ground, ray);
+    if (!hit) return std::nullopt;
+    const Stretch stretch = leg_stretch(layout, hip, up, hit->point);
+    if (stretch.fraction > st.overreach_fraction || stretch.from_hip < folded) return std::nullopt;
+    // A cast down from above a home point beyond a thin wall the body stands at finds ground the
+    // leg could only reach through the wall: the hip must see where such a cast began.
+    const bool from_above = kind == FootholdCast::kPredicted || kind == FootholdCast::kDown;
+    if (from_above && !in_sight(ground, hip, ray.origin)) return std::nullopt;
+    return Foothold{hit->point, hit->normal, kind};
+  };
+  for (std::size_t i = 0; i < count; ++i) {
+    if (const auto hold = foothold_from(casts[i].ray, casts[i].kind)) return hold;
+  }
+  // Last, a surface beside the hip nearer than the leg folds (the wall of a corridor narrower than
+  // the legs' span): the leg stems against it, tilted up from the hip so that it meets the surface
+  // halfway between folded and full reach.
   if (const auto side = front_hit(ground, make_ray(hip, outward, folded))) {
     const float preferred = 0.5f * (folded + reach);
     const float rise = std::sqrt(preferred * preferred - side->distance * side->distance);
-    casts[count++] = {make_ray(hip, (outward * side->distance + up * rise) / preferred, reach),
-                      FootholdCast::kStem};
-  }
-  for (std::size_t i = 0; i < count; ++i) {
-    const auto hit = front_hit(ground, casts[i].ray);
-    if (!hit) continue;
-    const Stretch stretch = leg_stretch(layout, hip, up, hit->point);
-    if (stretch.fraction > st.overreach_fraction ||
-        stretch.from_hip < kMinReachFraction * layout.reach()) {
-      continue;
-    }
-    // A cast down from above a home point beyond a thin wall the body stands at finds ground the
-    // leg could only reach through the wall: the hip must see where such a cast began.
-    const bool from_above =
-        casts[i].kind == FootholdCast::kPredicted || casts[i].kind == FootholdCast::kDown;
-    if (from_above && !in_sight(ground, hip, casts[i].ray.origin)) continue;
-    return Foothold{hit->point, hit->normal, casts[i].kind};
+    return foothold_from(make_ray(hip, (outward * side->distance + up * rise) / preferred, reach),
+                         FootholdCast::kStem);
   }
   return std::nullopt;
 }
