@@ -459,6 +459,40 @@ TEST(SurfaceLocomotion, OverAThinWall) {
   }
 }
 
+// Walked off the end of a one-sided floor (y = 0 for z < 3, nothing beyond or below), a climber
+// stays standing on it: the floor's border is no edge of a solid to roll over, and its underside
+// is no surface.
+TEST(SurfaceLocomotion, StopsAtTheBorderOfAnOpenFloor) {
+  physics::TriangleMesh mesh;
+  add_rect(mesh, {-4, 0, -4}, {8, 0, 0}, {0, 0, 7}, {0, 1, 0});
+  const physics::MeshCollider ground(mesh);
+  for (const int legs : {4, 6, 8}) {
+    Spider spider(climber(legs), ground, glm::vec3(0.0f));
+    SpiderInput input;
+    input.forward = 1.0f;
+    spider.set_input(input);
+    float tilt = 0.0f, lowest = 1e9f, farthest = 0.0f;
+    for (int i = 0; i < 12 * 50; ++i) {
+      spider.step(0.02f);
+      tilt = std::max(tilt, degrees_between(spider.body().up(), {0, 1, 0}));
+      lowest = std::min(lowest, spider.body().position().y);
+      farthest = std::max(farthest, spider.body().position().z);
+      for (int k = 0; k < legs; ++k) {
+        const LegFix& leg = spider.legs()[static_cast<std::size_t>(k)];
+        if (leg.airborne()) continue;
+        EXPECT_NEAR(leg.planted_at.y, 0.0f, 1e-4f) << legs << " legs, leg " << k;
+        EXPECT_LE(leg.planted_at.z, 3.0f) << legs << " legs, leg " << k;
+      }
+    }
+    // It stops within a step of the centre passing the border, level, at its rest height.
+    EXPECT_GT(farthest, 3.0f) << legs << " legs: it reached the border";
+    EXPECT_LT(farthest, 3.1f) << legs << " legs";
+    EXPECT_LT(tilt, 10.0f) << legs << " legs";
+    EXPECT_GT(lowest, spider.config().rest_height - 0.02f) << legs << " legs";
+    EXPECT_EQ(spider.climb().detachments, 0u) << legs;
+  }
+}
+
 // The same climbing walk twice gives the same state.
 TEST(SurfaceLocomotion, ClimbingWalkIsDeterministic) {
   const physics::MeshCollider ground = floor_and_wall();

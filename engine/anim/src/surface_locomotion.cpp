@@ -45,6 +45,8 @@ constexpr float kOwnSurfaceCosine = 0.5f;
 // stalling above it for seconds, 3 rolls it over); nearer than kEdgeMinDistance it has none.
 constexpr float kEdgeTurnWeight = 3.0f;
 constexpr float kEdgeMinDistance = 1e-4f;
+// How far behind an edge (m) the test for a solid there starts: thinner solids read as sheets.
+constexpr float kBehindStep = 0.005f;
 // Two surfaces a swing goes between face each other when their normals are more than about 150
 // degrees apart (|n0 + n1|^2 = 2 + 2 cos 150 = 0.27) and the landing is in front of the take-off.
 constexpr float kFacingLiftSquared = 0.27f;
@@ -238,6 +240,41 @@ glm::vec3 own_surface_normal_sum(const SpiderConfig& config, std::span<const Leg
   return sum;
 }
 
+// Whether the nearest surface point (of a body past an edge) is on the edge of a solid rather than
+// the border of an open sheet: from just behind the point, a ray across the border in the nearest
+// face's plane meets the inside of the solid's other face there. Beyond a sheet's border it meets
+// nothing, or the front of something else.
+bool solid_behind(const physics::MeshCollider& ground, const physics::ClosestPoint& nearest,
+                  const glm::vec3& away, float reach) {
+  const glm::vec3 across = project_on_plane(away, nearest.normal);
+  if (glm::dot(across, across) < 1e-8f) return true;  // inside a face, not at its border
+  const glm::vec3 d = glm::normalize(across);
+  const auto hit = ground.closest_hit(make_ray(nearest.point - away * kBehindStep, d, reach));
+  return hit && glm::dot(hit->normal, d) > 0.0f;
+}
+
+// What a body with nothing along its down does about the nearest surface point.
+// - Past the edge of a solid (over a thin wall's top, whose far face is beyond the probe) it turns
+//   towards the direction away from that point, so that it rolls over the edge rather than
+//   climbing on past it with its feet left behind.
+// - Past the border of an open sheet, where there is nothing to roll onto, it goes no farther out.
+struct PastEdge {
+  glm::vec3 turn{0.0f};     ///< added to the aim for up
+  glm::vec3 outward{0.0f};  ///< unit, along the body's surface away from a sheet's border; or 0
+};
+PastEdge past_edge(const physics::MeshCollider& ground, const glm::vec3& p0, const glm::vec3& up0,
+                   float reach, float rest) {
+  const auto nearest = ground.closest_point(p0, reach);
+  if (!nearest || nearest->distance <= kEdgeMinDistance) return {};
+  const glm::vec3 offset = p0 - nearest->point;
+  if (glm::dot(offset, nearest->normal) <= 0.0f) return {};
+  const glm::vec3 away = offset / nearest->distance;
+  if (solid_behind(ground, *nearest, away, rest)) {
+    return {kEdgeTurnWeight * offset / nearest->distance, glm::vec3(0.0f)};
+  }
+  return {glm::vec3(0.0f), core::normalize_or(project_on_plane(away, up0), glm::vec3(0.0f))};
+}
+
 }  // namespace
 
 std::optional<Foothold> find_foothold(const physics::MeshCollider& ground,
@@ -369,6 +406,7 @@ void climb_body(ClimbState& state, const SpiderConfig& config, const physics::Me
       std::span<const glm::vec3>(support.data(), static_cast<std::size_t>(config.leg_count)), up0);
   const float probe_reach = rest * (state.detached ? kRecoveryReach : 3.0f);
   const auto probe = front_hit(ground, make_ray(p0, -up0, probe_reach));
+  PastEdge edge;
 
   glm::vec3 n = core::normalize_or(normal_sum, up0);
   glm::vec3 base = p0 - up0 * rest;
@@ -388,15 +426,8 @@ void climb_body(ClimbState& state, const SpiderConfig& config, const physics::Me
   } else if (probe) {
     n = core::normalize_or(n + kProbeWeight * probe->normal, n);
   } else if (!state.detached) {
-    // Nothing along down: the body is past an edge (over the top of a thin wall, whose far face
-    // is beyond the probe). It turns towards the nearest surface point, so that it rolls over
-    // the edge rather than climbing on past it with its feet left behind.
-    if (const auto nearest = ground.closest_point(p0, probe_reach)) {
-      const glm::vec3 away = p0 - nearest->point;
-      if (nearest->distance > kEdgeMinDistance && glm::dot(away, nearest->normal) > 0.0f) {
-        n = core::normalize_or(n + kEdgeTurnWeight * away / nearest->distance, n);
-      }
-    }
+    edge = past_edge(ground, p0, up0, probe_reach, rest);
+    n = core::normalize_or(n + edge.turn, n);
   }
   // A surface ahead (a wall, a pillar) turns the body towards itself before the body reaches it,
   // the nearer the more, so that the legs' casts along down begin to find it.
@@ -432,6 +463,11 @@ void climb_body(ClimbState& state, const SpiderConfig& config, const physics::Me
       p = p0 + move * (std::max(0.0f, hit->distance - margin) / distance);
       state.centre.reset(p);
     }
+  }
+  // Past an open sheet's border the body goes no farther out: nothing there bears its feet.
+  if (const float out = glm::dot(p - p0, edge.outward); out > 0.0f) {
+    p -= edge.outward * out;
+    state.centre.reset(p);
   }
   // Planted feet stay within reach: the body goes no farther than they allow.
   const glm::quat q0 = body.orientation();
