@@ -10,17 +10,12 @@
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 
+#include "expect_math.hpp"
 #include "skitter/anim/two_bone_ik.hpp"
 
 namespace {
 
 using skitter::anim::FabrikJob;
-
-void expect_near(const glm::vec3& actual, const glm::vec3& expected, float tolerance) {
-  EXPECT_NEAR(actual.x, expected.x, tolerance);
-  EXPECT_NEAR(actual.y, expected.y, tolerance);
-  EXPECT_NEAR(actual.z, expected.z, tolerance);
-}
 
 std::vector<float> lengths_of(const std::vector<glm::vec3>& joints) {
   std::vector<float> lengths;
@@ -57,7 +52,7 @@ TEST(Fabrik, ReachesReachableTargetAndKeepsLengths) {
     EXPECT_NEAR(glm::length(joints.back() - job.target), job.final_error, 1e-6f);
     EXPECT_GE(job.iterations, 1);
     EXPECT_LE(job.iterations, 200);
-    expect_near(joints[0], {0, 0, 0}, 0.0f);  // root fixed
+    EXPECT_VEC3_NEAR(joints[0], glm::vec3(0, 0, 0), 0.0f);  // root fixed
     const std::vector<float> after = lengths_of(joints);
     for (std::size_t i = 0; i < before.size(); ++i) {
       EXPECT_NEAR(after[i], before[i], 1e-5f);
@@ -78,9 +73,9 @@ TEST(Fabrik, UnreachableTargetGivesStraightChain) {
   EXPECT_FALSE(job.reached);
   EXPECT_EQ(job.iterations, 0);
   EXPECT_NEAR(job.final_error, 4.0f, 1e-5f);
-  expect_near(joints[1], glm::vec3(1, 1, 1) + 1.0f * dir, 1e-5f);
-  expect_near(joints[2], glm::vec3(1, 1, 1) + 3.0f * dir, 1e-5f);
-  expect_near(joints[3], glm::vec3(1, 1, 1) + 6.0f * dir, 1e-5f);
+  EXPECT_VEC3_NEAR(joints[1], glm::vec3(1, 1, 1) + 1.0f * dir, 1e-5f);
+  EXPECT_VEC3_NEAR(joints[2], glm::vec3(1, 1, 1) + 3.0f * dir, 1e-5f);
+  EXPECT_VEC3_NEAR(joints[3], glm::vec3(1, 1, 1) + 6.0f * dir, 1e-5f);
 }
 
 // The same answer with lengths given explicitly and a pose that does not match them.
@@ -92,8 +87,8 @@ TEST(Fabrik, ExplicitLengthsOverrideThePose) {
   job.bone_lengths = lengths;
   job.target = {0, 0, 5};
   ASSERT_TRUE(job.Run());
-  expect_near(joints[1], {0, 0, 1}, 1e-5f);
-  expect_near(joints[2], {0, 0, 3}, 1e-5f);
+  EXPECT_VEC3_NEAR(joints[1], glm::vec3(0, 0, 1), 1e-5f);
+  EXPECT_VEC3_NEAR(joints[2], glm::vec3(0, 0, 3), 1e-5f);
 
   // Reachable with explicit lengths: the solved pose takes the given lengths.
   job.target = {1.5f, 0.5f, 0.5f};
@@ -116,8 +111,8 @@ TEST(Fabrik, TwoBoneChainMatchesAnalyticSolution) {
   job.tolerance = 1e-6f;
   ASSERT_TRUE(job.Run());
   EXPECT_TRUE(job.reached);
-  expect_near(joints[1], {1, 0, 0}, 1e-3f);
-  expect_near(joints[2], {1, -1, 0}, 1e-5f);
+  EXPECT_VEC3_NEAR(joints[1], glm::vec3(1, 0, 0), 1e-3f);
+  EXPECT_VEC3_NEAR(joints[2], glm::vec3(1, -1, 0), 1e-5f);
 
   // And against the analytic job on random cases.
   std::mt19937 rng(7);
@@ -150,7 +145,7 @@ TEST(Fabrik, TwoBoneChainMatchesAnalyticSolution) {
     analytic.soften = 1.0f;
     ASSERT_TRUE(analytic.Run());
     SCOPED_TRACE(trial);
-    expect_near(chain[1], analytic.mid_position, 2e-3f);
+    EXPECT_VEC3_NEAR(chain[1], analytic.mid_position, 2e-3f);
     ++compared;
   }
   EXPECT_GE(compared, 45);
@@ -172,7 +167,7 @@ TEST(Fabrik, StraightStartBendsTowardsThePole) {
   job.max_iterations = 200;
   ASSERT_TRUE(job.Run());
   EXPECT_TRUE(job.reached);
-  expect_near(joints[3], {2, 0, 0}, 1e-4f);
+  EXPECT_VEC3_NEAR(joints[3], glm::vec3(2, 0, 0), 1e-4f);
   EXPECT_GT(joints[1].y, 0.1f);
   EXPECT_GT(joints[2].y, 0.1f);
   for (std::size_t i = 0; i < 3; ++i) {
@@ -190,7 +185,7 @@ TEST(Fabrik, SolvedPoseIsKept) {
   job.target = start.back();
   ASSERT_TRUE(job.Run());
   EXPECT_TRUE(job.reached);
-  for (std::size_t i = 0; i < joints.size(); ++i) expect_near(joints[i], start[i], 1e-5f);
+  for (std::size_t i = 0; i < joints.size(); ++i) EXPECT_VEC3_NEAR(joints[i], start[i], 1e-5f);
 }
 
 // Target on the root: a 1-1 chain folds back on itself, lengths kept, no NaN.

@@ -1,4 +1,5 @@
 #include "skitter/anim/plane_fit.hpp"
+#include "expect_math.hpp"
 
 #include <array>
 #include <cmath>
@@ -15,12 +16,6 @@ using skitter::anim::fit_plane_least_squares;
 using skitter::anim::height_above_plane_along_normal;
 using skitter::anim::height_above_plane_along_y;
 using skitter::anim::PlaneFit;
-
-void expect_near(const glm::vec3& actual, const glm::vec3& expected, float tolerance) {
-  EXPECT_NEAR(actual.x, expected.x, tolerance);
-  EXPECT_NEAR(actual.y, expected.y, tolerance);
-  EXPECT_NEAR(actual.z, expected.z, tolerance);
-}
 
 // Points on y = 0.5 x - 0.25 z + 2. Its normal is (-0.5, 1, 0.25) / |.| with
 // |.| = sqrt(0.25 + 1 + 0.0625) = sqrt(1.3125).
@@ -39,7 +34,7 @@ TEST(PlaneFit, RecoversExactTiltedPlane) {
     EXPECT_NEAR(fit.slope_z, -0.25, 1e-6);
     EXPECT_NEAR(fit.height_at_origin, 2.0, 1e-5);
     const float s = std::sqrt(1.3125f);
-    expect_near(fit.normal, {-0.5f / s, 1.0f / s, 0.25f / s}, 1e-6f);
+    EXPECT_VEC3_NEAR(fit.normal, glm::vec3(-0.5f / s, 1.0f / s, 0.25f / s), 1e-6f);
     EXPECT_NEAR(fit.height_at(4.0, 2.0), 3.5, 1e-5);
     for (const glm::vec3& p : feet) {
       EXPECT_NEAR(height_above_plane_along_y(fit, p), 0.0f, 1e-5f);
@@ -60,7 +55,7 @@ TEST(PlaneFit, LeastSquaresOnSquareHandWorked) {
   EXPECT_NEAR(fit.slope_x, 0.25, 1e-9);
   EXPECT_NEAR(fit.slope_z, 0.25, 1e-9);
   EXPECT_NEAR(fit.height_at_origin, 0.25, 1e-9);
-  expect_near(fit.point, {0.0f, 0.25f, 0.0f}, 1e-7f);
+  EXPECT_VEC3_NEAR(fit.point, glm::vec3(0.0f, 0.25f, 0.0f), 1e-7f);
   EXPECT_NEAR(height_above_plane_along_y(fit, feet[0]), 0.25f, 1e-6f);
   EXPECT_NEAR(height_above_plane_along_y(fit, feet[1]), -0.25f, 1e-6f);
 }
@@ -83,7 +78,7 @@ TEST(PlaneFit, LeastSquaresMatchesNormalEquationsHandWorked) {
   EXPECT_NEAR(fit.slope_z, 0.8, 1e-9);
   EXPECT_NEAR(fit.height_at_origin, 0.4, 1e-9);
   const float s = std::sqrt(1.6f * 1.6f + 1.0f + 0.8f * 0.8f);
-  expect_near(fit.normal, {-1.6f / s, 1.0f / s, -0.8f / s}, 1e-6f);
+  EXPECT_VEC3_NEAR(fit.normal, glm::vec3(-1.6f / s, 1.0f / s, -0.8f / s), 1e-6f);
   EXPECT_GT(fit.normal.y, 0.0f);
   // Residual at (0, 0): 1 - 0.4 = 0.6 along Y, 0.6 * n.y along the normal.
   EXPECT_NEAR(height_above_plane_along_y(fit, feet[0]), 0.6f, 1e-6f);
@@ -97,7 +92,7 @@ TEST(PlaneFit, HeightHelpersHandWorked) {
                                          glm::vec3(0, 1, 1)};
   const PlaneFit level = fit_plane_least_squares(flat);
   ASSERT_TRUE(level.valid);
-  expect_near(level.normal, {0, 1, 0}, 1e-7f);
+  EXPECT_VEC3_NEAR(level.normal, glm::vec3(0, 1, 0), 1e-7f);
   EXPECT_NEAR(height_above_plane_along_normal(level, {5, 1.5f, -7}), 0.5f, 1e-6f);
   EXPECT_NEAR(height_above_plane_along_y(level, {5, 0.5f, -7}), -0.5f, 1e-6f);
 
@@ -139,7 +134,7 @@ TEST(PlaneFit, DegenerateInputsAreInvalid) {
 
   // The point of an invalid fit is the centroid when the points are finite.
   const PlaneFit fit = fit_plane_least_squares(collinear);
-  expect_near(fit.point, {1.5f, 1.5f, 1.5f}, 1e-6f);
+  EXPECT_VEC3_NEAR(fit.point, glm::vec3(1.5f, 1.5f, 1.5f), 1e-6f);
 }
 
 // Noise on a known plane: the fit stays close, and many random point sets never give NaN.

@@ -1,4 +1,5 @@
 #include "skitter/anim/spider_controller.hpp"
+#include "skitter/core/math.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +11,7 @@
 namespace skitter::anim {
 namespace {
 
-constexpr float kPi = 3.14159265358979323846f;
+using skitter::core::kPi;
 
 TEST(SpiderController, ForwardInputMovesTargetAtWalkSpeedAlongHeading) {
   const SpiderConfig c = default_spider_config(4);

@@ -1,4 +1,6 @@
 #include "skitter/anim/spider_rig.hpp"
+#include "expect_math.hpp"
+#include "skitter/core/math.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,25 +17,9 @@
 namespace skitter::anim {
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
+using skitter::core::kPi;
 
 using Matrices = std::array<glm::mat4, kMaxRigJoints>;
-
-void ExpectMatNear(const glm::mat4& a, const glm::mat4& b, float tolerance,
-                   const std::string& what) {
-  for (int c = 0; c < 4; ++c) {
-    for (int r = 0; r < 4; ++r) {
-      EXPECT_NEAR(a[c][r], b[c][r], tolerance) << what << " [" << c << "][" << r << "]";
-    }
-  }
-}
-
-void ExpectVecNear(const glm::vec3& a, const glm::vec3& b, float tolerance,
-                   const std::string& what) {
-  EXPECT_NEAR(glm::length(a - b), 0.0f, tolerance)
-      << what << ": (" << a.x << ", " << a.y << ", " << a.z << ") vs (" << b.x << ", " << b.y
-      << ", " << b.z << ")";
-}
 
 glm::vec3 Translation(const glm::mat4& m) {
   return glm::vec3(m[3]);
@@ -87,11 +73,11 @@ TEST(SpiderRig, RestPoseStandsOnTheHomePoints) {
   const SpiderConfig config = default_spider_config(6);
   const SpiderPose pose = rest_pose(config);
   EXPECT_EQ(pose.leg_count, 6);
-  ExpectVecNear(pose.body_position, glm::vec3(0.0f), 0.0f, "body");
+  EXPECT_VEC3_WITHIN(pose.body_position, glm::vec3(0.0f), 0.0f) << "body";
   for (int i = 0; i < 6; ++i) {
     const LegLayout& leg = config.legs[static_cast<std::size_t>(i)];
-    ExpectVecNear(pose.legs[i].joints[0], leg.hip_local, 1e-6f, "hip");
-    ExpectVecNear(pose.legs[i].joints[3], leg.home_local, 1e-4f, "foot on home point");
+    EXPECT_VEC3_WITHIN(pose.legs[i].joints[0], leg.hip_local, 1e-6f) << "hip";
+    EXPECT_VEC3_WITHIN(pose.legs[i].joints[3], leg.home_local, 1e-4f) << "foot on home point";
   }
 }
 
@@ -99,13 +85,14 @@ TEST(SpiderRig, BindPositionsAreTheRestPoseJoints) {
   const SpiderConfig config = default_spider_config(4);
   const SpiderRig rig(config);
   const SpiderPose rest = rest_pose(config);
-  ExpectVecNear(rig.bind_positions[1], glm::vec3(0, 0, 1.1f * 0.22f), 1e-6f, "head");
+  EXPECT_VEC3_WITHIN(rig.bind_positions[1], glm::vec3(0, 0, 1.1f * 0.22f), 1e-6f) << "head";
   for (int leg = 0; leg < 4; ++leg) {
     for (int k = 0; k < 4; ++k) {
       const int j = rig_leg_joint(leg, static_cast<LegJoint>(k));
-      ExpectVecNear(rig.bind_positions[j], LegPoint(rest.legs[leg], k), 0.0f, rig.joint_name(j));
-      ExpectMatNear(rig.inverse_binds[j] * rig.bind_globals[j], glm::mat4(1.0f), 1e-6f,
-                    "inverse bind");
+      EXPECT_VEC3_WITHIN(rig.bind_positions[j], LegPoint(rest.legs[leg], k), 0.0f)
+          << rig.joint_name(j);
+      EXPECT_MAT4_NEAR(rig.inverse_binds[j] * rig.bind_globals[j], glm::mat4(1.0f), 1e-6f)
+          << "inverse bind";
     }
   }
 }
@@ -118,8 +105,8 @@ TEST(SpiderRig, RestPoseGivesIdentityJointMatrices) {
   Matrices skin{};
   ASSERT_TRUE(compute_skin_matrices(rig, globals, skin));
   for (int j = 0; j < rig.joint_count; ++j) {
-    ExpectMatNear(globals[j], rig.bind_globals[j], 1e-6f, rig.joint_name(j) + " global");
-    ExpectMatNear(skin[j], glm::mat4(1.0f), 1e-6f, rig.joint_name(j) + " skin");
+    EXPECT_MAT4_NEAR(globals[j], rig.bind_globals[j], 1e-6f) << rig.joint_name(j) + " global";
+    EXPECT_MAT4_NEAR(skin[j], glm::mat4(1.0f), 1e-6f) << rig.joint_name(j) + " skin";
   }
 }
 
@@ -144,7 +131,7 @@ TEST(SpiderRig, RigidlyMovedSpiderGivesTheBodyTransformEverywhere) {
       glm::translate(glm::mat4(1.0f), position) * glm::mat4_cast(orientation);
   const Matrices skin = Skin(rig, pose);
   for (int j = 0; j < rig.joint_count; ++j) {
-    ExpectMatNear(skin[j], expected, 2e-5f, rig.joint_name(j));
+    EXPECT_MAT4_NEAR(skin[j], expected, 2e-5f) << rig.joint_name(j);
   }
 }
 
@@ -172,19 +159,20 @@ TEST(SpiderRig, BentKneeTurnsTheTibiaByTheBendAngle) {
   leg.joints[3] = knee + turn * (bind_foot - knee);
 
   const Matrices skin = Skin(rig, pose);
-  ExpectMatNear(skin[rig_leg_joint(0, LegJoint::coxa)], glm::mat4(1.0f), 1e-5f, "coxa");
-  ExpectMatNear(skin[rig_leg_joint(0, LegJoint::femur)], glm::mat4(1.0f), 1e-5f, "femur");
+  EXPECT_MAT4_NEAR(skin[rig_leg_joint(0, LegJoint::coxa)], glm::mat4(1.0f), 1e-5f) << "coxa";
+  EXPECT_MAT4_NEAR(skin[rig_leg_joint(0, LegJoint::femur)], glm::mat4(1.0f), 1e-5f) << "femur";
   const glm::mat4 about_knee = glm::translate(glm::mat4(1.0f), knee) * glm::mat4_cast(turn) *
                                glm::translate(glm::mat4(1.0f), -knee);
-  ExpectMatNear(skin[rig_leg_joint(0, LegJoint::tibia)], about_knee, 1e-5f, "tibia");
-  ExpectMatNear(skin[rig_leg_joint(0, LegJoint::foot)], about_knee, 1e-5f, "foot");
+  EXPECT_MAT4_NEAR(skin[rig_leg_joint(0, LegJoint::tibia)], about_knee, 1e-5f) << "tibia";
+  EXPECT_MAT4_NEAR(skin[rig_leg_joint(0, LegJoint::foot)], about_knee, 1e-5f) << "foot";
   // A point on the mesh's shin, halfway down in the bind pose, lands halfway down the new shin.
   const glm::vec3 shin = 0.5f * (knee + bind_foot);
-  ExpectVecNear(glm::vec3(skin[rig_leg_joint(0, LegJoint::tibia)] * glm::vec4(shin, 1.0f)),
-                0.5f * (knee + leg.joints[3]), 1e-5f, "shin point");
+  EXPECT_VEC3_WITHIN(glm::vec3(skin[rig_leg_joint(0, LegJoint::tibia)] * glm::vec4(shin, 1.0f)),
+                     0.5f * (knee + leg.joints[3]), 1e-5f)
+      << "shin point";
   // The other legs did not move.
   for (int j = rig_leg_joint(1, LegJoint::coxa); j < rig.joint_count; ++j) {
-    ExpectMatNear(skin[j], glm::mat4(1.0f), 1e-6f, rig.joint_name(j));
+    EXPECT_MAT4_NEAR(skin[j], glm::mat4(1.0f), 1e-6f) << rig.joint_name(j);
   }
 }
 
@@ -218,8 +206,9 @@ TEST(SpiderRig, ChildJointsSitAtTheirBindOffsetsFromTheParentGlobal) {
   for (int j = 1; j < rig.joint_count; ++j) {
     const int parent = rig.parents[j];
     const glm::vec3 offset = rig.bind_positions[j] - rig.bind_positions[parent];
-    ExpectVecNear(glm::vec3(globals[parent] * glm::vec4(offset, 1.0f)), Translation(globals[j]),
-                  2e-5f, rig.joint_name(j));
+    EXPECT_VEC3_WITHIN(glm::vec3(globals[parent] * glm::vec4(offset, 1.0f)),
+                       Translation(globals[j]), 2e-5f)
+        << rig.joint_name(j);
   }
 }
 
@@ -237,19 +226,20 @@ TEST(SpiderRig, BonesPointAlongThePoseAndBendInTheLegPlane) {
     for (int k = 0; k < 4; ++k) {
       const int j = rig_leg_joint(leg, static_cast<LegJoint>(k));
       const glm::mat3 rotation(globals[j]);
-      ExpectVecNear(Translation(globals[j]), LegPoint(chain, k), 1e-6f, rig.joint_name(j));
+      EXPECT_VEC3_WITHIN(Translation(globals[j]), LegPoint(chain, k), 1e-6f) << rig.joint_name(j);
       // Orthonormal and proper.
-      ExpectMatNear(glm::mat4(glm::transpose(rotation) * rotation), glm::mat4(1.0f), 1e-5f,
-                    rig.joint_name(j) + " orthonormal");
+      EXPECT_MAT4_NEAR(glm::mat4(glm::transpose(rotation) * rotation), glm::mat4(1.0f), 1e-5f)
+          << rig.joint_name(j) + " orthonormal";
       EXPECT_NEAR(glm::determinant(rotation), 1.0f, 1e-5f);
       if (k == 3) continue;  // the foot has no child
       const glm::vec3 bind_dir = glm::normalize(rig.bind_positions[j + 1] - rig.bind_positions[j]);
       const glm::vec3 dir = glm::normalize(LegPoint(chain, k + 1) - LegPoint(chain, k));
-      ExpectVecNear(rotation * bind_dir, dir, 1e-5f, rig.joint_name(j) + " direction");
+      EXPECT_VEC3_WITHIN(rotation * bind_dir, dir, 1e-5f) << rig.joint_name(j) + " direction";
       // No twist: the bind leg plane's normal turns onto the current one.
       const glm::vec3 bind_normal = glm::normalize(glm::cross(
           rig.bind_positions[j + 1 - k] - rig.bind_positions[j - k], glm::vec3(0, 1, 0)));
-      ExpectVecNear(rotation * bind_normal, plane_normal, 1e-5f, rig.joint_name(j) + " twist");
+      EXPECT_VEC3_WITHIN(rotation * bind_normal, plane_normal, 1e-5f)
+          << rig.joint_name(j) + " twist";
     }
   }
 }
@@ -262,9 +252,10 @@ TEST(SpiderRig, HeadFollowsTheBodyRigidly) {
   ASSERT_TRUE(compute_joint_globals(rig, pose, globals));
   const glm::mat4 body =
       glm::translate(glm::mat4(1.0f), pose.body_position) * glm::mat4_cast(pose.body_orientation);
-  ExpectMatNear(globals[0], body, 1e-6f, "body");
-  ExpectMatNear(globals[1], body * glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 0.242f)), 1e-6f,
-                "head");
+  EXPECT_MAT4_NEAR(globals[0], body, 1e-6f) << "body";
+  EXPECT_MAT4_NEAR(globals[1], body * glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 0.242f)),
+                   1e-6f)
+      << "head";
 }
 
 TEST(SpiderRig, InvalidConfigThrows) {
@@ -297,7 +288,7 @@ TEST(SpiderRig, ShortOutputSpanIsRefusedUntouched) {
   Matrices globals{};
   EXPECT_FALSE(compute_skin_matrices(rig, std::span<const glm::mat4>(globals.data(), 17), globals));
   EXPECT_FALSE(compute_skin_matrices(rig, globals, short_out));
-  for (const glm::mat4& m : short_out) ExpectMatNear(m, glm::mat4(2.0f), 0.0f, "untouched");
+  for (const glm::mat4& m : short_out) EXPECT_MAT4_NEAR(m, glm::mat4(2.0f), 0.0f) << "untouched";
 }
 
 TEST(SpiderRig, PoseWithAnotherLegCountIsRefused) {
@@ -321,7 +312,7 @@ TEST(SpiderRig, NonFinitePoseLeavesTheOutputUntouched) {
   pose = rest_pose(config);
   pose.body_position.x = std::numeric_limits<float>::infinity();
   EXPECT_FALSE(compute_joint_globals(rig, pose, out));
-  for (const glm::mat4& m : out) ExpectMatNear(m, glm::mat4(2.0f), 0.0f, "untouched");
+  for (const glm::mat4& m : out) EXPECT_MAT4_NEAR(m, glm::mat4(2.0f), 0.0f) << "untouched";
 }
 
 // A collapsed tibia (knee on the foot) has no direction: the bone keeps its bind direction
@@ -333,8 +324,9 @@ TEST(SpiderRig, ZeroLengthBoneKeepsItsBindDirection) {
   pose.legs[1].joints[3] = pose.legs[1].joints[2];
   Matrices globals{};
   ASSERT_TRUE(compute_joint_globals(rig, pose, globals));
-  ExpectMatNear(glm::mat4(glm::mat3(globals[rig_leg_joint(1, LegJoint::tibia)])), glm::mat4(1.0f),
-                1e-6f, "collapsed tibia");
+  EXPECT_MAT4_NEAR(glm::mat4(glm::mat3(globals[rig_leg_joint(1, LegJoint::tibia)])),
+                   glm::mat4(1.0f), 1e-6f)
+      << "collapsed tibia";
 }
 
 }  // namespace

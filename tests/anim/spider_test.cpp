@@ -8,12 +8,13 @@
 #include <cmath>
 #include <limits>
 
+#include "skitter/core/math.hpp"
 #include "skitter/physics/terrain.hpp"
 
 namespace skitter::anim {
 namespace {
 
-constexpr float kPi = 3.14159265358979323846f;
+using skitter::core::kPi;
 
 physics::MeshCollider FlatGround() {
   return physics::MeshCollider(physics::Heightfield(physics::TerrainDesc::flat()).to_mesh());

@@ -1,4 +1,6 @@
 #include "skitter/anim/two_bone_ik.hpp"
+#include "expect_math.hpp"
+#include "skitter/core/math.hpp"
 
 #include <cmath>
 #include <limits>
@@ -12,13 +14,7 @@ namespace {
 
 using skitter::anim::TwoBoneIkJob;
 
-constexpr float kPi = 3.14159265358979323846f;
-
-void expect_near(const glm::vec3& actual, const glm::vec3& expected, float tolerance) {
-  EXPECT_NEAR(actual.x, expected.x, tolerance);
-  EXPECT_NEAR(actual.y, expected.y, tolerance);
-  EXPECT_NEAR(actual.z, expected.z, tolerance);
-}
+using skitter::core::kPi;
 
 TwoBoneIkJob make_job(glm::vec3 root, float l1, float l2, glm::vec3 target, glm::vec3 pole,
                       float soften = 1.0f) {
@@ -46,11 +42,11 @@ TEST(TwoBoneIk, RightAngleKneeHandWorked) {
   ASSERT_TRUE(job.Validate());
   ASSERT_TRUE(job.Run());
   EXPECT_TRUE(job.reachable);
-  expect_near(job.mid_position, {1, 0, 0}, 1e-5f);
-  expect_near(job.end_position, {1, -1, 0}, 1e-5f);
+  EXPECT_VEC3_NEAR(job.mid_position, glm::vec3(1, 0, 0), 1e-5f);
+  EXPECT_VEC3_NEAR(job.end_position, glm::vec3(1, -1, 0), 1e-5f);
   EXPECT_NEAR(job.knee_angle(), kPi / 2.0f, 1e-5f);
-  expect_near(job.upper_direction, {1, 0, 0}, 1e-5f);
-  expect_near(job.lower_direction, {0, -1, 0}, 1e-5f);
+  EXPECT_VEC3_NEAR(job.upper_direction, glm::vec3(1, 0, 0), 1e-5f);
+  EXPECT_VEC3_NEAR(job.lower_direction, glm::vec3(0, -1, 0), 1e-5f);
 }
 
 // Same triangle moved and bent the other way: pole down puts the knee at (0, -1, 0) from the hip.
@@ -58,7 +54,7 @@ TEST(TwoBoneIk, PoleChoosesKneeSide) {
   const glm::vec3 root(2, 3, -1);
   TwoBoneIkJob job = make_job(root, 1.0f, 1.0f, root + glm::vec3(1, -1, 0), {-1, -1, 0});
   ASSERT_TRUE(job.Run());
-  expect_near(job.mid_position, root + glm::vec3(0, -1, 0), 1e-5f);
+  EXPECT_VEC3_NEAR(job.mid_position, root + glm::vec3(0, -1, 0), 1e-5f);
 }
 
 // 3-4-5 triangle: l1 = 3, l2 = 4, target at distance 5 along +X, pole +Z. The knee angle is 90
@@ -67,8 +63,8 @@ TEST(TwoBoneIk, ThreeFourFiveTriangle) {
   TwoBoneIkJob job = make_job({0, 0, 0}, 3.0f, 4.0f, {5, 0, 0}, {0, 0, 1});
   ASSERT_TRUE(job.Run());
   EXPECT_TRUE(job.reachable);
-  expect_near(job.mid_position, {1.8f, 0.0f, 2.4f}, 1e-5f);
-  expect_near(job.end_position, {5, 0, 0}, 1e-5f);
+  EXPECT_VEC3_NEAR(job.mid_position, glm::vec3(1.8f, 0.0f, 2.4f), 1e-5f);
+  EXPECT_VEC3_NEAR(job.end_position, glm::vec3(5, 0, 0), 1e-5f);
   EXPECT_NEAR(job.knee_angle(), kPi / 2.0f, 1e-5f);
 }
 
@@ -93,7 +89,7 @@ TEST(TwoBoneIk, RandomCasesKeepLengthsPlaneAndLawOfCosines) {
     EXPECT_TRUE(job.reachable);
     EXPECT_NEAR(glm::length(job.mid_position - root), l1, 1e-5f);
     EXPECT_NEAR(glm::length(job.end_position - job.mid_position), l2, 1e-5f);
-    expect_near(job.end_position, target, 1e-5f);
+    EXPECT_VEC3_NEAR(job.end_position, target, 1e-5f);
     // Law of cosines at the knee: d^2 = l1^2 + l2^2 - 2 l1 l2 cos(knee).
     const float cos_knee = (l1 * l1 + l2 * l2 - d * d) / (2.0f * l1 * l2);
     EXPECT_NEAR(std::cos(job.knee_angle()), cos_knee, 1e-4f);
@@ -111,8 +107,8 @@ TEST(TwoBoneIk, UnreachableFarTargetStraightensTowardsIt) {
   TwoBoneIkJob job = make_job({0, 0, 0}, 1.0f, 0.5f, {0, 0, 10}, {0, 1, 0}, 1.0f);
   ASSERT_TRUE(job.Run());
   EXPECT_FALSE(job.reachable);
-  expect_near(job.mid_position, {0, 0, 1}, 1e-5f);
-  expect_near(job.end_position, {0, 0, 1.5f}, 1e-5f);
+  EXPECT_VEC3_NEAR(job.mid_position, glm::vec3(0, 0, 1), 1e-5f);
+  EXPECT_VEC3_NEAR(job.end_position, glm::vec3(0, 0, 1.5f), 1e-5f);
   EXPECT_NEAR(job.knee_angle(), kPi, 1e-3f);
 }
 
@@ -124,7 +120,7 @@ TEST(TwoBoneIk, SoftReachEasesTheDistance) {
   ASSERT_TRUE(job.Run());
   EXPECT_TRUE(job.reachable);
   const float eased = soft_start + width * (1.0f - std::exp(-0.1f / width));
-  expect_near(job.end_position, {eased, 0, 0}, 1e-5f);
+  EXPECT_VEC3_NEAR(job.end_position, glm::vec3(eased, 0, 0), 1e-5f);
   EXPECT_LT(job.knee_angle(), kPi - 0.01f);  // still bent
 
   // Documented bound: at exactly full reach the shortfall is width / e.
@@ -141,7 +137,7 @@ TEST(TwoBoneIk, SoftReachEasesTheDistance) {
   // Below the soft zone the target is met exactly.
   job.target_position = {1.7f, 0, 0};
   ASSERT_TRUE(job.Run());
-  expect_near(job.end_position, {1.7f, 0, 0}, 1e-5f);
+  EXPECT_VEC3_NEAR(job.end_position, glm::vec3(1.7f, 0, 0), 1e-5f);
 }
 
 // Soft reach is continuous: a small target motion across the soft-zone start moves the foot by
@@ -165,8 +161,8 @@ TEST(TwoBoneIk, UnreachableNearTargetFoldsTheLeg) {
   TwoBoneIkJob job = make_job({0, 0, 0}, 1.0f, 0.4f, {0.2f, 0, 0}, {0, 1, 0});
   ASSERT_TRUE(job.Run());
   EXPECT_FALSE(job.reachable);
-  expect_near(job.end_position, {0.6f, 0, 0}, 1e-5f);
-  expect_near(job.mid_position, {1.0f, 0, 0}, 1e-5f);
+  EXPECT_VEC3_NEAR(job.end_position, glm::vec3(0.6f, 0, 0), 1e-5f);
+  EXPECT_VEC3_NEAR(job.mid_position, glm::vec3(1.0f, 0, 0), 1e-5f);
   EXPECT_NEAR(job.knee_angle(), 0.0f, 1e-3f);
 }
 
@@ -176,8 +172,8 @@ TEST(TwoBoneIk, TargetAtRootFoldsAlongThePole) {
   TwoBoneIkJob job = make_job({1, 1, 1}, 0.5f, 0.5f, {1, 1, 1}, {0, 2, 0});
   ASSERT_TRUE(job.Run());
   EXPECT_TRUE(job.reachable);
-  expect_near(job.end_position, {1, 1, 1}, 1e-5f);
-  expect_near(job.mid_position, {1, 1.5f, 1}, 1e-5f);
+  EXPECT_VEC3_NEAR(job.end_position, glm::vec3(1, 1, 1), 1e-5f);
+  EXPECT_VEC3_NEAR(job.mid_position, glm::vec3(1, 1.5f, 1), 1e-5f);
 }
 
 // Pole parallel to the leg line: the documented fallback is the world axis least aligned with the
@@ -187,12 +183,12 @@ TEST(TwoBoneIk, PoleParallelToLegUsesDocumentedFallback) {
   const float h = std::sqrt(0.5f);
   TwoBoneIkJob job = make_job({0, 0, 0}, 1.0f, 1.0f, {0, std::sqrt(2.0f), 0}, {0, 1, 0});
   ASSERT_TRUE(job.Run());
-  expect_near(job.mid_position, {h, h, 0}, 1e-5f);
+  EXPECT_VEC3_NEAR(job.mid_position, glm::vec3(h, h, 0), 1e-5f);
   // Line along +X: Y and Z tie, Y wins.
   job.target_position = {std::sqrt(2.0f), 0, 0};
   job.pole_direction = {-3, 0, 0};
   ASSERT_TRUE(job.Run());
-  expect_near(job.mid_position, {h, h, 0}, 1e-5f);
+  EXPECT_VEC3_NEAR(job.mid_position, glm::vec3(h, h, 0), 1e-5f);
 }
 
 TEST(TwoBoneIk, LengthsFromPose) {

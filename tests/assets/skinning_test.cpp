@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "expect_math.hpp"
 #include "gltf_test_util.hpp"
 #include "skitter/assets/scene_pose.hpp"
 
@@ -41,12 +42,6 @@ Model two_bone_model(bool with_inverse_bind_matrices) {
       R"(}],"meshes":[{"primitives":[{"attributes":{"POSITION":0,"NORMAL":1,"JOINTS_0":2,"WEIGHTS_0":3}}]}])"));
 }
 
-void expect_near(const glm::vec3& actual, const glm::vec3& expected) {
-  EXPECT_NEAR(actual.x, expected.x, 1e-5f);
-  EXPECT_NEAR(actual.y, expected.y, 1e-5f);
-  EXPECT_NEAR(actual.z, expected.z, 1e-5f);
-}
-
 TEST(Skinning, TwoBoneBlendMatchesHandComputedPositionsAndNormals) {
   const Model m = two_bone_model(true);
   const auto global = compute_global_transforms(m, 0, make_rest_pose(m));
@@ -54,13 +49,13 @@ TEST(Skinning, TwoBoneBlendMatchesHandComputedPositionsAndNormals) {
   const Primitive& p = m.meshes[0].primitives[0];
   std::vector<glm::vec3> positions(3), normals(3);
   skin_vertices_cpu(p, joints, positions, normals);
-  expect_near(positions[0], {1.5f, 0.5f, 0});
-  expect_near(positions[1], {0, 0, 0});
-  expect_near(positions[2], {1, 0, 0});
+  EXPECT_VEC3_NEAR(positions[0], glm::vec3(1.5f, 0.5f, 0), 1e-5f);
+  EXPECT_VEC3_NEAR(positions[1], glm::vec3(0, 0, 0), 1e-5f);
+  EXPECT_VEC3_NEAR(positions[2], glm::vec3(1, 0, 0), 1e-5f);
   const float h = std::sqrt(0.5f);
-  expect_near(normals[0], {-h, h, 0});
-  expect_near(normals[1], {0, 1, 0});
-  expect_near(normals[2], {-1, 0, 0});
+  EXPECT_VEC3_NEAR(normals[0], glm::vec3(-h, h, 0), 1e-5f);
+  EXPECT_VEC3_NEAR(normals[1], glm::vec3(0, 1, 0), 1e-5f);
+  EXPECT_VEC3_NEAR(normals[2], glm::vec3(-1, 0, 0), 1e-5f);
 }
 
 TEST(Skinning, MissingInverseBindMatricesMeanIdentity) {
@@ -70,7 +65,7 @@ TEST(Skinning, MissingInverseBindMatricesMeanIdentity) {
       compute_joint_matrices(m, 0, compute_global_transforms(m, 0, make_rest_pose(m)));
   std::vector<glm::vec3> positions(3);
   skin_vertices_cpu(m.meshes[0].primitives[0], joints, positions, {});
-  expect_near(positions[2], {1, 1, 0});
+  EXPECT_VEC3_NEAR(positions[2], glm::vec3(1, 1, 0), 1e-5f);
 }
 
 TEST(Skinning, NonUniformScaleKeepsNormalsPerpendicular) {
@@ -85,8 +80,8 @@ TEST(Skinning, NonUniformScaleKeepsNormalsPerpendicular) {
                                       glm::vec4(0, 0, 1, 0), glm::vec4(0, 0, 0, 1));
   std::vector<glm::vec3> positions(1), normals(1);
   skin_vertices_cpu(p, std::vector<glm::mat4>{scale_x}, positions, normals);
-  expect_near(positions[0], {4, 1, 0});
-  expect_near(normals[0], glm::vec3(1, -4, 0) / std::sqrt(17.0f));
+  EXPECT_VEC3_NEAR(positions[0], glm::vec3(4, 1, 0), 1e-5f);
+  EXPECT_VEC3_NEAR(normals[0], glm::vec3(1, -4, 0) / std::sqrt(17.0f), 1e-5f);
 }
 
 TEST(Skinning, CesiumManRestPoseReproducesTheBindPositions) {

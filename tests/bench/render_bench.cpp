@@ -20,6 +20,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "skitter/core/math.hpp"
 #include "skitter/physics/terrain.hpp"
 #include "skitter/render/device.hpp"
 #include "skitter/render/frame_target.hpp"
@@ -28,7 +29,7 @@
 namespace {
 
 using namespace skitter;
-constexpr float kPi = 3.14159265358979f;
+using skitter::core::kPi;
 
 // A procedural robot spider about 1 m across: an ellipsoid body (joint 0) and 8 legs of 3 bones
 // each (joints 1 + 3 * leg + bone), every leg a 16-sided tube of 24 rings whose vertices blend

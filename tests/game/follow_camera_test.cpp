@@ -6,10 +6,12 @@
 
 #include <glm/geometric.hpp>
 
+#include "skitter/core/math.hpp"
+
 namespace skitter::game {
 namespace {
 
-constexpr float kPi = 3.14159265358979323846f;
+using skitter::core::kPi;
 
 // Side view: the eye sits `distance` from the look point at `pitch` above the horizon, behind the
 // spider (opposite its forward):

@@ -14,6 +14,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include "expect_math.hpp"
 #include "reference_raycast.hpp"
 #include "skitter/physics/bvh.hpp"
 #include "skitter/physics/closest_point.hpp"
@@ -29,12 +30,6 @@ using testing::TestRandom;
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-
-void expect_vec_near(const glm::vec3& actual, const glm::vec3& expected, float tolerance) {
-  EXPECT_NEAR(actual.x, expected.x, tolerance);
-  EXPECT_NEAR(actual.y, expected.y, tolerance);
-  EXPECT_NEAR(actual.z, expected.z, tolerance);
-}
 
 // ---- The reference: distances in double, no code shared with skitter::physics. ----
 
@@ -155,7 +150,7 @@ void expect_matches_reference(const Bvh& bvh, const TriangleMesh& mesh, const gl
   EXPECT_NEAR(glm::length(glm::dvec3(p) - glm::dvec3(got->point)), got->distance, tolerance);
   EXPECT_NEAR(reference_distance_to(mesh, got->triangle, got->point), 0.0, tolerance);
   ASSERT_LT(got->triangle, mesh.triangle_count());
-  expect_vec_near(got->normal, unit_normal(mesh, got->triangle), 1e-6f);
+  EXPECT_VEC3_NEAR(got->normal, unit_normal(mesh, got->triangle), 1e-6f);
   if (ref.runner_up - ref.distance > 1e-4) {
     ++tally->ids_compared;
     EXPECT_EQ(got->triangle, ref.triangle);
@@ -177,16 +172,16 @@ glm::vec3 on_abc(const glm::vec3& p) {
 }
 
 TEST(ClosestPointOnTriangle, AboveOrBelowTheFaceIsTheFootOfThePerpendicular) {
-  expect_vec_near(on_abc({1.0f, 1.0f, 3.0f}), {1.0f, 1.0f, 0.0f}, 1e-6f);
-  expect_vec_near(on_abc({0.5f, 2.5f, -7.0f}), {0.5f, 2.5f, 0.0f}, 1e-6f);
+  EXPECT_VEC3_NEAR(on_abc({1.0f, 1.0f, 3.0f}), glm::vec3(1.0f, 1.0f, 0.0f), 1e-6f);
+  EXPECT_VEC3_NEAR(on_abc({0.5f, 2.5f, -7.0f}), glm::vec3(0.5f, 2.5f, 0.0f), 1e-6f);
 }
 
 TEST(ClosestPointOnTriangle, NearestEachEdgeIsInsideThatEdge) {
-  expect_vec_near(on_abc({2.0f, -3.0f, 1.0f}), {2.0f, 0.0f, 0.0f}, 1e-6f);  // ab: y = 0
-  expect_vec_near(on_abc({-2.0f, 1.0f, 5.0f}), {0.0f, 1.0f, 0.0f}, 1e-6f);  // ca: x = 0
+  EXPECT_VEC3_NEAR(on_abc({2.0f, -3.0f, 1.0f}), glm::vec3(2.0f, 0.0f, 0.0f), 1e-6f);  // ab: y = 0
+  EXPECT_VEC3_NEAR(on_abc({-2.0f, 1.0f, 5.0f}), glm::vec3(0.0f, 1.0f, 0.0f), 1e-6f);  // ca: x = 0
   // bc: x + y = 4; (3, 3) drops onto (2, 2) along (1, 1) / sqrt(2).
-  expect_vec_near(on_abc({3.0f, 3.0f, 2.0f}), {2.0f, 2.0f, 0.0f}, 1e-6f);
-  expect_vec_near(on_abc({4.0f, 1.0f, -1.0f}), {3.5f, 0.5f, 0.0f}, 1e-6f);
+  EXPECT_VEC3_NEAR(on_abc({3.0f, 3.0f, 2.0f}), glm::vec3(2.0f, 2.0f, 0.0f), 1e-6f);
+  EXPECT_VEC3_NEAR(on_abc({4.0f, 1.0f, -1.0f}), glm::vec3(3.5f, 0.5f, 0.0f), 1e-6f);
 }
 
 TEST(ClosestPointOnTriangle, NearestEachVertexIsThatVertex) {
@@ -197,15 +192,15 @@ TEST(ClosestPointOnTriangle, NearestEachVertexIsThatVertex) {
 }
 
 TEST(ClosestPointOnTriangle, PointsInThePlaneOutsideTheTriangle) {
-  expect_vec_near(on_abc({5.0f, 5.0f, 0.0f}), {2.0f, 2.0f, 0.0f}, 1e-6f);
-  expect_vec_near(on_abc({2.0f, -1.0f, 0.0f}), {2.0f, 0.0f, 0.0f}, 1e-6f);
+  EXPECT_VEC3_NEAR(on_abc({5.0f, 5.0f, 0.0f}), glm::vec3(2.0f, 2.0f, 0.0f), 1e-6f);
+  EXPECT_VEC3_NEAR(on_abc({2.0f, -1.0f, 0.0f}), glm::vec3(2.0f, 0.0f, 0.0f), 1e-6f);
   EXPECT_EQ(on_abc({-3.0f, -0.5f, 0.0f}), kA);
 }
 
 TEST(ClosestPointOnTriangle, PointsOnTheTriangleAreThemselves) {
   for (const glm::vec3 p : {glm::vec3(1.0f, 2.0f, 0.0f), glm::vec3(2.0f, 0.0f, 0.0f),
                             glm::vec3(2.0f, 2.0f, 0.0f), glm::vec3(0.0f, 3.0f, 0.0f), kA, kB, kC}) {
-    expect_vec_near(on_abc(p), p, 1e-6f);
+    EXPECT_VEC3_NEAR(on_abc(p), p, 1e-6f);
   }
 }
 
@@ -214,10 +209,10 @@ TEST(ClosestPointOnTriangle, TiltedTriangleMatchesHandWorkedFoot) {
   // the foot of every point on the line through it along (1, 1, 1).
   const glm::vec3 a(1.0f, 0.0f, 0.0f), b(0.0f, 1.0f, 0.0f), c(0.0f, 0.0f, 1.0f);
   const glm::vec3 third(1.0f / 3.0f);
-  expect_vec_near(closest_point_on_triangle(third + glm::vec3(2.0f), a, b, c), third, 1e-6f);
-  expect_vec_near(closest_point_on_triangle(third - glm::vec3(0.5f), a, b, c), third, 1e-6f);
+  EXPECT_VEC3_NEAR(closest_point_on_triangle(third + glm::vec3(2.0f), a, b, c), third, 1e-6f);
+  EXPECT_VEC3_NEAR(closest_point_on_triangle(third - glm::vec3(0.5f), a, b, c), third, 1e-6f);
   // Far out along the edge ab's outward normal in the plane, (1, 1, -2): its midpoint.
-  expect_vec_near(
+  EXPECT_VEC3_NEAR(
       closest_point_on_triangle(glm::vec3(0.5f, 0.5f, 0.0f) + glm::vec3(1, 1, -2), a, b, c),
       glm::vec3(0.5f, 0.5f, 0.0f), 1e-6f);
 }
@@ -228,10 +223,10 @@ TEST(ClosestPointOnTriangle, VeryThinTriangle) {
   // Within rounding of x (an ulp of 2.5 is 2.4e-7); across the sliver far finer than its height.
   EXPECT_EQ(closest_point_on_triangle({5.0f, 1.0f, 0.0f}, a, b, c), c);
   const glm::vec3 above = closest_point_on_triangle({2.5f, 2e-5f, 3.0f}, a, b, c);
-  expect_vec_near(above, {2.5f, 2e-5f, 0.0f}, 3e-7f);
+  EXPECT_VEC3_NEAR(above, glm::vec3(2.5f, 2e-5f, 0.0f), 3e-7f);
   EXPECT_NEAR(above.y, 2e-5f, 1e-11f);
   const glm::vec3 below = closest_point_on_triangle({2.5f, -1.0f, 0.5f}, a, b, c);
-  expect_vec_near(below, {2.5f, 0.0f, 0.0f}, 3e-7f);
+  EXPECT_VEC3_NEAR(below, glm::vec3(2.5f, 0.0f, 0.0f), 3e-7f);
   EXPECT_EQ(below.y, 0.0f);
   EXPECT_EQ(closest_point_on_triangle({-1.0f, 0.0f, 0.0f}, a, b, c), a);
   EXPECT_EQ(closest_point_on_triangle({11.0f, 3.0f, 0.0f}, a, b, c), b);
@@ -239,11 +234,11 @@ TEST(ClosestPointOnTriangle, VeryThinTriangle) {
 
 TEST(ClosestPointOnTriangle, DegenerateTrianglesAreTheirEdges) {
   // Collinear, c between a and b: the segment from (0,0,0) to (2,0,0).
-  expect_vec_near(closest_point_on_triangle({1.5f, 1.0f, 0.0f}, {0, 0, 0}, {2, 0, 0}, {1, 0, 0}),
-                  {1.5f, 0.0f, 0.0f}, 1e-6f);
+  EXPECT_VEC3_NEAR(closest_point_on_triangle({1.5f, 1.0f, 0.0f}, {0, 0, 0}, {2, 0, 0}, {1, 0, 0}),
+                   glm::vec3(1.5f, 0.0f, 0.0f), 1e-6f);
   // Two coincident vertices: the segment from (0,0,0) to (0,0,3).
-  expect_vec_near(closest_point_on_triangle({1.0f, 0.0f, 2.0f}, {0, 0, 0}, {0, 0, 0}, {0, 0, 3}),
-                  {0.0f, 0.0f, 2.0f}, 1e-6f);
+  EXPECT_VEC3_NEAR(closest_point_on_triangle({1.0f, 0.0f, 2.0f}, {0, 0, 0}, {0, 0, 0}, {0, 0, 3}),
+                   glm::vec3(0.0f, 0.0f, 2.0f), 1e-6f);
   // A point.
   EXPECT_EQ(closest_point_on_triangle({1.0f, 2.0f, 3.0f}, {1, 1, 1}, {1, 1, 1}, {1, 1, 1}),
             glm::vec3(1.0f));
@@ -361,9 +356,9 @@ TEST(BvhClosestPoint, UnitBoxOutsideAFace) {
   const Bvh bvh = Bvh::build(mesh);
   const auto got = bvh.closest_point({0.1f, 2.0f, -0.2f}, kInf);
   ASSERT_TRUE(got);
-  expect_vec_near(got->point, {0.1f, 0.5f, -0.2f}, 1e-6f);
+  EXPECT_VEC3_NEAR(got->point, glm::vec3(0.1f, 0.5f, -0.2f), 1e-6f);
   EXPECT_FLOAT_EQ(got->distance, 1.5f);
-  expect_vec_near(got->normal, {0.0f, 1.0f, 0.0f}, 1e-6f);
+  EXPECT_VEC3_NEAR(got->normal, glm::vec3(0.0f, 1.0f, 0.0f), 1e-6f);
   const std::vector<std::uint32_t> touching = triangles_touching(mesh, {0.1f, 0.5f, -0.2f});
   ASSERT_FALSE(touching.empty());
   EXPECT_EQ(got->triangle, touching.front());
@@ -375,14 +370,14 @@ TEST(BvhClosestPoint, UnitBoxBeyondAnEdgeIsTheDistanceToTheEdgeLine) {
   // Beyond the edge x = y = 0.5: the distance to that line, sqrt(1^2 + 1^2).
   const auto got = bvh.closest_point({1.5f, 1.5f, 0.1f}, kInf);
   ASSERT_TRUE(got);
-  expect_vec_near(got->point, {0.5f, 0.5f, 0.1f}, 1e-6f);
+  EXPECT_VEC3_NEAR(got->point, glm::vec3(0.5f, 0.5f, 0.1f), 1e-6f);
   EXPECT_NEAR(got->distance, std::sqrt(2.0f), 1e-6f);
   // Triangles of the +X and the +Y face share the point: the lowest index wins, and the normal is
   // that triangle's face normal.
   const std::vector<std::uint32_t> touching = triangles_touching(mesh, {0.5f, 0.5f, 0.1f});
   ASSERT_GE(touching.size(), 2u);
   EXPECT_EQ(got->triangle, touching.front());
-  expect_vec_near(got->normal, unit_normal(mesh, touching.front()), 1e-6f);
+  EXPECT_VEC3_NEAR(got->normal, unit_normal(mesh, touching.front()), 1e-6f);
   EXPECT_TRUE(got->normal == glm::vec3(1, 0, 0) || got->normal == glm::vec3(0, 1, 0));
 }
 
@@ -401,9 +396,9 @@ TEST(BvhClosestPoint, InsideTheBoxTheNormalStillFacesOut) {
   const glm::vec3 p(0.1f, 0.3f, 0.0f);
   const auto got = bvh.closest_point(p, kInf);
   ASSERT_TRUE(got);
-  expect_vec_near(got->point, {0.1f, 0.5f, 0.0f}, 1e-6f);
+  EXPECT_VEC3_NEAR(got->point, glm::vec3(0.1f, 0.5f, 0.0f), 1e-6f);
   EXPECT_NEAR(got->distance, 0.2f, 1e-6f);
-  expect_vec_near(got->normal, {0.0f, 1.0f, 0.0f}, 1e-6f);
+  EXPECT_VEC3_NEAR(got->normal, glm::vec3(0.0f, 1.0f, 0.0f), 1e-6f);
   EXPECT_LT(glm::dot(got->normal, p - got->point), 0.0f);  // not flipped towards p
 }
 
@@ -453,7 +448,7 @@ TEST(BvhClosestPoint, FarPointsAreFoundWithoutOverflow) {
   const auto got = bvh.closest_point({1000.5f, 0.0f, 0.0f}, kInf);
   ASSERT_TRUE(got);
   EXPECT_EQ(got->distance, 1000.0f);
-  expect_vec_near(got->normal, {1.0f, 0.0f, 0.0f}, 1e-6f);
+  EXPECT_VEC3_NEAR(got->normal, glm::vec3(1.0f, 0.0f, 0.0f), 1e-6f);
 }
 
 TEST(MeshColliderClosestPoint, PlainMeshForwardsToItsBvh) {
@@ -461,7 +456,7 @@ TEST(MeshColliderClosestPoint, PlainMeshForwardsToItsBvh) {
   const auto got = collider.closest_point({0.0f, -3.0f, 0.0f}, 10.0f);
   ASSERT_TRUE(got);
   EXPECT_EQ(got->distance, 2.5f);
-  expect_vec_near(got->normal, {0.0f, -1.0f, 0.0f}, 1e-6f);
+  EXPECT_VEC3_NEAR(got->normal, glm::vec3(0.0f, -1.0f, 0.0f), 1e-6f);
   EXPECT_FALSE(collider.closest_point({0.0f, -3.0f, 0.0f}, 2.0f));
 }
 
@@ -479,13 +474,13 @@ TEST(MeshColliderClosestPoint, FlatFieldWithAPropNumbersThePropAfterTheField) {
   ASSERT_TRUE(near_prop);
   EXPECT_GE(near_prop->triangle, field_triangles);
   EXPECT_NEAR(near_prop->distance, 0.1f, 1e-6f);
-  expect_vec_near(near_prop->normal, {0.0f, -1.0f, 0.0f}, 1e-6f);
+  EXPECT_VEC3_NEAR(near_prop->normal, glm::vec3(0.0f, -1.0f, 0.0f), 1e-6f);
   // Nearer the ground: a field triangle, normal up.
   const auto near_ground = collider.closest_point({2.0f, 0.3f, -3.0f}, kInf);
   ASSERT_TRUE(near_ground);
   EXPECT_LT(near_ground->triangle, field_triangles);
   EXPECT_NEAR(near_ground->distance, 0.3f, 1e-6f);
-  expect_vec_near(near_ground->normal, {0.0f, 1.0f, 0.0f}, 1e-6f);
+  EXPECT_VEC3_NEAR(near_ground->normal, glm::vec3(0.0f, 1.0f, 0.0f), 1e-6f);
 }
 
 }  // namespace

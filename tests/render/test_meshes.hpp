@@ -7,11 +7,12 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "skitter/core/math.hpp"
 #include "skitter/render/mesh_data.hpp"
 
 namespace skitter::render::testing {
 
-constexpr float kPi = 3.14159265358979f;
+using skitter::core::kPi;
 
 // A square of side `size` on the XZ plane centred at the origin, facing +Y, uv 0..uv_scale.
 inline MeshData make_quad(float size, float uv_scale = 1.0f) {

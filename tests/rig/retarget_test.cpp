@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/quaternion.hpp>
 
+#include "expect_math.hpp"
 #include "skitter/anim/spider.hpp"
 #include "skitter/assets/gltf_loader.hpp"
 #include "skitter/physics/mesh_collider.hpp"
@@ -25,11 +26,6 @@ const std::filesystem::path kRigsDir = SKITTER_RIGS_DIR;
 const std::filesystem::path kFox =
     std::filesystem::path(SKITTER_SHARED_DIR) / "testdata/models/Fox.glb";
 constexpr float kHalfPi = 1.57079632679f;
-
-void expect_near(const glm::vec3& a, const glm::vec3& b, float tol, const std::string& what) {
-  EXPECT_LE(glm::distance(a, b), tol) << what << ": (" << a.x << ", " << a.y << ", " << a.z
-                                      << ") vs (" << b.x << ", " << b.y << ", " << b.z << ")";
-}
 
 // body (root, at (0,1,0)) -> hip (1,0,0) -> knee (1,0,0 along the hip) -> foot 1 below the knee,
 // plus an unbound tail. The hip's bind rotation is a 90 degree twist about its bone (+X), so its
@@ -109,7 +105,7 @@ TEST(Retarget, TheBindPoseGivesTheBindLocals) {
     const assets::Trs& want = t.model.nodes[i].trs;
     const assets::Trs& got = r.pose().local[i];
     EXPECT_NEAR(std::abs(glm::dot(got.rotation, want.rotation)), 1.0f, 1e-6f) << i;
-    expect_near(got.translation, want.translation, 1e-6f, t.model.nodes[i].name);
+    EXPECT_VEC3_WITHIN(got.translation, want.translation, 1e-6f) << t.model.nodes[i].name;
   }
 }
 
@@ -121,13 +117,13 @@ TEST(Retarget, ABoneTurnedBy90DegreesKeepsItsTwist) {
   // Hand-worked: hip = rot(-Y, 90) * rot(X, 90): local X -> world +Z (the bone), local Y (bind
   // world +Z, the twist) -> world -X, local Z (bind world -Y) -> world -Y.
   const glm::quat hip = r.pose().local[1].rotation;
-  expect_near(hip * glm::vec3(1, 0, 0), {0, 0, 1}, 1e-6f, "hip x");
-  expect_near(hip * glm::vec3(0, 1, 0), {-1, 0, 0}, 1e-6f, "hip y");
-  expect_near(hip * glm::vec3(0, 0, 1), {0, -1, 0}, 1e-6f, "hip z");
+  EXPECT_VEC3_WITHIN(hip * glm::vec3(1, 0, 0), glm::vec3(0, 0, 1), 1e-6f) << "hip x";
+  EXPECT_VEC3_WITHIN(hip * glm::vec3(0, 1, 0), glm::vec3(-1, 0, 0), 1e-6f) << "hip y";
+  EXPECT_VEC3_WITHIN(hip * glm::vec3(0, 0, 1), glm::vec3(0, -1, 0), 1e-6f) << "hip z";
   // The knee's bone already points where the solver wants it under the turned hip: no turn.
   EXPECT_NEAR(std::abs(r.pose().local[2].rotation.w), 1.0f, 1e-6f);
-  expect_near(world_position(r, 2), {1, 1, 1}, 1e-6f, "knee");
-  expect_near(world_position(r, 3), {1, 0, 1}, 1e-6f, "foot");
+  EXPECT_VEC3_WITHIN(world_position(r, 2), glm::vec3(1, 1, 1), 1e-6f) << "knee";
+  EXPECT_VEC3_WITHIN(world_position(r, 3), glm::vec3(1, 0, 1), 1e-6f) << "foot";
   // The leaf (the foot) keeps its bind orientation relative to the (unturned) body: world
   // rotation twist, so its local rotation undoes the hip's turn.
   const glm::quat foot_world = hip * r.pose().local[2].rotation * r.pose().local[3].rotation;
@@ -148,7 +144,8 @@ TEST(Retarget, TheBodyJointFollowsTheSimulatedBody) {
   r.apply(pose);
   const glm::quat body = r.pose().local[0].rotation;
   EXPECT_NEAR(std::abs(glm::dot(body, pose.body_orientation)), 1.0f, 1e-6f);
-  expect_near(r.pose().local[0].translation, {5, 1.5f, 0}, 1e-6f, "body translation");
+  EXPECT_VEC3_WITHIN(r.pose().local[0].translation, glm::vec3(5, 1.5f, 0), 1e-6f)
+      << "body translation";
   // The leg only rode along: its locals are the bind ones.
   for (int i = 1; i <= 4; ++i) {
     EXPECT_NEAR(std::abs(glm::dot(r.pose().local[static_cast<std::size_t>(i)].rotation,
@@ -156,8 +153,8 @@ TEST(Retarget, TheBodyJointFollowsTheSimulatedBody) {
                 1.0f, 1e-6f)
         << i;
   }
-  expect_near(world_position(r, 3), {5, 0.5f, -2}, 1e-6f, "foot");
-  expect_near(world_position(r, 4), {5, 1.5f, 1}, 1e-6f, "tail");
+  EXPECT_VEC3_WITHIN(world_position(r, 3), glm::vec3(5, 0.5f, -2), 1e-6f) << "foot";
+  EXPECT_VEC3_WITHIN(world_position(r, 4), glm::vec3(5, 1.5f, 1), 1e-6f) << "tail";
 }
 
 struct WalkCase {

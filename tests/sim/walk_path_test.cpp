@@ -7,11 +7,12 @@
 #include <cmath>
 
 #include "skitter/cli/args.hpp"
+#include "skitter/core/math.hpp"
 
 namespace skitter::sim {
 namespace {
 
-constexpr float kPi = 3.14159265358979323846f;
+using skitter::core::kPi;
 
 TEST(WalkPath, LineRunsAlongXThenStops) {
   const WalkPath path(PathShape::kLine, 0.8f);
