@@ -493,6 +493,46 @@ TEST(SurfaceLocomotion, StopsAtTheBorderOfAnOpenFloor) {
   }
 }
 
+// A climber takes a target placed on its controller (a scripted path) as a ground walker does: a
+// target gliding along +x at walk speed, facing it, is followed at the lag of the two dynamics in
+// series for a ramp, (k1 - k3) v each: the followed point's (position dynamics) and the body
+// centre's (height dynamics), 0.24 m here. It used to stand still: only input steered a climber.
+TEST(SurfaceLocomotion, ClimberFollowsATargetPlacedOnItsController) {
+  physics::TriangleMesh mesh;
+  add_rect(mesh, {-4, 0, -4}, {16, 0, 0}, {0, 0, 8}, {0, 1, 0});
+  const physics::MeshCollider ground(mesh);
+  for (const int legs : {4, 6, 8}) {
+    Spider spider(climber(legs), ground, glm::vec3(0.0f), core::kPi / 2.0f);
+    const SpiderConfig& c = spider.config();
+    const float v = c.walk_speed;
+    const double lag = (c.position_dynamics.k1() - c.position_dynamics.k3() +
+                        c.height_dynamics.k1() - c.height_dynamics.k3()) *
+                       v;
+    float t = 0.0f;
+    double mean_behind = 0.0;
+    for (int i = 0; i < 8 * 50; ++i) {
+      t += 0.02f;
+      spider.controller().set_target(glm::vec3(v * t, 0.0f, 0.0f), core::kPi / 2.0f);
+      spider.step(0.02f);
+      if (i >= 6 * 50) {  // settled
+        const glm::vec3 p = spider.body().position();
+        // Never ahead of the free follow; behind it for a moment while a foot at full reach
+        // holds the body until it steps (up to 6 cm seen).
+        const double behind = (v * t - lag) - p.x;
+        EXPECT_GE(behind, -0.005) << legs << " legs at " << t << " s";
+        EXPECT_LE(behind, 0.08) << legs << " legs at " << t << " s";
+        mean_behind += behind / (2.0 * 50.0);
+        EXPECT_NEAR(p.z, 0.0f, 0.01f) << legs << " legs at " << t << " s";
+      }
+    }
+    EXPECT_LT(mean_behind, 0.02) << legs << " legs";
+    const glm::vec3 forward = spider.body().orientation() * glm::vec3(0, 0, 1);
+    EXPECT_LT(degrees_between(forward, {1, 0, 0}), 2.0f) << legs << " legs";
+    EXPECT_LT(degrees_between(spider.body().up(), {0, 1, 0}), 5.0f) << legs << " legs";
+    EXPECT_EQ(spider.climb().detachments, 0u) << legs;
+  }
+}
+
 // The same climbing walk twice gives the same state.
 TEST(SurfaceLocomotion, ClimbingWalkIsDeterministic) {
   const physics::MeshCollider ground = floor_and_wall();

@@ -4,7 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <regex>
 #include <string>
+
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 
 #include "climb_room.hpp"
 #include "sim_runner.hpp"
@@ -67,6 +71,61 @@ TEST_P(ClimbCourse, PillarSpiralUpAndDown) {
 INSTANTIATE_TEST_SUITE_P(Legs, ClimbCourse, ::testing::Values(4, 6, 8),
                          [](const ::testing::TestParamInfo<int>& info) {
                            return std::to_string(info.param) + "legs";
+                         });
+
+// --climbing on a ground course (a scripted path, steered by placing the target): the climber
+// follows it within the ground walker's bars (tests/sim/walk_command_test.cpp) and ends within
+// 0.3 m of where the ground walker does, behind it by the extra lag of its height dynamics
+// (0.11 m at walk speed). It used to stand at the start, with 0 leg steps.
+struct GroundCourse {
+  int legs;
+  const char* terrain;
+  const char* path;
+  int hz;
+};
+
+class ClimberOnGroundCourse : public ::testing::TestWithParam<GroundCourse> {};
+
+glm::vec2 final_body_xz(const std::string& json) {
+  std::smatch m;
+  const std::regex pattern("\"final_body\": \\[([^,]+), ([^,]+), ([^\\]]+)\\]");
+  if (!std::regex_search(json, m, pattern)) {
+    ADD_FAILURE() << "no final_body in " << json;
+    return glm::vec2(0.0f);
+  }
+  return glm::vec2(std::stof(m[1]), std::stof(m[3]));
+}
+
+TEST_P(ClimberOnGroundCourse, FollowsItLikeAGroundWalker) {
+  const GroundCourse c = GetParam();
+  const std::string args = "walk --legs " + std::to_string(c.legs) + " --terrain " + c.terrain +
+                           " --path " + c.path + " --seconds 15 --hz " + std::to_string(c.hz) +
+                           " --seed 4 --json";
+  const RunResult r = run_sim(args + " --climbing");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json_field(r.out, "climbing"), "true");
+  EXPECT_EQ(json_field(r.out, "nan"), "false");
+  EXPECT_GT(json_number(r.out, "leg_steps"), 50.0) << r.out;
+  EXPECT_LT(json_number(r.out, "max_planted_slide"), 1e-3) << r.out;
+  EXPECT_LE(json_number(r.out, "max_swing_fraction"), 0.5) << r.out;
+  EXPECT_EQ(json_number(r.out, "adjacent_swing_overlaps"), 0.0) << r.out;
+  EXPECT_LT(json_number(r.out, "foot_penetration_max"), 1e-3) << r.out;
+  EXPECT_LT(json_number(r.out, "path_error_max"), 0.15) << r.out;
+  EXPECT_EQ(json_number(r.out, "detachments"), 0.0) << r.out;
+  const RunResult ground = run_sim(args);
+  ASSERT_EQ(ground.exit_code, 0) << ground.err;
+  EXPECT_LT(glm::distance(final_body_xz(r.out), final_body_xz(ground.out)), 0.3f) << r.out;
+}
+
+INSTANTIATE_TEST_SUITE_P(TerrainsLegsRates, ClimberOnGroundCourse,
+                         ::testing::Values(GroundCourse{4, "flat", "square", 50},
+                                           GroundCourse{6, "hills", "circle", 30},
+                                           GroundCourse{8, "steps", "line", 144},
+                                           GroundCourse{6, "world", "square", 60}),
+                         [](const ::testing::TestParamInfo<GroundCourse>& info) {
+                           return std::to_string(info.param.legs) + "legs_" + info.param.terrain +
+                                  "_" + info.param.path + "_" + std::to_string(info.param.hz) +
+                                  "hz";
                          });
 
 // Without --climbing the spider walks as on the ground: it cannot get up the wall.

@@ -334,6 +334,8 @@ void stand(const CreatureDefinition& def, const physics::MeshCollider& ground,
     leg.arc = StepArc{leg.foot, leg.foot, c.step.height};
   }
   climb_reset(control.climb, c, body_start, yaw);
+  // A target placed before the teleport is not one to walk to after it.
+  control.climb.taken_target_revision = control.controller.target_revision();
   solve_pose(def, body, legs, pose);
 }
 
@@ -360,7 +362,8 @@ void control_system(core::Registry& registry, LocomotionContext& context, float 
       context.pool, [dt](std::size_t, core::Entity, CreatureRef& ref, CreatureControl& control,
                          SpiderBody& body, CreatureLegs&, CreaturePose&) {
         if (ref.definition->config.climbing) {
-          climb_control(control.climb, ref.definition->config, control.input, body, dt);
+          climb_control(control.climb, ref.definition->config, control.input, control.controller,
+                        body, dt);
           return;
         }
         control.controller.apply_input(control.input, dt);
@@ -570,6 +573,7 @@ void hash_creature(const core::Registry& registry, core::Entity creature, core::
     add3(climb.follow.value());
     add3(climb.follow.velocity());
     add3(climb.centre.value());
+    hash.add(static_cast<std::uint64_t>(climb.taken_target_revision));
     hash.add(static_cast<std::uint64_t>(climb.detachments));
   }
   for (int i = 0; i < pose.leg_count; ++i) {

@@ -60,12 +60,15 @@ void SpiderController::set_speeds(const SpiderConfig& config) {
 }
 
 void SpiderController::set_target(const glm::vec3& position, float yaw) {
-  if (core::is_finite(position)) target_position_ = position;
-  if (std::isfinite(yaw)) target_yaw_ = yaw;
+  const bool finite_position = core::is_finite(position), finite_yaw = std::isfinite(yaw);
+  if (finite_position) target_position_ = position;
+  if (finite_yaw) target_yaw_ = yaw;
+  if (finite_position || finite_yaw) ++target_revision_;
 }
 
 void SpiderController::reset(const glm::vec3& position, float yaw) {
-  set_target(position, yaw);
+  if (core::is_finite(position)) target_position_ = position;
+  if (std::isfinite(yaw)) target_yaw_ = yaw;
   planar_.reset(glm::vec2(target_position_.x, target_position_.z));
 }
 

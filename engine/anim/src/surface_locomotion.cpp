@@ -354,8 +354,13 @@ void climb_reset(ClimbState& state, const SpiderConfig& config, const glm::vec3&
 }
 
 void climb_control(ClimbState& state, const SpiderConfig& config, const SpiderInput& input,
-                   const SpiderBody& body, float dt) {
+                   const SpiderController& controller, const SpiderBody& body, float dt) {
   if (!std::isfinite(dt) || dt <= 0.0f) return;
+  if (controller.target_revision() != state.taken_target_revision) {
+    state.taken_target_revision = controller.target_revision();
+    state.target = controller.target_position();
+    state.forward = forward_from_yaw(controller.target_yaw());
+  }
   const glm::vec3 up = body.up();
   const glm::quat q = body.orientation();
   glm::vec3 forward = project_on_plane(state.forward, up);

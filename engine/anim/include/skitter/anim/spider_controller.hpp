@@ -5,6 +5,8 @@
 /// the lag, the overshoot and the settling come from. Yaw is steered the same way: input turns the
 /// target's heading, and the body's orientation follows it (see SpiderBody).
 
+#include <cstdint>
+
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
@@ -31,7 +33,8 @@ class SpiderController {
 
   /// Moves the target by the input over dt seconds (the game's WASD).
   void apply_input(const SpiderInput& input, float dt);
-  /// Places the target directly (scripted paths). Non-finite values are ignored.
+  /// Places the target directly (scripted paths). Non-finite values are ignored. A climbing
+  /// creature takes the placed target too (climb_control), as seen on the surface it is on.
   void set_target(const glm::vec3& position, float yaw);
   /// Teleports target and body; the dynamics restart at rest.
   void reset(const glm::vec3& position, float yaw);
@@ -47,6 +50,9 @@ class SpiderController {
   /// Unwrapped heading in radians about +Y (0 faces +Z); it does not wrap at 2*pi, so the
   /// orientation dynamics never see a jump.
   float target_yaw() const { return target_yaw_; }
+  /// How many times set_target has placed the target (reset does not count): a climber takes a
+  /// placed target when this changes.
+  std::uint32_t target_revision() const { return target_revision_; }
   /// The body's x and z as the dynamics carried them, and their velocity.
   glm::vec2 body_planar_position() const { return planar_.value(); }
   glm::vec2 body_planar_velocity() const { return planar_.velocity(); }
@@ -57,6 +63,7 @@ class SpiderController {
   float turn_speed_;
   glm::vec3 target_position_;
   float target_yaw_;
+  std::uint32_t target_revision_ = 0;
   Vec2Dynamics planar_;
 };
 

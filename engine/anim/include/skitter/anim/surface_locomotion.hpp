@@ -40,6 +40,7 @@
 #include "skitter/anim/second_order_dynamics.hpp"
 #include "skitter/anim/spider_body.hpp"
 #include "skitter/anim/spider_config.hpp"
+#include "skitter/anim/spider_controller.hpp"
 #include "skitter/physics/mesh_collider.hpp"
 
 namespace skitter::anim {
@@ -57,6 +58,8 @@ struct ClimbState {
   bool active = false;  ///< the creature climbs (set at spawn from SpiderConfig::climbing)
   std::uint32_t detachments = 0;  ///< steps counted as detached since spawn
   bool detached = false;          ///< the last step was one
+  /// SpiderController::target_revision when the climber last took a placed target.
+  std::uint32_t taken_target_revision = 0;
 };
 
 /// Which of the ordered casts found a foothold.
@@ -100,8 +103,11 @@ std::optional<Foothold> find_foothold(const physics::MeshCollider& ground,
 void climb_reset(ClimbState& state, const SpiderConfig& config, const glm::vec3& position,
                  float yaw);
 /// Moves the target by the input over dt in the body's surface plane; the followed point chases it.
+/// A target placed on the controller since the last step (SpiderController::set_target, a scripted
+/// path) is taken first, with its heading: as seen on the body's surface, level with the body
+/// over it and at most two step thresholds ahead, like one moved by input.
 void climb_control(ClimbState& state, const SpiderConfig& config, const SpiderInput& input,
-                   const SpiderBody& body, float dt);
+                   const SpiderController& controller, const SpiderBody& body, float dt);
 /// Body up, height and position from the support points of the legs and the probe along down.
 void climb_body(ClimbState& state, const SpiderConfig& config, const physics::MeshCollider& ground,
                 std::span<const LegFix> legs, SpiderBody& body, float dt);
