@@ -10,6 +10,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "expect_math.hpp"
 #include "skitter/anim/creature_file.hpp"
 #include "skitter/anim/spider.hpp"
 #include "skitter/core/math.hpp"
@@ -228,6 +229,31 @@ TEST(SurfaceLocomotion, NoFootholdThroughAThinWall) {
   ASSERT_TRUE(down.has_value());
   EXPECT_EQ(down->cast, FootholdCast::kDown);
   EXPECT_NEAR(down->point.z, body.z + leg.home_local.z, 1e-5f);
+}
+
+// When every cast misses, the leg takes the surface point nearest its home point, if that is in
+// reach, in the hip's sight and the home is in front of its face. Here the only surface is a plate
+// 0.2 m behind the home point, facing it, which no cast meets: the foothold is the foot of the
+// perpendicular from the home point. Turned to face away, it gives none.
+TEST(SurfaceLocomotion, NearestSurfaceIsTheLastResort) {
+  const SpiderConfig c = climber(4)->config;
+  const glm::vec3 body(0.0f, c.rest_height, 0.0f);
+  const glm::vec3 home = body + c.legs[0].home_local;
+  for (const float facing : {1.0f, -1.0f}) {
+    physics::TriangleMesh mesh;
+    add_rect(mesh, home + glm::vec3(-0.1f, -0.05f, -0.2f), {0.2f, 0, 0}, {0, 0.2f, 0},
+             {0, 0, facing});
+    const physics::MeshCollider ground(mesh);
+    const auto hold = find_foothold(ground, c, 0, body, glm::quat(1, 0, 0, 0));
+    if (facing < 0.0f) {
+      EXPECT_FALSE(hold.has_value()) << "the home point is behind the plate";
+      continue;
+    }
+    ASSERT_TRUE(hold.has_value());
+    EXPECT_EQ(hold->cast, FootholdCast::kNearest);
+    EXPECT_VEC3_NEAR(hold->point, home - glm::vec3(0, 0, 0.2f), 1e-5f);
+    EXPECT_VEC3_NEAR(hold->normal, glm::vec3(0, 0, 1), 1e-6f);
+  }
 }
 
 TEST(SurfaceLocomotion, NoFootholdFromInsideGeometry) {

@@ -50,6 +50,9 @@ constexpr float kBehindStep = 0.005f;
 // Two surfaces a swing goes between face each other when their normals are more than about 150
 // degrees apart (|n0 + n1|^2 = 2 + 2 cos 150 = 0.27) and the landing is in front of the take-off.
 constexpr float kFacingLiftSquared = 0.27f;
+// A foothold is in the hip's sight when the point this far (m) off its surface is: the segment to
+// the point itself ends on the surface.
+constexpr float kSightLift = 1e-3f;
 
 float axis(float v) {
   return std::isfinite(v) ? std::clamp(v, -1.0f, 1.0f) : 0.0f;
@@ -335,10 +338,21 @@ std::optional<Foothold> find_foothold(const physics::MeshCollider& ground,
   if (const auto side = front_hit(ground, make_ray(hip, outward, folded))) {
     const float preferred = 0.5f * (folded + reach);
     const float rise = std::sqrt(preferred * preferred - side->distance * side->distance);
-    return foothold_from(make_ray(hip, (outward * side->distance + up * rise) / preferred, reach),
-                         FootholdCast::kStem);
+    if (const auto hold =
+            foothold_from(make_ray(hip, (outward * side->distance + up * rise) / preferred, reach),
+                          FootholdCast::kStem)) {
+      return hold;
+    }
   }
-  return std::nullopt;
+  // Last of all, the surface point nearest the home point, in front of its face, within reach and
+  // in the hip's sight: a leg whose casts all miss (its foot held at full stretch on a pillar's
+  // face as the body steps off beside it) can still step, where it held the body for good.
+  const auto nearest = ground.closest_point(home, reach);
+  if (!nearest || glm::dot(home - nearest->point, nearest->normal) < 0.0f) return std::nullopt;
+  const Stretch stretch = leg_stretch(layout, hip, up, nearest->point);
+  if (stretch.fraction > st.overreach_fraction || stretch.from_hip < folded) return std::nullopt;
+  if (!in_sight(ground, hip, nearest->point + nearest->normal * kSightLift)) return std::nullopt;
+  return Foothold{nearest->point, nearest->normal, FootholdCast::kNearest};
 }
 
 void climb_reset(ClimbState& state, const SpiderConfig& config, const glm::vec3& position,

@@ -69,7 +69,8 @@ enum class FootholdCast : std::uint8_t {
   kForward,
   kOutwardDown,
   kInward,
-  kStem
+  kStem,
+  kNearest
 };
 
 struct Foothold {
@@ -90,7 +91,10 @@ struct Foothold {
 ///              ledge);
 ///   stem       when a surface lies beside the hip (outward, level) nearer than the leg folds, as
 ///              a corridor's wall does: from the hip, outward and tilted up so that it meets that
-///              surface halfway between folded and overreach_fraction of the chain.
+///              surface halfway between folded and overreach_fraction of the chain;
+///   nearest    last of all, no ray: the surface point nearest the home point, when the home point
+///              is in front of its face, it is in reach and the hip sees it (a foot held at full
+///              stretch on a pillar's face as the body steps off beside it, whose casts all miss).
 /// A ray whose first hit is a back face started inside geometry and finds nothing; a predicted or
 /// down cast whose start the hip cannot see (beyond a thin wall) finds nothing either.
 std::optional<Foothold> find_foothold(const physics::MeshCollider& ground,
