@@ -74,9 +74,10 @@ INSTANTIATE_TEST_SUITE_P(Legs, ClimbCourse, ::testing::Values(4, 6, 8),
                          });
 
 // --climbing on a ground course (a scripted path, steered by placing the target): the climber
-// follows it within the ground walker's bars (tests/sim/walk_command_test.cpp) and ends within
-// 0.3 m of where the ground walker does, behind it by the extra lag of its height dynamics
-// (0.11 m at walk speed). It used to stand at the start, with 0 leg steps.
+// follows it within the ground walker's bars (tests/sim/walk_command_test.cpp) but the height's,
+// which a climber measures from the fitted plane of its feet, and ends within 0.3 m of where the
+// ground walker does, behind it by the extra lag of its height dynamics (0.11 m at walk speed).
+// It used to stand at the start, with 0 leg steps.
 struct GroundCourse {
   int legs;
   const char* terrain;
