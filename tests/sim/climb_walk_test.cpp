@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
-#include <regex>
 #include <string>
 
 #include <glm/geometric.hpp>
@@ -88,13 +87,12 @@ struct GroundCourse {
 class ClimberOnGroundCourse : public ::testing::TestWithParam<GroundCourse> {};
 
 glm::vec2 final_body_xz(const std::string& json) {
-  std::smatch m;
-  const std::regex pattern("\"final_body\": \\[([^,]+), ([^,]+), ([^\\]]+)\\]");
-  if (!std::regex_search(json, m, pattern)) {
+  const auto body = skitter::sim::testing::json_vec3(json, "final_body");
+  if (!body) {
     ADD_FAILURE() << "no final_body in " << json;
     return glm::vec2(0.0f);
   }
-  return glm::vec2(std::stof(m[1]), std::stof(m[3]));
+  return glm::vec2(static_cast<float>((*body)[0]), static_cast<float>((*body)[2]));
 }
 
 TEST_P(ClimberOnGroundCourse, FollowsItLikeAGroundWalker) {

@@ -2,6 +2,8 @@
 // Runs the built skitter-sim binary as a user would, capturing stdout, stderr and the exit code,
 // and reads fields of its JSON report.
 
+#include <array>
+#include <optional>
 #include <regex>
 #include <string>
 
@@ -22,6 +24,15 @@ inline std::string json_field(const std::string& json, const std::string& key) {
   std::smatch m;
   if (!std::regex_search(json, m, pattern)) return "";
   return m[1].str();
+}
+
+// The three numbers of "key": [x, y, z] in the report (final_body), or nullopt when absent.
+inline std::optional<std::array<double, 3>> json_vec3(const std::string& json,
+                                                      const std::string& key) {
+  const std::regex pattern("\"" + key + "\": \\[([^,\\]]+), ([^,\\]]+), ([^,\\]]+)\\]");
+  std::smatch m;
+  if (!std::regex_search(json, m, pattern)) return std::nullopt;
+  return std::array<double, 3>{std::stod(m[1]), std::stod(m[2]), std::stod(m[3])};
 }
 
 }  // namespace skitter::sim::testing

@@ -15,6 +15,7 @@
 namespace {
 
 using skitter::sim::testing::json_field;
+using skitter::sim::testing::json_vec3;
 using skitter::sim::testing::run_sim;
 using skitter::sim::testing::RunResult;
 using skitter::sim::testing::temp_path;
@@ -47,12 +48,11 @@ TEST(WalkCommand, StraightLineBodyTrailsTheTargetByTheRampLag) {
   const RunResult r =
       run_sim("walk --legs 4 --terrain flat --path line --seconds 10 --hz 60 --seed 1 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  std::smatch m;
-  ASSERT_TRUE(
-      std::regex_search(r.out, m, std::regex("\"final_body\": \\[([^,]+), ([^,]+), ([^\\]]+)\\]")));
-  EXPECT_NEAR(std::stod(m[1]), -4.0 - 0.8 / (2 * 3.14159265358979), 2e-3);
-  EXPECT_NEAR(std::stod(m[2]), 0.26, 1e-5);  // rest height over the plane y = 0
-  EXPECT_NEAR(std::stod(m[3]), 0.0, 1e-5);
+  const auto body = json_vec3(r.out, "final_body");
+  ASSERT_TRUE(body.has_value()) << r.out;
+  EXPECT_NEAR((*body)[0], -4.0 - 0.8 / (2 * 3.14159265358979), 2e-3);
+  EXPECT_NEAR((*body)[1], 0.26, 1e-5);  // rest height over the plane y = 0
+  EXPECT_NEAR((*body)[2], 0.0, 1e-5);
   EXPECT_LT(json_number(r.out, "path_error_max"), 1e-4);
 }
 

@@ -318,11 +318,13 @@ std::optional<Foothold> find_foothold(const physics::MeshCollider& ground,
                     FootholdCast::kInward};
   // The first front-face hit the leg can reach, not folded nearer the hip than it can bend.
   const float folded = kMinReachFraction * layout.reach();
+  const auto reaches = [&](const glm::vec3& point) {
+    const Stretch stretch = leg_stretch(layout, hip, up, point);
+    return stretch.fraction <= st.overreach_fraction && stretch.from_hip >= folded;
+  };
   const auto foothold_from = [&](const Ray& ray, FootholdCast kind) -> std::optional<Foothold> {
     const auto hit = front_hit(ground, ray);
-    if (!hit) return std::nullopt;
-    const Stretch stretch = leg_stretch(layout, hip, up, hit->point);
-    if (stretch.fraction > st.overreach_fraction || stretch.from_hip < folded) return std::nullopt;
+    if (!hit || !reaches(hit->point)) return std::nullopt;
     // A cast down from above a home point beyond a thin wall the body stands at finds ground the
     // leg could only reach through the wall: the hip must see where such a cast began.
     const bool from_above = kind == FootholdCast::kPredicted || kind == FootholdCast::kDown;
@@ -349,8 +351,7 @@ std::optional<Foothold> find_foothold(const physics::MeshCollider& ground,
   // face as the body steps off beside it) can still step, where it held the body for good.
   const auto nearest = ground.closest_point(home, reach);
   if (!nearest || glm::dot(home - nearest->point, nearest->normal) < 0.0f) return std::nullopt;
-  const Stretch stretch = leg_stretch(layout, hip, up, nearest->point);
-  if (stretch.fraction > st.overreach_fraction || stretch.from_hip < folded) return std::nullopt;
+  if (!reaches(nearest->point)) return std::nullopt;
   if (!in_sight(ground, hip, nearest->point + nearest->normal * kSightLift)) return std::nullopt;
   return Foothold{nearest->point, nearest->normal, FootholdCast::kNearest};
 }
