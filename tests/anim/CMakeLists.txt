@@ -19,6 +19,7 @@ skitter_add_test(skitter_anim_tests
     spider_pose_blend_test.cpp
     spider_rig_test.cpp
     spider_test.cpp
+    surface_locomotion_clutter_test.cpp
     surface_locomotion_test.cpp
     step_arc_test.cpp
     two_bone_ik_test.cpp

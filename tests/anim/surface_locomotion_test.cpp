@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include "expect_math.hpp"
 #include "skitter/anim/creature_file.hpp"
@@ -264,6 +265,45 @@ TEST(SurfaceLocomotion, NoFootholdFromInsideGeometry) {
       find_foothold(ground, c, 0, glm::vec3(0.0f, 1.0f, 4.0f), glm::quat(1, 0, 0, 0)).has_value());
 }
 
+// No foothold on the floor under a box that stands on it (a crate with no bottom face, as level
+// props are made): x in [-2, 2], y in [0, 1], z in [0, 2]. The body 0.4 m up at z = -0.2, pitched
+// 20 degrees nose up towards the crate: up u = (0, cos 20, -sin 20), forward f = (0, sin 20,
+// cos 20). The front-left home point 0.354 (x + f) - 0.26 u = (0.354, 0.277, 0.222) is inside the
+// crate, the hip (0.156, 0.453, -0.053) outside it. The inward cast starts 0.26 m below the home
+// point, at (0.354, 0.0325, 0.311), and runs along -(x + f) / sqrt 2 = (-0.707, -0.242, -0.664):
+// it meets the floor's front face after 0.0325 / 0.242 = 0.134 m, at (0.259, 0, 0.221), 0.22 m
+// under the crate, in reach (0.54 m from the hip). No foot can be there.
+TEST(SurfaceLocomotion, NoFootholdUnderABoxStandingOnTheFloor) {
+  physics::TriangleMesh mesh;
+  add_rect(mesh, {-4, 0, -4}, {8, 0, 0}, {0, 0, 8}, {0, 1, 0});  // floor, under the crate too
+  add_rect(mesh, {-2, 1, 0}, {4, 0, 0}, {0, 0, 2}, {0, 1, 0});   // crate: top
+  add_rect(mesh, {-2, 0, 0}, {4, 0, 0}, {0, 1, 0}, {0, 0, -1});  // the side facing the body
+  add_rect(mesh, {-2, 0, 2}, {4, 0, 0}, {0, 1, 0}, {0, 0, 1});
+  add_rect(mesh, {-2, 0, 0}, {0, 0, 2}, {0, 1, 0}, {-1, 0, 0});
+  add_rect(mesh, {2, 0, 0}, {0, 0, 2}, {0, 1, 0}, {1, 0, 0});
+  const physics::MeshCollider ground(mesh);
+  const SpiderConfig c = climber(4)->config;
+  const glm::vec3 body(0.0f, 0.4f, -0.2f);
+  const glm::quat pitched = glm::angleAxis(-20.0f * core::kPi / 180.0f, glm::vec3(1, 0, 0));
+  const glm::vec3 up = pitched * glm::vec3(0, 1, 0);
+  const glm::vec3 home = body + pitched * c.legs[0].home_local;
+  EXPECT_VEC3_NEAR(home, glm::vec3(0.354f, 0.277f, 0.222f), 1e-3f);
+  EXPECT_LT((body + pitched * c.legs[0].hip_local).z, 0.0f) << "the hip is outside the crate";
+  // The inward cast by itself, by hand: it meets the floor under the crate.
+  const glm::vec3 outward = glm::normalize(glm::vec3(1, 0, 0) + pitched * glm::vec3(0, 0, 1));
+  const auto under = ground.closest_hit(physics::Ray{home - up * c.rest_height, -outward, 0.5f});
+  ASSERT_TRUE(under.has_value());
+  EXPECT_VEC3_NEAR(under->point, glm::vec3(0.259f, 0.0f, 0.221f), 1e-3f);
+  EXPECT_NEAR(under->normal.y, 1.0f, 1e-6f);
+  // The foothold search does not take it, nor any other point under the crate.
+  const auto hold = find_foothold(ground, c, 0, body, pitched);
+  if (hold) {
+    EXPECT_FALSE(hold->point.y < 0.999f && hold->point.z > 1e-3f && hold->point.z < 1.999f)
+        << "a foothold under the crate at " << hold->point.x << ", " << hold->point.y << ", "
+        << hold->point.z;
+  }
+}
+
 // Concave: floor to wall. Afterwards the body's up is the wall's normal (0, 0, -1), the body
 // centre rest_height in front of the wall (z = 3 - 0.26 = 2.74), and every planted foot on the
 // wall's plane z = 3.
@@ -307,12 +347,22 @@ TEST(SurfaceLocomotion, ConvexLedgeEdge) {
 }
 
 // A box's corner: up the 0.8 m side of a box and over its top edge. Afterwards the body stands
-// on the top: up (0, 1, 0), centre at y = 0.8 + 0.26 = 1.06, every planted foot at y = 0.8.
+// on the top: up (0, 1, 0), centre at y = 0.8 + 0.26 = 1.06, every planted foot at y = 0.8. On
+// the way its ball (radius 0.22 m, under 0.9 rest heights) never cuts into the box's edge: the
+// centre stays 0.22 m from every surface.
 TEST(SurfaceLocomotion, UpABoxAndOverItsCorner) {
   const physics::MeshCollider ground = floor_and_box();
   for (const int legs : {4, 6, 8}) {
     Spider spider(climber(legs), ground, glm::vec3(0.0f));
-    walk_forward(spider, 6.0f);
+    ASSERT_FLOAT_EQ(spider.config().body_radius, 0.22f);
+    float nearest = 1.0f;
+    for (int tenth = 0; tenth < 70; ++tenth) {
+      walk_forward(spider, 0.1f);
+      if (const auto surface = ground.closest_point(spider.body().position(), 1.0f)) {
+        nearest = std::min(nearest, surface->distance);
+      }
+    }
+    EXPECT_GT(nearest, 0.22f - 1e-4f) << legs;
     const SpiderBody& body = spider.body();
     EXPECT_LT(degrees_between(body.up(), {0, 1, 0}), 5.0f) << legs;
     EXPECT_NEAR(body.position().y, 0.8f + spider.config().rest_height, 0.03f) << legs;
@@ -450,6 +500,57 @@ TEST(SurfaceLocomotion, SwingBetweenFacingSurfacesStaysBetweenThem) {
   EXPECT_GE(lowest, 0.0f) << "above the floor";
   EXPECT_LE(highest, 0.9f) << "under the ceiling";
   EXPECT_TRUE(towards_body);
+}
+
+// A swinging foot does not pass through a surface: swung from the floor up onto a wall under a
+// slab that overhangs both (underside 0.5 m, top 0.6 m), its 90-degree turn lifts the arc along
+// (0, 1, -1) / sqrt 2 by 0.1 + |chord . lift| / 2 + |chord| / 2 = 0.70 m, which would carry it
+// through the underside to 0.65 m and into the slab. It stops just under the underside instead,
+// at most kSightLift (1 mm) off it, and it is never inside the slab.
+TEST(SurfaceLocomotion, SwingDoesNotPassThroughASlab) {
+  constexpr float kUnderside = 0.5f, kTop = 0.6f;
+  physics::TriangleMesh mesh;
+  add_rect(mesh, {-3, 0, -3}, {6, 0, 0}, {0, 0, 3.5f}, {0, 1, 0});           // floor
+  add_rect(mesh, {-3, 0, 0.5f}, {6, 0, 0}, {0, kUnderside, 0}, {0, 0, -1});  // wall
+  add_rect(mesh, {-3, kUnderside, -3}, {6, 0, 0}, {0, 0, 6}, {0, -1, 0});    // slab underside
+  add_rect(mesh, {-3, kTop, -3}, {6, 0, 0}, {0, 0, 6}, {0, 1, 0});           // slab top
+  const physics::MeshCollider ground(mesh);
+  const CreatureHandle creature = climber(4);
+  const SpiderConfig& c = creature->config;
+  const SpiderBody body(c, glm::vec3(0.0f, c.rest_height, 0.0f), glm::quat(1, 0, 0, 0));
+  ClimbState state;
+  climb_reset(state, c, body.position(), 0.0f);
+  std::array<LegFix, kMaxLegs> legs{};
+  for (int i = 0; i < c.leg_count; ++i) {
+    LegFix& leg = legs[static_cast<std::size_t>(i)];
+    leg.foot = leg.planted_at = body.to_world(c.legs[static_cast<std::size_t>(i)].home_local);
+  }
+  LegFix& swinging = legs[0];
+  const glm::vec3 start(swinging.planted_at.x, 0.0f, -0.3f);
+  const glm::vec3 end(start.x, 0.3f, 0.5f);
+  swinging.phase = LegPhase::kSwinging;
+  swinging.foot = swinging.arc.start = start;
+  swinging.arc.end = end;
+  swinging.arc.lift_height = c.step.height;
+  swinging.target_normal = glm::vec3(0, 0, -1);
+  swinging.swing_duration = 0.3f;
+  const glm::vec3 chord = end - start;
+  const float bump =
+      0.1f + 0.5f * std::abs(chord.y - chord.z) / std::sqrt(2.0f) + 0.5f * glm::length(chord);
+  ASSERT_NEAR(bump, 0.70f, 0.01f);
+  ASSERT_GT(start.y + 0.5f * chord.y + bump / std::sqrt(2.0f), kUnderside + 0.1f);
+  GaitState gait;
+  float highest = -1e9f;
+  int swung = 0;
+  for (int i = 0; i < 15 && swinging.airborne(); ++i) {
+    climb_legs(state, *creature, ground, body, legs, gait, 0.02f);
+    if (!swinging.airborne()) break;
+    highest = std::max(highest, swinging.foot.y);
+    ++swung;
+  }
+  EXPECT_GT(swung, 10);
+  EXPECT_LT(highest, kUnderside);
+  EXPECT_GT(highest, kUnderside - 2e-3f) << "it rides the underside";
 }
 
 // Over a thin wall: up its near face, over its 0.1 m top (two convex edges, 180 degrees in all)

@@ -25,6 +25,9 @@ using physics::RayHit;
 constexpr float kProbeWeight = 0.5f;
 // The body centre keeps this far (in body radii) from any surface it moves towards.
 constexpr float kBodyMargin = 1.2f;
+// The body's ball is at most this share of the rest height, so that it never lifts the body off
+// the surface it stands on.
+constexpr float kClearanceOfRest = 0.9f;
 // A leg cannot fold its foot closer to the hip than this share of its reach.
 constexpr float kMinReachFraction = 0.35f;
 // Planted feet keep within this share of the leg's reach (the IK's full stretch is not exact).
@@ -53,6 +56,8 @@ constexpr float kFacingLiftSquared = 0.27f;
 // A foothold is in the hip's sight when the point this far (m) off its surface is: the segment to
 // the point itself ends on the surface.
 constexpr float kSightLift = 1e-3f;
+// How far (m) along a foothold's normal a solid covering it is looked for.
+constexpr float kCoverReach = 10.0f;
 
 float axis(float v) {
   return std::isfinite(v) ? std::clamp(v, -1.0f, 1.0f) : 0.0f;
@@ -243,6 +248,29 @@ glm::vec3 own_surface_normal_sum(const SpiderConfig& config, std::span<const Leg
   return sum;
 }
 
+// p moved out to `clearance` from the surfaces it is in front of (two passes, for a crease).
+glm::vec3 keep_clear_of_surfaces(const physics::MeshCollider& ground, glm::vec3 p,
+                                 float clearance) {
+  for (int pass = 0; pass < 2; ++pass) {
+    const auto nearest = ground.closest_point(p, clearance);
+    if (!nearest || nearest->distance <= kEdgeMinDistance || nearest->distance >= clearance) break;
+    const glm::vec3 offset = p - nearest->point;
+    if (glm::dot(offset, nearest->normal) <= 0.0f) break;  // behind the face: not ours to move
+    p = nearest->point + offset * (clearance / nearest->distance);
+  }
+  return p;
+}
+
+// Whether a surface point is covered by a solid standing on it (the floor under a box that has no
+// bottom face, which a cast starting inside the box finds): along its normal the first surface
+// met is a solid's inside, and the hip does not see the point. (At the foot of a wall the first
+// test alone can graze the wall; the hip sees such a point.)
+bool under_a_solid(const physics::MeshCollider& ground, const RayHit& hit, const glm::vec3& hip) {
+  const glm::vec3 off = hit.point + hit.normal * kSightLift;
+  const auto cover = ground.closest_hit(make_ray(off, hit.normal, kCoverReach));
+  return cover && glm::dot(cover->normal, hit.normal) > 0.0f && !in_sight(ground, hip, off);
+}
+
 // Whether the nearest surface point (of a body past an edge) is on the edge of a solid rather than
 // the border of an open sheet: from just behind the point, a ray across the border in the nearest
 // face's plane meets the inside of the solid's other face there. Beyond a sheet's border it meets
@@ -324,7 +352,7 @@ std::optional<Foothold> find_foothold(const physics::MeshCollider& ground,
   };
   const auto foothold_from = [&](const Ray& ray, FootholdCast kind) -> std::optional<Foothold> {
     const auto hit = front_hit(ground, ray);
-    if (!hit || !reaches(hit->point)) return std::nullopt;
+    if (!hit || !reaches(hit->point) || under_a_solid(ground, *hit, hip)) return std::nullopt;
     // A cast down from above a home point beyond a thin wall the body stands at finds ground the
     // leg could only reach through the wall: the hip must see where such a cast began.
     const bool from_above = kind == FootholdCast::kPredicted || kind == FootholdCast::kDown;
@@ -474,6 +502,15 @@ void climb_body(ClimbState& state, const SpiderConfig& config, const physics::Me
   const glm::vec3 aim_position = on_plane + n * (height + rest);
   glm::vec3 p = state.centre.update(dt, aim_position);
 
+  // The body is a ball: it keeps its radius from every surface, which a centre that only stops
+  // short of surfaces along its way does not (it cut a box's edge by 6 cm and slid into a wall
+  // it passed flush).
+  const glm::vec3 clear =
+      keep_clear_of_surfaces(ground, p, std::min(config.body_radius, kClearanceOfRest * rest));
+  if (clear != p) {
+    p = clear;
+    state.centre.reset(p);
+  }
   // Never through geometry: the centre stops short of any surface on its way.
   const glm::vec3 move = p - p0;
   const float distance = glm::length(move);
@@ -598,10 +635,19 @@ void climb_legs(ClimbState& state, const CreatureDefinition& definition,
       continue;
     }
     const glm::vec3 lift = swing_lift(leg, position);
+    const glm::vec3 from = leg.foot;
     leg.foot = climb_arc_position(leg, lift, leg.swing_time / leg.swing_duration);
     if (const auto hit =
             front_hit(ground, make_ray(leg.foot + lift * st.cast_up, -lift, st.cast_up))) {
       leg.foot = hit->point;
+    }
+    // Nor through it: a foot whose way since the last step enters a surface (a chord through a
+    // box's corner, the arc under a slab) stops just off it until the arc comes out.
+    const glm::vec3 way = leg.foot - from;
+    if (const float length = glm::length(way); length > 0.0f) {
+      if (const auto hit = front_hit(ground, make_ray(from, way / length, length))) {
+        leg.foot = hit->point + hit->normal * kSightLift;
+      }
     }
   }
 }
