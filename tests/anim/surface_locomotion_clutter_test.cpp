@@ -15,12 +15,15 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "rect_mesh.hpp"
 #include "skitter/anim/creature_file.hpp"
 #include "skitter/anim/spider.hpp"
 #include "skitter/physics/mesh_collider.hpp"
 
 namespace skitter::anim {
 namespace {
+
+using skitter::testing::add_rect;
 
 struct Box {
   glm::vec3 lo{0.0f}, hi{0.0f};
@@ -41,17 +44,6 @@ class Random {
  private:
   std::uint64_t state_;
 };
-
-void add_rect(physics::TriangleMesh& mesh, const glm::vec3& corner, const glm::vec3& u,
-              const glm::vec3& v, const glm::vec3& normal) {
-  const auto base = static_cast<std::uint32_t>(mesh.positions.size());
-  mesh.positions.insert(mesh.positions.end(), {corner, corner + u, corner + u + v, corner + v});
-  const bool ccw = glm::dot(glm::cross(u, v), normal) > 0.0f;
-  for (const std::uint32_t i : ccw ? std::array<std::uint32_t, 6>{0, 1, 2, 0, 2, 3}
-                                   : std::array<std::uint32_t, 6>{0, 2, 1, 0, 3, 2}) {
-    mesh.indices.push_back(base + i);
-  }
-}
 
 void add_box(physics::TriangleMesh& mesh, const Box& b) {
   const glm::vec3 d = b.hi - b.lo;

@@ -12,6 +12,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "expect_math.hpp"
+#include "rect_mesh.hpp"
 #include "skitter/anim/creature_file.hpp"
 #include "skitter/anim/spider.hpp"
 #include "skitter/core/math.hpp"
@@ -20,22 +21,22 @@
 namespace skitter::anim {
 namespace {
 
-// A rectangle corner + u + v facing `normal`.
-void add_rect(physics::TriangleMesh& mesh, const glm::vec3& corner, const glm::vec3& u,
-              const glm::vec3& v, const glm::vec3& normal) {
-  const auto base = static_cast<std::uint32_t>(mesh.positions.size());
-  mesh.positions.insert(mesh.positions.end(), {corner, corner + u, corner + u + v, corner + v});
-  const bool ccw = glm::dot(glm::cross(u, v), normal) > 0.0f;
-  for (const std::uint32_t i : ccw ? std::array<std::uint32_t, 6>{0, 1, 2, 0, 2, 3}
-                                   : std::array<std::uint32_t, 6>{0, 2, 1, 0, 3, 2}) {
-    mesh.indices.push_back(base + i);
-  }
-}
+using skitter::testing::add_rect;
 
 CreatureHandle climber(int legs) {
   SpiderConfig c = default_spider_config(legs);
   c.climbing = true;
   return make_creature(c, "climber");
+}
+
+// Every leg planted at its home point under the body.
+std::array<LegFix, kMaxLegs> planted_at_home(const SpiderConfig& c, const SpiderBody& body) {
+  std::array<LegFix, kMaxLegs> legs{};
+  for (int i = 0; i < c.leg_count; ++i) {
+    LegFix& leg = legs[static_cast<std::size_t>(i)];
+    leg.foot = leg.planted_at = body.to_world(c.legs[static_cast<std::size_t>(i)].home_local);
+  }
+  return legs;
 }
 
 // Walks forward (in the body's surface frame) for `seconds` at 50 Hz.
@@ -468,12 +469,8 @@ TEST(SurfaceLocomotion, SwingBetweenFacingSurfacesStaysBetweenThem) {
   const SpiderBody body(c, glm::vec3(0.0f, 0.9f - c.rest_height, 0.0f), hanging);
   ClimbState state;
   climb_reset(state, c, body.position(), 0.0f);
-  std::array<LegFix, kMaxLegs> legs{};
-  for (int i = 0; i < c.leg_count; ++i) {
-    LegFix& leg = legs[static_cast<std::size_t>(i)];
-    leg.foot = leg.planted_at = body.to_world(c.legs[static_cast<std::size_t>(i)].home_local);
-    leg.planted_normal = leg.target_normal = glm::vec3(0, -1, 0);
-  }
+  std::array<LegFix, kMaxLegs> legs = planted_at_home(c, body);
+  for (LegFix& leg : legs) leg.planted_normal = leg.target_normal = glm::vec3(0, -1, 0);
   LegFix& swinging = legs[0];
   const glm::vec3 start = glm::vec3(swinging.planted_at.x, 0.0f, swinging.planted_at.z + 0.2f);
   swinging.phase = LegPhase::kSwinging;
@@ -520,11 +517,7 @@ TEST(SurfaceLocomotion, SwingDoesNotPassThroughASlab) {
   const SpiderBody body(c, glm::vec3(0.0f, c.rest_height, 0.0f), glm::quat(1, 0, 0, 0));
   ClimbState state;
   climb_reset(state, c, body.position(), 0.0f);
-  std::array<LegFix, kMaxLegs> legs{};
-  for (int i = 0; i < c.leg_count; ++i) {
-    LegFix& leg = legs[static_cast<std::size_t>(i)];
-    leg.foot = leg.planted_at = body.to_world(c.legs[static_cast<std::size_t>(i)].home_local);
-  }
+  std::array<LegFix, kMaxLegs> legs = planted_at_home(c, body);
   LegFix& swinging = legs[0];
   const glm::vec3 start(swinging.planted_at.x, 0.0f, -0.3f);
   const glm::vec3 end(start.x, 0.3f, 0.5f);
