@@ -502,8 +502,8 @@ TEST(SurfaceLocomotion, SwingBetweenFacingSurfacesStaysBetweenThem) {
 // A swinging foot does not pass through a surface: swung from the floor up onto a wall under a
 // slab that overhangs both (underside 0.5 m, top 0.6 m), its 90-degree turn lifts the arc along
 // (0, 1, -1) / sqrt 2 by 0.1 + |chord . lift| / 2 + |chord| / 2 = 0.70 m, which would carry it
-// through the underside to 0.65 m and into the slab. It stops just under the underside instead,
-// at most kSightLift (1 mm) off it, and it is never inside the slab.
+// through the underside to 0.65 m and into the slab (0.67 m before this rule). It stops 1 mm
+// (kSightLift) under the underside instead and rides it, never inside the slab.
 TEST(SurfaceLocomotion, SwingDoesNotPassThroughASlab) {
   constexpr float kUnderside = 0.5f, kTop = 0.6f;
   physics::TriangleMesh mesh;
