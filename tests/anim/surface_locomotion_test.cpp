@@ -546,6 +546,34 @@ TEST(SurfaceLocomotion, SwingDoesNotPassThroughASlab) {
   EXPECT_GT(highest, kUnderside - 2e-3f) << "it rides the underside";
 }
 
+// A leg folded against its hip with nowhere to step lifts anyway, where it used to hold the body
+// for good (its fold limit stops every move of the body that would fold it further). Here the
+// only surface is a 7 cm square (x, z in [0.12, 0.19], y = 0) under the front-left hip (0.156,
+// 0.26, 0.156) of a level body at (0, 0.26, 0); the foot is planted on it at (0.17, 0, 0.17),
+// 0.2604 m from the hip, under the 0.45 x 0.76 = 0.342 m at which a leg counts as folded. No cast
+// meets the square in reach and unfolded: the nearest point to the home point (0.354, 0, 0.354) is
+// its corner (0.19, 0, 0.19), 0.2644 m from the hip, nearer than the leg folds (0.35 x 0.76 =
+// 0.266 m). The leg lifts, to land back on the spot if nothing better is found by then.
+TEST(SurfaceLocomotion, FoldedLegWithNowhereToStepLiftsAnyway) {
+  physics::TriangleMesh mesh;
+  add_rect(mesh, {0.12f, 0, 0.12f}, {0.07f, 0, 0}, {0, 0, 0.07f}, {0, 1, 0});
+  const physics::MeshCollider ground(mesh);
+  const CreatureHandle creature = climber(4);
+  const SpiderConfig& c = creature->config;
+  const SpiderBody body(c, glm::vec3(0.0f, c.rest_height, 0.0f), glm::quat(1, 0, 0, 0));
+  ASSERT_FALSE(find_foothold(ground, c, 0, body.position(), body.orientation()).has_value());
+  ClimbState state;
+  climb_reset(state, c, body.position(), 0.0f);
+  std::array<LegFix, kMaxLegs> legs = planted_at_home(c, body);
+  const glm::vec3 spot(0.17f, 0.0f, 0.17f);
+  legs[0].foot = legs[0].planted_at = spot;
+  EXPECT_NEAR(glm::length(spot - body.to_world(c.legs[0].hip_local)), 0.2604f, 1e-3f);
+  GaitState gait;
+  climb_legs(state, *creature, ground, body, legs, gait, 0.02f);
+  EXPECT_TRUE(legs[0].airborne()) << "the folded leg lifts";
+  EXPECT_VEC3_NEAR(legs[0].arc.end, spot, 1e-6f);
+}
+
 // Over a thin wall: up its near face, over its 0.1 m top (two convex edges, 180 degrees in all)
 // and down its far face to the floor beyond. Past the top edge the probe along body down finds
 // nothing (the far face is behind the near one's plane); the body turns towards the edge and

@@ -565,15 +565,26 @@ void climb_legs(ClimbState& state, const CreatureDefinition& definition,
     if (leg.airborne()) continue;
     const auto hold = find_foothold(ground, c, static_cast<int>(i), position, orientation);
     leg.ground_found = hold.has_value();
-    if (!hold) continue;
+    const Stretch stretch =
+        leg_stretch(layout, body.to_world(layout.hip_local), up, leg.planted_at);
+    const float folded = (kMinReachFraction + 0.1f) * layout.reach() - stretch.from_hip;
+    if (!hold) {
+      // A leg folded against its hip with nowhere to step would hold the body for good (a foot
+      // at a box's corner, its home point inside the box): it lifts anyway, and lands where a
+      // foothold is found by then, or back where it was.
+      if (folded > 0.0f) {
+        leg.ground_target = leg.planted_at;
+        leg.target_normal = leg.planted_normal;
+        leg.urgency = urgency[i] = folded;
+      }
+      continue;
+    }
     leg.ground_target = hold->point;
     leg.target_normal = hold->normal;
     const float off_target = glm::length(leg.planted_at - leg.ground_target);
     float u = off_target - st.threshold;
-    const Stretch stretch =
-        leg_stretch(layout, body.to_world(layout.hip_local), up, leg.planted_at);
     u = std::max(u, (stretch.fraction - st.overreach_fraction) * layout.reach());
-    u = std::max(u, (kMinReachFraction + 0.1f) * layout.reach() - stretch.from_hip);  // folded
+    u = std::max(u, folded);
     u = std::max(u, rest.rest_urgency(speed, angular_speed, off_target));
     leg.urgency = u;
     urgency[i] = u;
