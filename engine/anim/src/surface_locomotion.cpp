@@ -503,7 +503,7 @@ void climb_body(ClimbState& state, const SpiderConfig& config, const physics::Me
   glm::vec3 p = state.centre.update(dt, aim_position);
 
   // The body is a ball: it keeps its radius from every surface, which a centre that only stops
-  // short of surfaces along its way does not (it cut a box's edge by 6 cm and slid into a wall
+  // short of surfaces along its way does not (it cut a box's edge by 7 cm and slid into a wall
   // it passed flush).
   const glm::vec3 clear =
       keep_clear_of_surfaces(ground, p, std::min(config.body_radius, kClearanceOfRest * rest));
