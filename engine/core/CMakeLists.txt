@@ -21,6 +21,7 @@ skitter_add_module(core
     include/skitter/core/math.hpp
     include/skitter/core/quote.hpp
     include/skitter/core/registry.hpp
+    include/skitter/core/split_mix64.hpp
     include/skitter/core/state_hash.hpp
     include/skitter/core/system_schedule.hpp
     include/skitter/core/view.hpp

@@ -23,11 +23,11 @@
 #include "skitter/cli/args.hpp"
 #include "skitter/cli/limits.hpp"
 #include "skitter/core/quote.hpp"
+#include "skitter/core/split_mix64.hpp"
 #include "skitter/core/state_hash.hpp"
 #include "skitter/core/system_schedule.hpp"
 #include "skitter/core/worker_pool.hpp"
 #include "skitter/physics/terrain.hpp"
-#include "split_mix64.hpp"
 #include "world_geometry.hpp"
 
 namespace skitter::sim {
@@ -110,7 +110,7 @@ int run_crowd(const std::vector<std::string>& args, std::ostream& out) {
   std::vector<Wander> wander;
   entities.reserve(static_cast<std::size_t>(count));
   wander.reserve(static_cast<std::size_t>(count));
-  game::SplitMix64 random{useed * 0x2545F4914F6CDD1Dull + 1};
+  core::SplitMix64 random{useed * 0x2545F4914F6CDD1Dull + 1};
   const float origin = -0.5f * spacing * static_cast<float>(columns - 1);
   for (long long k = 0; k < count; ++k) {
     const float x =

@@ -15,9 +15,9 @@
 #include "skitter/anim/creature_file.hpp"
 #include "skitter/anim/spider_pose_blend.hpp"
 #include "skitter/assets/gltf_loader.hpp"
+#include "skitter/core/split_mix64.hpp"
 #include "spider_gltf.hpp"
 #include "spider_mesh.hpp"
-#include "split_mix64.hpp"
 
 namespace skitter::game {
 
@@ -294,7 +294,7 @@ void GameSession::spawn_crowd(int count, glm::vec3 centre) {
   }
   const float half = 0.5f * world_.terrain.size - kCrowdMargin;
   const float spacing = std::min(kCrowdSpacing, half / static_cast<float>(rings));
-  SplitMix64 random{config_.seed * 0x2545F4914F6CDD1Dull + 7};
+  core::SplitMix64 random{config_.seed * 0x2545F4914F6CDD1Dull + 7};
   crowd_.reserve(static_cast<std::size_t>(count));
   wander_.reserve(static_cast<std::size_t>(count));
   int ring = 1, slot = 0;

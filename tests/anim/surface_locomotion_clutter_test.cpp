@@ -2,7 +2,8 @@
 // level props are made), pillars, walls and floating slabs, none touching another, generated from
 // a seed. Every creature file walks each world, steered forward with turns. Its body is a ball of
 // min(body_radius, 0.9 rest_height): the centre keeps that ball out of every box, which is worked
-// out here from the boxes themselves, not from the collider the creature uses.
+// out here from the boxes themselves, not from the collider the creature uses. The worlds come from
+// core::SplitMix64, so they are the same on every standard library.
 
 #include <gtest/gtest.h>
 
@@ -18,6 +19,7 @@
 #include "rect_mesh.hpp"
 #include "skitter/anim/creature_file.hpp"
 #include "skitter/anim/spider.hpp"
+#include "skitter/core/split_mix64.hpp"
 #include "skitter/physics/mesh_collider.hpp"
 
 namespace skitter::anim {
@@ -27,22 +29,6 @@ using skitter::testing::add_rect;
 
 struct Box {
   glm::vec3 lo{0.0f}, hi{0.0f};
-};
-
-// splitmix64: the same worlds on every standard library (std distributions are not portable).
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : state_(seed) {}
-  float uniform(float lo, float hi) {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return lo + (hi - lo) * static_cast<float>(z >> 40) / static_cast<float>(1ull << 24);
-  }
-
- private:
-  std::uint64_t state_;
 };
 
 void add_box(physics::TriangleMesh& mesh, const Box& b) {
@@ -62,7 +48,7 @@ struct Clutter {
 
 // A 24 x 24 m floor and up to 14 boxes 5 cm or more apart, none within 2 m of the origin.
 Clutter make_clutter(std::uint64_t seed) {
-  Random random(seed);
+  core::SplitMix64 random{seed};
   Clutter world;
   add_rect(world.mesh, {-12, 0, -12}, {24, 0, 0}, {0, 0, 24}, {0, 1, 0});
   for (int tries = 0; tries < 400 && world.boxes.size() < 14; ++tries) {

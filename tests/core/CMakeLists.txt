@@ -7,6 +7,7 @@ skitter_add_test(skitter_core_tests
     math_test.cpp
     quote_test.cpp
     registry_test.cpp
+    split_mix64_test.cpp
     state_hash_test.cpp
     system_schedule_test.cpp
     view_test.cpp
