@@ -65,7 +65,8 @@ Clutter make_clutter(std::uint64_t seed) {
       size = {random.uniform(1.0f, 3.0f), random.uniform(0.1f, 0.4f), random.uniform(1.0f, 3.0f)};
       bottom = random.uniform(0.6f, 2.1f);
     }
-    const glm::vec2 centre(random.uniform(-9.0f, 9.0f), random.uniform(-9.0f, 9.0f));
+    // Braces: their elements are drawn in order on every compiler, a call's arguments are not.
+    const glm::vec2 centre{random.uniform(-9.0f, 9.0f), random.uniform(-9.0f, 9.0f)};
     if (glm::length(centre) < 2.0f) continue;
     const Box b{{centre.x - size.x / 2, bottom, centre.y - size.z / 2},
                 {centre.x + size.x / 2, bottom + size.y, centre.y + size.z / 2}};
